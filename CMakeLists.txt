@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.22)
+project(tovsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TOV_BUILD_BENCHMARKS "Build the tovsim_bench target" ON)
+
+if(TOV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Paths baked into the binaries so that tests find the models and references from any directory.
+set(TOV_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(TOV_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ folder (reference data)")
+
+# ---- core: SE(3), chain kinematics, IK, paths, TOV + gradient. Eigen only. ----
+add_library(tov_core STATIC
+  core/se3.cpp
+  core/chain.cpp
+  core/ik.cpp
+  core/object_path.cpp
+  core/tov.cpp
+)
+target_include_directories(tov_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tov_core PUBLIC Eigen3::Eigen)
+
+# ---- sim: MuJoCo adapter, scenario loading, the commands. ----
+add_library(tov_sim STATIC
+  sim/mujoco_model.cpp
+  sim/chain_from_mjcf.cpp
+  sim/yaml_strict.cpp
+  sim/scenario.cpp
+  sim/tov_setup.cpp
+  sim/tov_report.cpp
+  sim/atomic_file.cpp
+  sim/commands.cpp
+)
+target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
+target_link_libraries(tov_sim PUBLIC tov_core mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json)
+
+add_executable(tovsim sim/main.cpp)
+target_link_libraries(tovsim PRIVATE tov_sim CLI11::CLI11)
+
+# ---- tests and benchmarks ----
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,91 @@
+// A serial kinematic chain (revolute and prismatic joints) and its kinematics.
+//
+// Model/Data split in the style of Pinocchio: `Chain` is a const description (built once, e.g.
+// from an MJCF by sim/chain_from_mjcf), `ChainData` is a preallocated workspace, and the
+// algorithms are free functions `f(chain, data, q)` that write their outputs into `data` and
+// never allocate.
+//
+// Frames: world w (= robot base frame r of DESIGN.md when the base sits at the origin), one body
+// frame per joint, and the tool centre point frame `tcp` (gripper frame g: z = approach, y = finger
+// closing direction).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/se3.hpp"
+
+namespace tov {
+
+/// Largest number of joints a chain may have; workspaces are fixed-size up to it (no heap).
+inline constexpr int kMaxDof = 7;
+
+using VecQ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
+/// 6 x n Jacobian (rows: v then w), n <= kMaxDof, stored without heap allocation.
+using Mat6Q = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof>;
+
+enum class JointType { kRevolute, kPrismatic };
+
+/// One joint and the fixed transform that places its body in the previous one.
+struct ChainJoint {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  /// Pose of this joint's body frame in the previous joint's body frame (or in the chain base
+  /// frame for the first joint), at joint value q = q_ref.
+  Pose T_prev_body = Pose::Identity();
+  /// Unit joint axis in the body frame.
+  Vec3 axis = Vec3::UnitZ();
+  /// A point on the joint axis in the body frame (m); irrelevant for prismatic joints.
+  Vec3 anchor = Vec3::Zero();
+  /// Joint value at which the body sits at T_prev_body (MuJoCo's qpos0), rad or m.
+  double q_ref = 0.0;
+  /// Joint limits, rad or m.
+  double lower = -1e10;
+  double upper = 1e10;
+};
+
+/// A serial chain from a fixed base to the TCP.
+struct Chain {
+  /// Pose of the chain base in the world frame.
+  Pose T_w_base = Pose::Identity();
+  std::vector<ChainJoint> joints;
+  /// Pose of the TCP in the last joint's body frame.
+  Pose T_last_tcp = Pose::Identity();
+  /// Pose of the TCP in the flange frame (for reporting; identity if the chain has no flange).
+  Pose T_flange_tcp = Pose::Identity();
+
+  int dof() const { return static_cast<int>(joints.size()); }
+  /// True if q is within every joint's limits (inclusive), with tolerance `tol`.
+  bool withinLimits(const VecQ& q, double tol = 0.0) const;
+  /// Index of the first joint outside its limits, or -1.
+  int firstLimitViolation(const VecQ& q, double tol = 0.0) const;
+};
+
+/// Workspace for the chain algorithms, sized for one chain.
+struct ChainData {
+  explicit ChainData(const Chain& chain);
+
+  /// World poses of each joint's body frame (after its joint motion), size dof.
+  std::vector<Pose> T_w_body;
+  /// World pose of the TCP.
+  Pose T_w_tcp = Pose::Identity();
+  /// Body Jacobian of the TCP expressed in the TCP frame: (v, w)_tcp = J * qdot. 6 x dof.
+  Mat6Q J;
+  /// Contraction M(:, k) = (dJ/dq_k) * w for the last w given to jacobianContraction. 6 x dof.
+  Mat6Q M;
+};
+
+/// Forward kinematics: fills data.T_w_body and data.T_w_tcp at joint values q (size dof).
+void forwardKinematics(const Chain& chain, ChainData& data, const VecQ& q);
+
+/// Body Jacobian of the TCP in the TCP frame at the configuration of the last
+/// forwardKinematics call: fills data.J (6 x dof).
+void computeTcpBodyJacobian(const Chain& chain, ChainData& data);
+
+/// Contraction of the Jacobian's derivative with a joint-space vector w (size dof):
+/// M(:, k) = (dJ/dq_k) w, using the last computeTcpBodyJacobian. For body Jacobian columns J_i,
+/// dJ_i/dq_k = ad(J_i) J_k for i < k and 0 otherwise, so M(:, k) = -ad(J_k) sum_{i<k} w_i J_i:
+/// a prefix sum, O(dof). Fills data.M.
+void computeJacobianContraction(const Chain& chain, ChainData& data, const VecQ& w);
+
+}  // namespace tov

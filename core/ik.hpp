@@ -1,0 +1,49 @@
+// Inverse kinematics of a Chain: Newton iterations on the TCP body Jacobian, from a seed.
+//
+// Used along a path by continuation (each sample seeded with the previous one), so that the whole
+// joint path stays on one IK branch. Joint limits are checked by the caller on the converged
+// solution (a limit crossing is a property of the grasp, not an IK failure).
+#pragma once
+
+#include <Eigen/LU>
+
+#include "core/chain.hpp"
+#include "core/task_space.hpp"
+
+namespace tov {
+
+struct IkOptions {
+  /// Newton iterations at most.
+  int max_iterations = 40;
+  /// Convergence: norm of the selected body pose error (m and rad mixed, as in bodyPoseError).
+  double tolerance = 1e-12;
+  /// Largest change of any joint in one iteration, rad or m; larger steps are scaled down so the
+  /// iteration cannot jump to another IK branch.
+  double max_step = 0.25;
+};
+
+enum class IkStatus { kConverged, kMaxIterations, kSingular };
+
+struct IkResult {
+  IkStatus status = IkStatus::kMaxIterations;
+  int iterations = 0;
+  /// Norm of the final selected error.
+  double error = 0.0;
+};
+
+/// Preallocated workspace for solveIk.
+struct IkData {
+  explicit IkData(const Chain& chain, const TaskSpace& task);
+  MatKQ J_task;
+  Eigen::PartialPivLU<MatKQ> lu;
+  VecK e_task;
+  VecQ dq;
+};
+
+/// Solves for q such that the TCP reaches T_w_tcp_target in the selected task components.
+/// `q` is the seed on input and the solution on output. On return, `chain_data` holds the FK and
+/// the body Jacobian at the returned q (valid whatever the status). Allocates nothing.
+IkResult solveIk(const Chain& chain, ChainData& chain_data, IkData& ik_data, const TaskSpace& task,
+                 const IkOptions& options, const Pose& T_w_tcp_target, VecQ& q);
+
+}  // namespace tov

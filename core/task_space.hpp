@@ -1,0 +1,49 @@
+// Task-space selection: which components of a TCP twist (v, w in the TCP frame) a task uses.
+//
+// The spatial arm uses all six; the paper's planar arms (Figs. 2-3) use the two in-plane linear
+// components, so the same TOV code runs with a K x K Jacobian (K = selected rows = joints).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "core/chain.hpp"
+
+namespace tov {
+
+/// Matrices with at most 6 rows and kMaxDof columns, without heap allocation.
+using MatKQ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxDof>;
+using VecK = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
+struct TaskSpace {
+  /// Number of selected components, 1..6.
+  int size = 6;
+  /// Selected row indices into (vx, vy, vz, wx, wy, wz), increasing.
+  std::array<int, 6> rows{0, 1, 2, 3, 4, 5};
+
+  /// All six components.
+  static TaskSpace spatial() { return TaskSpace{}; }
+  /// Linear velocity in the TCP frame's x-z plane: a planar arm moving in the world x-z plane.
+  static TaskSpace planarXZ() { return TaskSpace{2, {0, 2, 0, 0, 0, 0}}; }
+  bool isSpatial() const { return size == 6; }
+  /// True if the selection touches only linear components.
+  bool positionOnly() const {
+    for (int i = 0; i < size; ++i) if (rows[i] >= 3) return false;
+    return true;
+  }
+
+  /// S * x for a 6-vector x.
+  template <typename In>
+  void select(const In& x, VecK& out) const {
+    out.resize(size);
+    for (int i = 0; i < size; ++i) out[i] = x[rows[i]];
+  }
+  /// Selected rows of a 6 x m matrix.
+  template <typename In, typename Out>
+  void selectRows(const In& X, Out& out) const {
+    out.resize(size, X.cols());
+    for (int i = 0; i < size; ++i) out.row(i) = X.row(rows[i]);
+  }
+};
+
+}  // namespace tov

@@ -1,0 +1,158 @@
+// The task-oriented velocity manipulability cost (TOV, paper eqs. 2-6) and its exact gradient
+// with respect to the grasp (DESIGN.md sections 2-3).
+//
+// For a grasp T_og (gripper pose in the object frame) and an object path T_ro(s), the gripper
+// follows T_rg(s) = T_ro(s) T_og; q(s) is its IK by continuation from q(0). At each sample:
+//   u  = (R_og^T (v_o + w_o x t_og), R_og^T w_o)   gripper twist per unit s, gripper frame
+//   u_bar = S u / |S u|                             (S: task-space selection, identity in 3-D)
+//   h  = |J^-1 u_bar|^2,  a = 1/sqrt(h),  |dq/ds| = |S u| sqrt(h)
+// and H = integral of h over s in [0, 1] by the model's quadrature.
+//
+// Model/Data split: TovModel is const (path samples and weights, precomputed once), TovData is the
+// preallocated workspace and the outputs. evaluateTov allocates nothing.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "core/chain.hpp"
+#include "core/ik.hpp"
+#include "core/object_path.hpp"
+#include "core/task_space.hpp"
+
+namespace tov {
+
+enum class Quadrature {
+  kTrapezoid,  ///< composite trapezoid, any sample count >= 2 (the default)
+  kSimpson,    ///< composite Simpson, odd sample count >= 3
+};
+
+enum class GradientMethod {
+  kExact,  ///< DESIGN.md section 3: exact derivative of the discretised H
+  kPaper,  ///< the paper's eq. (16): separate pseudo-inverses of J's linear and angular blocks
+  kNone,   ///< H only
+};
+
+/// Why a grasp is infeasible (DESIGN.md section 2).
+enum class Infeasibility {
+  kNone,          ///< feasible
+  kIkFailed,      ///< IK did not converge at the failing sample (out of reach)
+  kJointLimit,    ///< the joint path leaves a joint's limits
+  kSingular,      ///< sigma_min(J) under the singular threshold
+  kBranchJump,    ///< consecutive samples more than max_joint_step apart (IK branch change)
+};
+
+/// Stable lowercase identifier of a reason ("ok", "ik_failed", "joint_limit", ...).
+const char* infeasibilityName(Infeasibility reason);
+
+struct TovOptions {
+  /// Number of samples N of s in [0, 1], endpoints included.
+  int samples = 100;
+  Quadrature quadrature = Quadrature::kTrapezoid;
+  GradientMethod gradient = GradientMethod::kExact;
+  TaskSpace task = TaskSpace::spatial();
+  /// A sample with sigma_min(J) below this makes the grasp infeasible (J mixes m/rad and
+  /// rad/rad rows; for the Viper s850 a healthy configuration has sigma_min around 0.1-0.3).
+  double singular_threshold = 0.01;
+  /// A feasible path whose sigma_min falls below this is reported as nearing a singularity.
+  double near_singular_threshold = 0.05;
+  /// Largest allowed change of any joint between consecutive samples (rad or m).
+  double max_joint_step = 0.35;
+  /// Compute the exact minimum singular value along the path (costs a few SVDs).
+  bool report_min_singular_value = true;
+  IkOptions ik;
+};
+
+/// Everything about an evaluation that does not depend on the grasp.
+struct TovModel {
+  TovOptions options;
+  std::vector<double> s;        ///< sample parameters, s[0] = 0, s[N-1] = 1
+  std::vector<double> weight;   ///< quadrature weights, summing to 1
+  std::vector<PathSample> path; ///< T_ro(s_i) and V_o(s_i)
+};
+
+/// Samples the path and builds the quadrature. Throws std::invalid_argument on bad options.
+TovModel makeTovModel(const ObjectPath& path, const TovOptions& options);
+
+/// How evaluateTov seeds the IK at each sample.
+enum class Seeding {
+  /// Sample 0 from q_start, sample i from sample i-1 plus its exact tangent dq/ds * ds.
+  kContinuation,
+  /// From the previous evaluation stored in the same TovData (the haptic-loop case, grasp moved a
+  /// little): sample i from q_prev_i + (q_{i-1} - q_prev_{i-1}). Falls back to continuation if the
+  /// previous evaluation did not cover the whole path.
+  kWarm,
+};
+
+/// Workspace and results of one evaluation.
+struct TovData {
+  TovData(const Chain& chain, const TovModel& model);
+
+  // ---- results ----
+  bool feasible = false;
+  Infeasibility reason = Infeasibility::kNone;
+  /// Failing sample index and its s (-1 when feasible); the joint concerned for kJointLimit.
+  int failed_sample = -1;
+  double failed_s = -1.0;
+  int failed_joint = -1;
+  /// Samples evaluated (all N when feasible; up to and including the failing one otherwise).
+  int evaluated = 0;
+  /// Samples whose Jacobian (and sigma bound) was computed: `evaluated`, less a failing sample
+  /// that failed before its Jacobian was looked at.
+  int jacobians_evaluated = 0;
+  /// TOV cost H (integral of h ds), zero when infeasible.
+  double H = 0.0;
+  /// dH/dx for x = (dt, dtheta) in the object frame, per m and per rad; zero when infeasible.
+  Vec6 grad = Vec6::Zero();
+  /// Mean ellipsoid radius along the path: integral of a(s) ds.
+  double mean_radius = 0.0;
+  /// Joint-velocity integral: integral of |dq/ds| ds (rad).
+  double joint_velocity_integral = 0.0;
+  /// Smallest sigma_min(J) over the evaluated samples and where (if report_min_singular_value).
+  double min_singular_value = 0.0;
+  int min_singular_sample = -1;
+  /// Total Newton iterations of the IK over the path.
+  int ik_iterations = 0;
+
+  // ---- per sample (size N; valid up to `evaluated`) ----
+  std::vector<VecQ> q;            ///< joint path q(s_i)
+  std::vector<Pose> T_rg;         ///< gripper (TCP) path
+  std::vector<double> h;          ///< integrand h(s_i)
+  std::vector<double> radius;     ///< a(s_i) = 1/sqrt(h)
+  std::vector<double> joint_speed;///< |dq/ds|(s_i)
+  std::vector<Vec6> dh;           ///< dh/dx at s_i (zero with GradientMethod::kNone)
+  std::vector<double> sigma_lower;///< lower bound 1/|J^-1|_F of sigma_min at s_i
+  std::vector<double> sigma;      ///< exact sigma_min where computed, else -1
+  std::vector<MatKQ> J_task;      ///< selected Jacobian at s_i
+
+  // ---- workspace ----
+  ChainData chain;
+  IkData ik;
+  Eigen::PartialPivLU<MatKQ> lu;
+  Eigen::JacobiSVD<MatKQ> svd;
+  std::vector<VecQ> q_prev;
+  int prev_evaluated = 0;
+  bool prev_feasible = false;
+};
+
+/// Evaluates H, its gradient and the companion metrics for grasp T_og (gripper pose in the object
+/// frame). q_start seeds the IK at s = 0 and so selects the IK branch (the configuration of the
+/// arm holding the object at s = 0). Allocates nothing.
+void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og,
+                 const VecQ& q_start, Seeding seeding = Seeding::kContinuation);
+
+/// The grasp perturbed by x = (dt, dtheta) as DESIGN.md section 3 defines it:
+/// t_og += dt, R_og <- exp([dtheta]x) R_og.
+Pose perturbGrasp(const Pose& T_og, const Vec6& x);
+
+/// Central finite differences of the discretised H w.r.t. x = (dt, dtheta), step `step` (m, rad).
+/// Each perturbed evaluation is warm-seeded from `base` (a feasible evaluation at T_og), so all
+/// stay on its IK branch; `scratch` is a second workspace for the same chain and model. Returns
+/// false if any perturbed grasp is infeasible.
+bool finiteDifferenceGradient(const Chain& chain, const TovModel& model, const TovData& base,
+                              TovData& scratch, const Pose& T_og, const VecQ& q_start, double step,
+                              Vec6& grad);
+
+}  // namespace tov

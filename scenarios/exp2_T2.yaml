@@ -1,0 +1,33 @@
+# Paper experiment 2, post-grasp path T2 (Ghalamzan et al., IROS 2017, section VI-B).
+# Default table-top scene of DESIGN.md section 5. Units: m, degrees where a key says _deg.
+name: exp2_T2
+description: "Trajectory 2: 25 cm along y, 15 cm along z, 90 deg about y at the object centre"
+
+robot:
+  model: ../models/viper_s850.xml
+  tcp_site: tcp          # between the fingertips, 0.14 m past the flange
+  flange_site: flange
+  # IK seed at s = 0: elbow up, wrist flipped down, the arm holding the object from above.
+  seed_q_deg: [-9.5, -40.5, 195.0, 0.0, 25.5, -9.5]
+
+object:
+  shape: box
+  size: [0.20, 0.05, 0.05]              # elongated box lying along x
+  pose: [0.60, -0.10, 0.025, 1, 0, 0, 0] # on the table (z = 0), centre of mass
+
+path:
+  type: screw            # straight line + uniform rotation about a world axis through the centre
+  translation: [0.0, 0.25, 0.15]   # world frame
+  rotation_axis: [0, 1, 0]   # world y, through the object centre
+  rotation_deg: 90
+
+# The intuitive grasp (paper Fig. 6 left): top-down at the object's centre, approach -z,
+# fingers closing across the box's width (gripper y = object y).
+grasp: [0, 0, 0, 0, 0, 1, 0]
+
+tov:
+  samples: 100
+  quadrature: trapezoid
+  gradient: exact
+  singular_threshold: 0.01       # sigma_min(J) below this: infeasible
+  near_singular_threshold: 0.05  # below this: reported as nearing a singularity

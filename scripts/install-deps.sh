@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package tovsim needs (build, tests, benchmarks, renders, figures).
+# Idempotent and quick when everything is already there.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev
+  libmujoco-dev libmujoco-samples libqhull-dev   # MuJoCo 2.2.2; its CMake target names the qhull headers
+  libosmesa6-dev ffmpeg                          # off-screen rendering, MP4 video
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  liborocos-kdl-dev                              # benchmark baseline only
+  python3 python3-matplotlib python3-numpy       # figures
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -q
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"

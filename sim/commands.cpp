@@ -1,0 +1,103 @@
+#include "sim/commands.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/atomic_file.hpp"
+#include "sim/tov_report.hpp"
+#include "sim/tov_setup.hpp"
+
+#ifndef TOV_SOURCE_DIR
+#define TOV_SOURCE_DIR "."
+#endif
+
+namespace tov {
+
+std::string defaultScenariosDir() { return std::string(TOV_SOURCE_DIR) + "/scenarios"; }
+
+namespace {
+
+/// Runs `body`, turning every input error into one line on stderr and exit code 2.
+template <typename Body>
+int guarded(Body&& body) {
+  try {
+    return body();
+  } catch (const ConfigError& e) {
+    std::cerr << "tovsim: error: " << e.what() << "\n";
+  } catch (const ModelError& e) {
+    std::cerr << "tovsim: error: " << e.what() << "\n";
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "tovsim: error: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "tovsim: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int runEval(const EvalArgs& args) {
+  return guarded([&] {
+    const TovSetup setup = makeTovSetup(loadScenario(args.scenario));
+    const Pose T_og = poseFromArray(args.grasp ? parsePose(*args.grasp, "--grasp") : setup.scenario.grasp);
+    TovData data(setup.chain, setup.model);
+    evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q);
+    if (args.json)
+      std::cout << evalJson(setup, data, T_og).dump(2) << "\n";
+    else
+      std::cout << evalText(setup, data, T_og);
+    return kExitOk;
+  });
+}
+
+int runReproduce(const ReproduceArgs& args) {
+  return guarded([&] {
+    namespace fs = std::filesystem;
+    const std::string dir = args.scenarios_dir.empty() ? defaultScenariosDir() : args.scenarios_dir;
+    nlohmann::json summary;
+    std::ostringstream csv, md;
+    csv << "path,feasible,reason,H,avg_radius,joint_velocity_integral_rad,min_singular_value,"
+           "min_singular_s,near_singularity\n";
+    md << "# TOV of the intuitive grasp on the paper's three post-grasp paths\n\n"
+       << "| path | feasible | H | mean radius | joint-velocity integral (rad) | min sigma(J) at s |\n"
+       << "|---|---|---|---|---|---|\n";
+    for (const char* path : {"T1", "T2", "T3"}) {
+      const std::string file = (fs::path(dir) / ("exp2_" + std::string(path) + ".yaml")).string();
+      const TovSetup setup = makeTovSetup(loadScenario(file));
+      const Pose T_og = poseFromArray(setup.scenario.grasp);
+      TovData data(setup.chain, setup.model);
+      evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q);
+      const nlohmann::json j = evalJson(setup, data, T_og);
+      summary["intuitive"][path] = {{"feasible", j["feasible"]}, {"reason", j["reason"]}, {"H", j["H"]},
+                                    {"grad", j["grad"]}, {"avg_radius", j["avg_radius"]},
+                                    {"joint_velocity_integral", j["joint_velocity_integral"]},
+                                    {"min_singular_value", j["min_singular_value"]},
+                                    {"min_singular_s", j["min_singular_s"]},
+                                    {"near_singularity", j["near_singularity"]}};
+      auto num = [](const nlohmann::json& v) { return v.is_null() ? std::string("") : v.dump(); };
+      csv << path << "," << (data.feasible ? 1 : 0) << "," << j["reason"].get<std::string>() << ","
+          << num(j["H"]) << "," << num(j["avg_radius"]) << "," << num(j["joint_velocity_integral"])
+          << "," << num(j["min_singular_value"]) << "," << num(j["min_singular_s"]) << ","
+          << (nearSingularity(setup.model, data) ? 1 : 0) << "\n";
+      char row[512];
+      std::snprintf(row, sizeof row, "| %s | %s | %.4f | %.4f | %.4f | %.4f at %.2f%s |\n", path,
+                    data.feasible ? "yes" : infeasibilityName(data.reason), data.H,
+                    data.mean_radius, data.joint_velocity_integral, data.min_singular_value,
+                    data.min_singular_sample >= 0 ? setup.model.s[data.min_singular_sample] : -1.0,
+                    nearSingularity(setup.model, data) ? " (near a singularity)" : "");
+      md << row;
+    }
+    writeFileAtomic(args.out_dir + "/tov_intuitive.csv", csv.str());
+    writeFileAtomic(args.out_dir + "/tov_intuitive.md", md.str());
+    writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
+    std::cout << md.str() << "\nwrote " << args.out_dir << "/{tov_intuitive.csv,tov_intuitive.md,summary.json}\n";
+    return kExitOk;
+  });
+}
+
+}  // namespace tov

@@ -1,0 +1,31 @@
+// The tovsim subcommands. Each returns the process exit code; errors in the input are reported
+// as one line on stderr and exit code 2.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace tov {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitFailure = 1;
+
+struct EvalArgs {
+  std::string scenario;
+  std::optional<std::string> grasp;  ///< "x y z qw qx qy qz", default: the scenario's grasp
+  bool json = false;
+};
+int runEval(const EvalArgs& args);
+
+struct ReproduceArgs {
+  std::string out_dir = "out/paper";
+  std::string scenarios_dir;  ///< default: the source tree's scenarios/
+  bool video = true;
+};
+int runReproduce(const ReproduceArgs& args);
+
+/// The scenarios/ folder of the source tree this binary was built from.
+std::string defaultScenariosDir();
+
+}  // namespace tov

@@ -1,0 +1,41 @@
+// tovsim: the command-line front end (DESIGN.md section 7).
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "sim/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tovsim: haptic shared-control grasping testbed (TOV cost, MuJoCo 2.2)"};
+  app.require_subcommand(1);
+
+  tov::EvalArgs eval;
+  auto* eval_cmd = app.add_subcommand("eval", "TOV cost, gradient and path metrics of one grasp");
+  eval_cmd->add_option("scenario", eval.scenario, "scenario YAML file")->required();
+  eval_cmd->add_option("--grasp", eval.grasp, "grasp T_og as \"x y z qw qx qy qz\" (m; default: the scenario's)");
+  eval_cmd->add_flag("--json", eval.json, "print the full result as JSON");
+
+  tov::ReproduceArgs reproduce;
+  auto* reproduce_cmd = app.add_subcommand("reproduce", "run the paper's experiments into a folder");
+  reproduce_cmd->add_option("--out", reproduce.out_dir, "output folder")->capture_default_str();
+  reproduce_cmd->add_option("--scenarios", reproduce.scenarios_dir, "scenario folder (default: the source tree's)");
+  bool no_video = false;
+  reproduce_cmd->add_flag("--no-video", no_video, "skip the videos");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "tovsim: error: " << e.what() << " (see tovsim --help)\n";
+    return tov::kExitBadInput;
+  }
+  if (*eval_cmd) return tov::runEval(eval);
+  if (*reproduce_cmd) {
+    reproduce.video = !no_video;
+    return tov::runReproduce(reproduce);
+  }
+  return tov::kExitBadInput;
+}

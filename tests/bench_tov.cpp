@@ -1,0 +1,222 @@
+// Benchmarks of the TOV engine (Google Benchmark). Run with --benchmark_repetitions=N to get
+// medians; JSON with --benchmark_out=FILE --benchmark_out_format=json. At the end the run prints
+// the speed ratios that the TOV engine issue asks for, from the same run's medians.
+//
+// Baseline: what a robotics user would write with Orocos KDL: a KDL chain of the same DH,
+// ChainFkSolverPos_recursive, ChainJntToJacSolver, ChainIkSolverPos_LMA warm-started along the
+// path, and a central finite-difference gradient.
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+
+#include <benchmark/benchmark.h>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+
+#include "sim/scenario.hpp"
+#include "sim/tov_setup.hpp"
+
+namespace tov {
+namespace {
+
+const TovSetup& viperT1(GradientMethod gradient = GradientMethod::kExact) {
+  static std::map<GradientMethod, TovSetup> setups;
+  auto it = setups.find(gradient);
+  if (it == setups.end()) {
+    Scenario sc = loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/exp2_T1.yaml");
+    sc.tov.gradient = gradient;
+    it = setups.emplace(gradient, makeTovSetup(sc)).first;
+  }
+  return it->second;
+}
+
+/// The haptic-loop case: the grasp moves by 0.1 mm and 0.01 rad between evaluations.
+const Vec6 kTickMotion = (Vec6() << 1e-4, 0.0, 0.0, 0.0, 0.0, 1e-2).finished();
+
+void BM_TovExactGradientCold(benchmark::State& state) {
+  const TovSetup& s = viperT1();
+  TovData data(s.chain, s.model);
+  const Pose T_og = poseFromArray(s.scenario.grasp);
+  for (auto _ : state) {
+    evaluateTov(s.chain, s.model, data, T_og, s.seed_q, Seeding::kContinuation);
+    benchmark::DoNotOptimize(data.grad);
+  }
+  if (!data.feasible) state.SkipWithError("infeasible");
+  state.counters["ik_iterations"] = data.ik_iterations;
+}
+BENCHMARK(BM_TovExactGradientCold)->Unit(benchmark::kMicrosecond);
+
+void warmLoop(benchmark::State& state, const TovSetup& s) {
+  TovData data(s.chain, s.model);
+  const Pose T_og = poseFromArray(s.scenario.grasp);
+  const Pose grasps[2] = {T_og, perturbGrasp(T_og, kTickMotion)};
+  evaluateTov(s.chain, s.model, data, T_og, s.seed_q);
+  int k = 0;
+  for (auto _ : state) {
+    evaluateTov(s.chain, s.model, data, grasps[++k & 1], s.seed_q, Seeding::kWarm);
+    benchmark::DoNotOptimize(data.grad);
+  }
+  if (!data.feasible) state.SkipWithError("infeasible");
+  state.counters["ik_iterations"] = data.ik_iterations;
+}
+
+void BM_TovExactGradientWarm(benchmark::State& state) { warmLoop(state, viperT1()); }
+BENCHMARK(BM_TovExactGradientWarm)->Unit(benchmark::kMicrosecond);
+
+void BM_TovPaperGradientWarm(benchmark::State& state) { warmLoop(state, viperT1(GradientMethod::kPaper)); }
+BENCHMARK(BM_TovPaperGradientWarm)->Unit(benchmark::kMicrosecond);
+
+void BM_TovHOnlyWarm(benchmark::State& state) { warmLoop(state, viperT1(GradientMethod::kNone)); }
+BENCHMARK(BM_TovHOnlyWarm)->Unit(benchmark::kMicrosecond);
+
+void BM_TovFiniteDifferenceGradient(benchmark::State& state) {
+  const TovSetup& s = viperT1(GradientMethod::kNone);
+  TovData data(s.chain, s.model), scratch(s.chain, s.model);
+  const Pose T_og = poseFromArray(s.scenario.grasp);
+  const Pose grasps[2] = {T_og, perturbGrasp(T_og, kTickMotion)};
+  evaluateTov(s.chain, s.model, data, T_og, s.seed_q);
+  Vec6 grad;
+  int k = 0;
+  for (auto _ : state) {
+    const Pose& g = grasps[++k & 1];
+    evaluateTov(s.chain, s.model, data, g, s.seed_q, Seeding::kWarm);
+    if (!finiteDifferenceGradient(s.chain, s.model, data, scratch, g, s.seed_q, 1e-5, grad))
+      state.SkipWithError("infeasible");
+    benchmark::DoNotOptimize(grad);
+  }
+}
+BENCHMARK(BM_TovFiniteDifferenceGradient)->Unit(benchmark::kMicrosecond);
+
+// ---- Orocos KDL baseline ----
+
+/// The Viper s850 of DESIGN.md section 5 as a KDL chain (standard DH), TCP 0.14 m past the flange.
+KDL::Chain viperKdlChain() {
+  KDL::Chain c;
+  const double pi = M_PI;
+  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(0.075, -pi / 2, 0.335, 0.0)));
+  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(0.365, 0.0, 0.0, 0.0)));
+  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(0.090, -pi / 2, 0.0, -pi)));
+  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(0.0, pi / 2, 0.405, 0.0)));
+  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(0.0, -pi / 2, 0.0, 0.0)));
+  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(0.0, 0.0, 0.080, -pi)));
+  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Vector(0.0, 0.0, 0.14))));
+  return c;
+}
+
+KDL::Frame toKdl(const Pose& T) {
+  const Mat3& R = T.linear();
+  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+                    KDL::Vector(T.translation().x(), T.translation().y(), T.translation().z()));
+}
+
+/// H by KDL: LMA IK warm-started from `q_path` (updated), JntToJac, h = |J^-1 u_bar|^2.
+struct KdlTov {
+  KDL::Chain chain = viperKdlChain();
+  KDL::ChainFkSolverPos_recursive fk{chain};
+  KDL::ChainJntToJacSolver jac{chain};
+  KDL::ChainIkSolverPos_LMA ik{chain, Eigen::Matrix<double, 6, 1>::Ones(), 1e-12, 500, 1e-15};
+  std::vector<KDL::JntArray> q_path;
+  KDL::JntArray q_out{6};
+  KDL::Jacobian J{6};
+
+  double H(const TovModel& model, const Pose& T_og, std::vector<KDL::JntArray>& seeds) {
+    double H = 0.0;
+    for (size_t i = 0; i < model.s.size(); ++i) {
+      const KDL::Frame target = toKdl(model.path[i].T_ro * T_og);
+      if (ik.CartToJnt(seeds[i], target, q_out) < 0) return -1.0;
+      seeds[i] = q_out;
+      KDL::Frame tcp;
+      fk.JntToCart(q_out, tcp);
+      jac.JntToJac(q_out, J);
+      // KDL's Jacobian is in the base frame at the TCP point: rotate into the TCP frame.
+      Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(tcp.M.data);
+      Mat6 Jb;
+      Jb.topRows<3>() = R.transpose() * J.data.topRows<3>();
+      Jb.bottomRows<3>() = R.transpose() * J.data.bottomRows<3>();
+      const Vec3 v_o = model.path[i].V_o.head<3>(), w_o = model.path[i].V_o.tail<3>();
+      Vec6 u;
+      u.head<3>() = T_og.linear().transpose() * (v_o + w_o.cross(T_og.translation()));
+      u.tail<3>() = T_og.linear().transpose() * w_o;
+      const Vec6 w = Jb.partialPivLu().solve(u.normalized());
+      H += model.weight[i] * w.squaredNorm();
+    }
+    return H;
+  }
+};
+
+void BM_KdlBaselineHAndFiniteDifferenceGradient(benchmark::State& state) {
+  const TovSetup& s = viperT1(GradientMethod::kNone);
+  TovData data(s.chain, s.model);
+  const Pose T_og = poseFromArray(s.scenario.grasp);
+  evaluateTov(s.chain, s.model, data, T_og, s.seed_q);
+  KdlTov kdl;
+  std::vector<KDL::JntArray> seeds(s.model.s.size(), KDL::JntArray(6));
+  for (size_t i = 0; i < seeds.size(); ++i) seeds[i].data = data.q[i];
+  std::vector<KDL::JntArray> probe = seeds;
+  const Pose grasps[2] = {T_og, perturbGrasp(T_og, kTickMotion)};
+  Vec6 grad;
+  int k = 0;
+  double H = 0.0;
+  for (auto _ : state) {
+    const Pose& g = grasps[++k & 1];
+    H = kdl.H(s.model, g, seeds);
+    for (int j = 0; j < 6; ++j) {
+      Vec6 x = Vec6::Zero();
+      x[j] = 1e-5;
+      probe = seeds;
+      const double Hp = kdl.H(s.model, perturbGrasp(g, x), probe);
+      probe = seeds;
+      const double Hm = kdl.H(s.model, perturbGrasp(g, -x), probe);
+      grad[j] = (Hp - Hm) / 2e-5;
+    }
+    benchmark::DoNotOptimize(grad);
+  }
+  if (H < 0) state.SkipWithError("KDL IK failed");
+  state.counters["H_kdl_minus_H_tov"] = H - data.H;
+}
+BENCHMARK(BM_KdlBaselineHAndFiniteDifferenceGradient)->Unit(benchmark::kMicrosecond);
+
+/// Console output as usual, and a record of each benchmark's median (or only) real time.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      const std::string name = run.run_name.function_name;
+      if (run.aggregate_name == "median" || (run.aggregate_name.empty() && !medians_.count(name + "#median")))
+        times_[name] = run.GetAdjustedRealTime();
+      if (run.aggregate_name == "median") medians_.insert(name + "#median");
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void printRatios() const {
+    auto ratio = [&](const char* a, const char* b) {
+      if (times_.count(a) && times_.count(b))
+        std::printf("  %-44s / %-44s = %8.2f\n", a, b, times_.at(a) / times_.at(b));
+    };
+    std::printf("\nRatios of real times (medians when repetitions were requested):\n");
+    ratio("BM_TovFiniteDifferenceGradient", "BM_TovExactGradientWarm");
+    ratio("BM_KdlBaselineHAndFiniteDifferenceGradient", "BM_TovExactGradientWarm");
+    ratio("BM_TovExactGradientWarm", "BM_TovHOnlyWarm");
+    ratio("BM_TovExactGradientCold", "BM_TovExactGradientWarm");
+  }
+
+ private:
+  std::map<std::string, double> times_;
+  std::set<std::string> medians_;
+};
+
+}  // namespace
+}  // namespace tov
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  tov::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.printRatios();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,158 @@
+// The tovsim command run as a user would: outputs, exit codes, one-line errors.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+CliRun tovsim(const std::string& args) {
+  namespace fs = std::filesystem;
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path() / "tov_cli";
+  fs::create_directories(dir);
+  const std::string out = (dir / ("out" + std::to_string(counter) + ".txt")).string();
+  const std::string err = (dir / ("err" + std::to_string(counter++) + ".txt")).string();
+  const std::string cmd = std::string(TOVSIM_EXE) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream o(out), e(err);
+  std::stringstream so, se;
+  so << o.rdbuf();
+  se << e.rdbuf();
+  r.out = so.str();
+  r.err = se.str();
+  return r;
+}
+
+std::string scenario(const std::string& name) { return std::string(TOV_SOURCE_DIR) + "/scenarios/" + name; }
+
+/// No NaN or infinity anywhere in a JSON document.
+void expectAllFinite(const nlohmann::json& j, const std::string& where = "") {
+  if (j.is_number_float()) {
+    EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
+  }
+  if (j.is_structured())
+    for (auto it = j.begin(); it != j.end(); ++it)
+      expectAllFinite(*it, where + "/" + (j.is_object() ? it.key() : std::string("#")));
+}
+
+TEST(Cli, EvalJsonHasEveryKeyOfTheDesign) {
+  const CliRun r = tovsim("eval " + scenario("exp2_T1.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"H", "grad", "grasp", "feasible", "reason", "avg_radius", "joint_velocity_integral",
+                          "min_singular_value", "robot", "samples"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["grad"].size(), 6u);
+  EXPECT_EQ(j["grasp"].size(), 7u);
+  EXPECT_EQ(j["robot"]["base_pose"].size(), 7u);
+  EXPECT_EQ(j["robot"]["tcp_in_flange"].size(), 7u);
+  ASSERT_EQ(j["samples"].size(), 100u);
+  for (const char* key : {"s", "q", "object_pose", "gripper_pose", "h"}) EXPECT_TRUE(j["samples"][0].contains(key)) << key;
+  EXPECT_EQ(j["samples"][0]["q"].size(), 6u);
+  EXPECT_TRUE(j.contains("near_singularity"));
+  expectAllFinite(j);
+}
+
+TEST(Cli, EvalTextSaysWhetherThePathNearsASingularity) {
+  const CliRun clear = tovsim("eval " + scenario("exp2_T1.yaml"));
+  ASSERT_EQ(clear.exit_code, 0) << clear.err;
+  EXPECT_NE(clear.out.find("H = "), std::string::npos) << clear.out;
+  EXPECT_NE(clear.out.find("clear of singularities"), std::string::npos) << clear.out;
+  // On T2 a grasp tilted 27 deg about the object's y axis is feasible but skirts the wrist
+  // singularity.
+  const CliRun near = tovsim("eval " + scenario("exp2_T2.yaml") + " --grasp \"0 0 0 0.2334453638559 0 0.9723699203977 0\"");
+  ASSERT_EQ(near.exit_code, 0) << near.err;
+  EXPECT_NE(near.out.find("NEARS A SINGULARITY"), std::string::npos) << near.out;
+}
+
+TEST(Cli, IntuitiveGraspOnT2IsReportedInfeasibleWithItsReason) {
+  const CliRun r = tovsim("eval " + scenario("exp2_T2.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_EQ(j["reason"], "joint_limit");
+  EXPECT_TRUE(j["H"].is_null());
+  EXPECT_FALSE(j["near_singularity"].get<bool>());
+  EXPECT_NE(j["reason_detail"].get<std::string>().find("q5"), std::string::npos);
+  expectAllFinite(j);
+}
+
+TEST(Cli, UnreachableGraspIsAValidAnswer) {
+  const CliRun r = tovsim("eval " + scenario("exp2_T1.yaml") + " --grasp \"0 0 1.5 0 0 1 0\" --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_NE(j["reason"].get<std::string>(), "ok");
+  EXPECT_TRUE(j["H"].is_null());
+  expectAllFinite(j);
+}
+
+void expectOneLineError(const CliRun& r) {
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "exactly one line: " << r.err;
+  EXPECT_EQ(r.err.rfind("tovsim: error: ", 0), 0u) << r.err;
+}
+
+TEST(Cli, MalformedInputIsOneLineAndExitTwo) {
+  expectOneLineError(tovsim("eval /no/such/file.yaml"));
+  expectOneLineError(tovsim("eval " + scenario("exp2_T1.yaml") + " --grasp \"0 0 0 1 0 0\""));
+  expectOneLineError(tovsim("eval " + scenario("exp2_T1.yaml") + " --grasp \"0 0 0 2 0 0 0\""));
+  expectOneLineError(tovsim("eval " + scenario("exp2_T1.yaml") + " --grasp \"0 0 zero 1 0 0 0\""));
+  expectOneLineError(tovsim("eval"));
+  expectOneLineError(tovsim("frobnicate"));
+  expectOneLineError(tovsim("eval " + scenario("exp2_T1.yaml") + " --no-such-flag"));
+}
+
+TEST(Cli, BadScenarioNamesFileLineColumn) {
+  const std::string file = (std::filesystem::temp_directory_path() / "tov_cli_bad.yaml").string();
+  std::ifstream in(scenario("exp2_T1.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  // Model paths are relative to the scenario folder: make it absolute for the copy.
+  const auto pos = yaml.find("../models/");
+  ASSERT_NE(pos, std::string::npos);
+  yaml.replace(pos, 10, std::string(TOV_SOURCE_DIR) + "/models/");
+  std::ofstream(file) << yaml << "colour: red\n";
+  const CliRun r = tovsim("eval " + file);
+  expectOneLineError(r);
+  EXPECT_NE(r.err.find(file + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown key 'colour'"), std::string::npos) << r.err;
+}
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const CliRun r = tovsim("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("eval"), std::string::npos);
+  EXPECT_NE(r.out.find("reproduce"), std::string::npos);
+}
+
+TEST(Cli, ReproduceWritesTheTable) {
+  const std::string out = (std::filesystem::temp_directory_path() / "tov_cli_reproduce").string();
+  std::filesystem::remove_all(out);
+  const CliRun r = tovsim("reproduce --no-video --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/tov_intuitive.csv"));
+  std::ifstream in(out + "/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* p : {"T1", "T2", "T3"}) EXPECT_TRUE(j["intuitive"].contains(p)) << p;
+  expectAllFinite(j);
+}
+
+}  // namespace

@@ -1,0 +1,62 @@
+// One TOV evaluation (the work of a haptic tick) allocates nothing: every heap allocation made
+// by the process is counted by replacing the global operator new.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "sim/scenario.hpp"
+#include "sim/tov_setup.hpp"
+#include "test_support.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace tov {
+namespace {
+
+class NoAllocation : public ::testing::TestWithParam<GradientMethod> {};
+
+TEST_P(NoAllocation, EvaluateTovAllocatesNothing) {
+  Scenario scenario = loadScenario(test::sourcePath("scenarios/exp2_T1.yaml"));
+  scenario.tov.gradient = GetParam();
+  const TovSetup setup = makeTovSetup(scenario);
+  TovData data(setup.chain, setup.model);
+  const Pose T_og = poseFromArray(setup.scenario.grasp);
+  const Pose T_og_moved = perturbGrasp(T_og, (Vec6() << 1e-4, 0, 0, 0, 0, 1e-2).finished());
+
+  const long before = g_allocations.load();
+  evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q, Seeding::kContinuation);
+  evaluateTov(setup.chain, setup.model, data, T_og_moved, setup.seed_q, Seeding::kWarm);
+  const long after = g_allocations.load();
+  ASSERT_TRUE(data.feasible);
+  EXPECT_EQ(after - before, 0) << "heap allocations during two evaluations";
+}
+
+TEST(NoAllocationCounter, CountsAllocations) {
+  // The counter works: a vector allocates.
+  static int* volatile sink = nullptr;
+  const long before = g_allocations.load();
+  sink = new int[100];
+  EXPECT_GT(g_allocations.load() - before, 0);
+  delete[] sink;
+}
+
+INSTANTIATE_TEST_SUITE_P(Gradients, NoAllocation,
+                         ::testing::Values(GradientMethod::kExact, GradientMethod::kPaper, GradientMethod::kNone));
+
+}  // namespace
+}  // namespace tov
