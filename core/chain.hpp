@@ -10,6 +10,7 @@
 // closing direction).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -31,13 +32,15 @@ struct ChainJoint {
   std::string name;
   JointType type = JointType::kRevolute;
   /// Pose of this joint's body frame in the previous joint's body frame (or in the chain base
-  /// frame for the first joint), at joint value q = q_ref.
-  Pose T_prev_body = Pose::Identity();
+  /// frame for the first joint), at joint value q = q_ref: rotation and translation, kept apart
+  /// because the FK loop is faster on them than on a 4 x 4 transform.
+  Mat3 R_prev_body = Mat3::Identity();
+  Vec3 p_prev_body = Vec3::Zero();
   /// Unit joint axis in the body frame.
   Vec3 axis = Vec3::UnitZ();
   /// A point on the joint axis in the body frame (m); irrelevant for prismatic joints.
   Vec3 anchor = Vec3::Zero();
-  /// Joint value at which the body sits at T_prev_body (MuJoCo's qpos0), rad or m.
+  /// Joint value at which the body sits at (R_prev_body, p_prev_body) (MuJoCo's qpos0), rad or m.
   double q_ref = 0.0;
   /// Joint limits, rad or m.
   double lower = -1e10;
@@ -73,6 +76,23 @@ struct ChainData {
   Mat6Q J;
   /// Contraction M(:, k) = (dJ/dq_k) * w for the last w given to jacobianContraction. 6 x dof.
   Mat6Q M;
+
+  /// Joint angles (from the reference) whose cos and sin were last computed exactly. A later FK
+  /// within 1e-3 rad of them (an IK step) uses the angle-addition formulas with series for the
+  /// small difference instead of new sin/cos calls: exact to rounding, and never compounded,
+  /// because the base only ever holds exactly computed values.
+  VecQ trig_base_angle;
+  VecQ trig_base_cos;
+  VecQ trig_base_sin;
+
+  /// Per joint, whether R_prev_body is a signed permutation (as DH twists of +-90 and 180 deg
+  /// are), and which: column c of R * R_prev_body is then sign[c] * R.col(perm[c]).
+  struct FixedRotation {
+    bool signed_permutation = false;
+    std::array<int, 3> perm{0, 1, 2};
+    std::array<double, 3> sign{1.0, 1.0, 1.0};
+  };
+  std::vector<FixedRotation> fixed_rotation;
 };
 
 /// Forward kinematics: fills data.T_w_body and data.T_w_tcp at joint values q (size dof).

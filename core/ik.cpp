@@ -2,19 +2,30 @@
 
 #include <cmath>
 
+#include "core/small_lu.hpp"
+
 namespace tov {
 
-IkData::IkData(const Chain& chain, const TaskSpace& task)
-    : J_task(task.size, chain.dof()), lu(task.size), e_task(task.size), dq(chain.dof()) {}
+namespace {
 
-IkResult solveIk(const Chain& chain, ChainData& chain_data, IkData& ik, const TaskSpace& task,
-                 const IkOptions& options, const Pose& T_w_tcp_target, VecQ& q) {
+/// K: task size at compile time (Eigen::Dynamic for sizes without a specialisation).
+template <int K>
+IkResult solveIkImpl(const Chain& chain, ChainData& cd, const TaskSpace& task, const IkOptions& options,
+                     const Pose& target, VecQ& q) {
+  constexpr int kMax = K == Eigen::Dynamic ? 6 : K;
+  using MatK = Eigen::Matrix<double, K, K, 0, kMax, kMax>;
+  using VecKf = Eigen::Matrix<double, K, 1, 0, kMax, 1>;
+  const int k = task.size;
+  MatK J(k, k);
+  VecKf e(k), dq(k);
+  SmallLu<K> lu(k);
   IkResult result;
   for (int iter = 0;; ++iter) {
-    forwardKinematics(chain, chain_data, q);
-    computeTcpBodyJacobian(chain, chain_data);
-    task.select(bodyPoseError(chain_data.T_w_tcp, T_w_tcp_target), ik.e_task);
-    result.error = ik.e_task.norm();
+    forwardKinematics(chain, cd, q);
+    computeTcpBodyJacobian(chain, cd);
+    const Vec6 error = bodyPoseError(cd.T_w_tcp, target);
+    for (int r = 0; r < k; ++r) e[r] = error[task.rows[r]];
+    result.error = e.norm();
     result.iterations = iter;
     if (result.error <= options.tolerance) {
       result.status = IkStatus::kConverged;
@@ -24,16 +35,30 @@ IkResult solveIk(const Chain& chain, ChainData& chain_data, IkData& ik, const Ta
       result.status = IkStatus::kMaxIterations;
       return result;
     }
-    task.selectRows(chain_data.J, ik.J_task);
-    ik.lu.compute(ik.J_task);
-    if (!(std::abs(ik.lu.determinant()) > 1e-300) || ik.lu.rcond() < 1e-14) {
+    if constexpr (K == 6) {
+      J = cd.J;
+    } else {
+      for (int r = 0; r < k; ++r) J.row(r) = cd.J.row(task.rows[r]);
+    }
+    if (!lu.compute(J)) {  // a pivot vanishes against the largest: singular
       result.status = IkStatus::kSingular;
       return result;
     }
-    ik.dq = ik.lu.solve(ik.e_task);
-    const double largest = ik.dq.cwiseAbs().maxCoeff();
-    if (largest > options.max_step) ik.dq *= options.max_step / largest;
-    q += ik.dq;
+    dq = lu.solve(e);
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (largest > options.max_step) dq *= options.max_step / largest;
+    q += dq;
+  }
+}
+
+}  // namespace
+
+IkResult solveIk(const Chain& chain, ChainData& chain_data, const TaskSpace& task, const IkOptions& options,
+                 const Pose& target, VecQ& q) {
+  switch (task.size) {
+    case 6: return solveIkImpl<6>(chain, chain_data, task, options, target, q);
+    case 2: return solveIkImpl<2>(chain, chain_data, task, options, target, q);
+    default: return solveIkImpl<Eigen::Dynamic>(chain, chain_data, task, options, target, q);
   }
 }
 

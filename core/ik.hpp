@@ -5,8 +5,6 @@
 // solution (a limit crossing is a property of the grasp, not an IK failure).
 #pragma once
 
-#include <Eigen/LU>
-
 #include "core/chain.hpp"
 #include "core/task_space.hpp"
 
@@ -31,19 +29,11 @@ struct IkResult {
   double error = 0.0;
 };
 
-/// Preallocated workspace for solveIk.
-struct IkData {
-  explicit IkData(const Chain& chain, const TaskSpace& task);
-  MatKQ J_task;
-  Eigen::PartialPivLU<MatKQ> lu;
-  VecK e_task;
-  VecQ dq;
-};
-
-/// Solves for q such that the TCP reaches T_w_tcp_target in the selected task components.
-/// `q` is the seed on input and the solution on output. On return, `chain_data` holds the FK and
-/// the body Jacobian at the returned q (valid whatever the status). Allocates nothing.
-IkResult solveIk(const Chain& chain, ChainData& chain_data, IkData& ik_data, const TaskSpace& task,
+/// Solves for q such that the TCP reaches T_w_tcp_target in the selected task components; the
+/// task must have as many components as the chain has joints. `q` is the seed on input and the
+/// solution on output. On return, `chain_data` holds the FK and the body Jacobian at the returned
+/// q (whatever the status). Allocates nothing: the workspace is fixed-size on the stack.
+IkResult solveIk(const Chain& chain, ChainData& chain_data, const TaskSpace& task,
                  const IkOptions& options, const Pose& T_w_tcp_target, VecQ& q);
 
 }  // namespace tov

@@ -1,6 +1,9 @@
 #include "core/tov.hpp"
 
+#include "core/small_lu.hpp"
+
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -62,8 +65,6 @@ TovData::TovData(const Chain& chain, const TovModel& model)
       sigma(model.s.size(), -1.0),
       J_task(model.s.size(), MatKQ::Zero(model.options.task.size, chain.dof())),
       chain(chain),
-      ik(chain, model.options.task),
-      lu(model.options.task.size),
       svd(model.options.task.size, chain.dof()),
       q_prev(model.s.size(), VecQ::Zero(chain.dof())) {
   if (chain.dof() != model.options.task.size)
@@ -114,7 +115,7 @@ bool trackInterval(const Chain& chain, const TovModel& model, TovData& data, int
     const double alpha = static_cast<double>(k) / kSubsteps;
     const Pose T_ro = k == kSubsteps ? B : makePose(A.translation() + alpha * dp, so3Exp(alpha * dr) * A.linear());
     VecQ q_prev = q;
-    const IkResult r = solveIk(chain, data.chain, data.ik, opt.task, opt.ik, T_ro * T_og, q);
+    const IkResult r = solveIk(chain, data.chain, opt.task, opt.ik, T_ro * T_og, q);
     data.ik_iterations += r.iterations;
     if (r.status != IkStatus::kConverged) return false;
     if ((q - q_prev).cwiseAbs().maxCoeff() > opt.max_joint_step) return false;
@@ -123,14 +124,18 @@ bool trackInterval(const Chain& chain, const TovModel& model, TovData& data, int
   return true;
 }
 
-}  // namespace
-
-void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og,
-                 const VecQ& q_start, Seeding seeding) {
+/// The evaluation with the task size K fixed at compile time (Eigen::Dynamic for other sizes).
+template <int K>
+void evaluateTovImpl(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og,
+                     const VecQ& q_start, Seeding seeding) {
+  constexpr int kMax = K == Eigen::Dynamic ? 6 : K;
+  using MatK = Eigen::Matrix<double, K, K, 0, kMax, kMax>;
+  using VecKf = Eigen::Matrix<double, K, 1, 0, kMax, 1>;
+  using MatK6 = Eigen::Matrix<double, K, 6, 0, kMax, 6>;
   const TovOptions& opt = model.options;
   const TaskSpace& task = opt.task;
   const int N = static_cast<int>(model.s.size());
-  const int K = task.size;
+  const int k = task.size;
 
   const bool warm = seeding == Seeding::kWarm && data.prev_feasible && data.prev_evaluated == N;
   if (warm) std::swap(data.q, data.q_prev);
@@ -153,10 +158,11 @@ void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const
 
   VecQ q = q_start;
   VecQ dq_ds = VecQ::Zero(chain.dof());
-  VecK u_task(K), u_bar(K), w(K), y(K), z(K), Py(K);
+  MatK J(k, k), J_prev(k, k), J_inv(k, k), M_task(k, k);
+  VecKf u_task(k), u_bar(k), w(k), y(k), z(k), Py(k), r(k);
+  MatK6 du_dx_task(k, 6);
   Mat6 du_dx;
-  Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> du_dx_task(K, 6);
-  MatKQ J_inv(K, K), M_task(K, K);
+  SmallLu<K> lu(k);
 
   auto fail = [&](int i, Infeasibility reason) {
     data.feasible = false;
@@ -174,7 +180,7 @@ void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const
     }
     const PathSample& path = model.path[i];
     data.T_rg[i] = path.T_ro * T_og;
-    const IkResult ik = solveIk(chain, data.chain, data.ik, task, opt.ik, data.T_rg[i], q);
+    const IkResult ik = solveIk(chain, data.chain, task, opt.ik, data.T_rg[i], q);
     data.ik_iterations += ik.iterations;
     data.q[i] = q;
     data.evaluated = i + 1;
@@ -183,13 +189,8 @@ void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const
       fail(i, Infeasibility::kIkFailed);
       break;
     }
-    const int joint = chain.firstLimitViolation(q);
-    if (joint >= 0) {
-      fail(i, Infeasibility::kJointLimit);
-      data.failed_joint = joint;
-      break;
-    }
-    if (i > 0 && (q - data.q[i - 1]).cwiseAbs().maxCoeff() > opt.max_joint_step) {
+    int joint = chain.firstLimitViolation(q);
+    if (joint < 0 && i > 0 && (q - data.q[i - 1]).cwiseAbs().maxCoeff() > opt.max_joint_step) {
       // A large step is either fast but continuous motion (near a singularity) or a jump to
       // another IK branch: track the interval in small steps to tell which.
       if (!trackInterval(chain, model, data, i, T_og)) {
@@ -197,12 +198,12 @@ void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const
         break;
       }
       q = data.q[i];
-      const int refined_joint = chain.firstLimitViolation(q);
-      if (refined_joint >= 0) {
-        fail(i, Infeasibility::kJointLimit);
-        data.failed_joint = refined_joint;
-        break;
-      }
+      joint = chain.firstLimitViolation(q);
+    }
+    if (joint >= 0) {
+      fail(i, Infeasibility::kJointLimit);
+      data.failed_joint = joint;
+      break;
     }
 
     // Gripper twist per unit s in the gripper frame (eq. 10) and its task-space direction.
@@ -215,29 +216,48 @@ void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const
     Vec6 u;
     u.head<3>() = R_go * v_go;
     u.tail<3>() = R_go * w_o;
-    task.select(u, u_task);
+    for (int a = 0; a < k; ++a) u_task[a] = u[task.rows[a]];
     const double u_norm = u_task.norm();
     u_bar = u_task / u_norm;
 
-    task.selectRows(data.chain.J, data.J_task[i]);
-    data.lu.compute(data.J_task[i]);
-    J_inv = data.lu.inverse();
-    w.noalias() = J_inv * u_bar;
+    if constexpr (K == 6) {
+      J = data.chain.J;
+    } else {
+      for (int a = 0; a < k; ++a) J.row(a) = data.chain.J.row(task.rows[a]);
+    }
+    data.J_task[i] = J;
+    const bool regular = lu.compute(J, 0.0);
+    if (regular) {
+      w = lu.solve(u_bar);
+    } else {
+      w.setConstant(std::numeric_limits<double>::infinity());  // exactly singular
+    }
     const double h = w.squaredNorm();
     data.h[i] = h;
     data.radius[i] = 1.0 / std::sqrt(h);
     data.joint_speed[i] = u_norm * std::sqrt(h);
     dq_ds = u_norm * w;
 
-    // Singularity: cheap lower bound first, the exact value only when it is needed.
-    data.sigma_lower[i] = 1.0 / J_inv.norm();
+    // Singularity check with a guaranteed lower bound on sigma_min(J), cheapest first:
+    // sigma_min is 1-Lipschitz in J, so sigma_min(J_i) >= bound_{i-1} - |J_i - J_{i-1}|_F; when
+    // that no longer clears the threshold, a fresh bound 1/|J^-1|_F; the exact value (SVD) only
+    // when even that one does not.
     data.jacobians_evaluated = i + 1;
+    double bound = -1.0;
+    if (i > 0 && regular) bound = data.sigma_lower[i - 1] - (J - J_prev).norm();
+    if (!(bound >= opt.singular_threshold) && regular) {
+      lu.inverse(J_inv);
+      bound = 1.0 / J_inv.norm();
+    }
+    data.sigma_lower[i] = std::max(bound, 0.0);
+    J_prev = J;
     if (!(data.sigma_lower[i] >= opt.singular_threshold)) {
       data.sigma[i] = exactSigmaMin(data, i);
       if (!(data.sigma[i] >= opt.singular_threshold) || !std::isfinite(h)) {
         fail(i, Infeasibility::kSingular);
         break;
       }
+      data.sigma_lower[i] = data.sigma[i];
     }
 
     if (opt.gradient == GradientMethod::kNone) {
@@ -254,26 +274,26 @@ void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const
       du_dx.topRightCorner<3, 3>() = R_go * skew(v_go);
       du_dx.bottomRightCorner<3, 3>() = Rw;
     }
-    task.selectRows(du_dx, du_dx_task);
+    for (int a = 0; a < k; ++a) du_dx_task.row(a) = du_dx.row(task.rows[a]);
 
-    y.noalias() = J_inv.transpose() * w;
+    y = lu.solveTranspose(w);
     Py = y - u_bar * u_bar.dot(y);
     computeJacobianContraction(chain, data.chain, w);
-    task.selectRows(data.chain.M, M_task);
+    for (int a = 0; a < k; ++a) M_task.row(a) = data.chain.M.row(task.rows[a]);
     Vec6 dh = du_dx_task.transpose() * Py / u_norm;
+    r.noalias() = M_task.transpose() * y;
     if (opt.gradient == GradientMethod::kExact) {
       // dh = 2 (Py^T S du/dx / |Su| - r^T dq) with r = M^T y - (du/dq)^T S^T Py / |Su| and
       // dq = J^-1 S G dx, G = blockdiag(R_go, R_go). du/dq is zero for a full task; for a
       // position-only one du_lin/dq = [u_lin]x J_w (the TCP frame turns with q).
-      VecQ r = M_task.transpose() * y;
       if (position_only) {
         Vec3 py_lin = Vec3::Zero();
-        for (int k = 0; k < K; ++k) py_lin[task.rows[k]] = Py[k];
+        for (int a = 0; a < k; ++a) py_lin[task.rows[a]] = Py[a];
         r += data.chain.J.bottomRows<3>().transpose() * (u.head<3>().cross(py_lin)) / u_norm;
       }
-      z.noalias() = J_inv.transpose() * r;
+      z = lu.solveTranspose(r);
       Vec6 z6 = Vec6::Zero();
-      for (int r = 0; r < K; ++r) z6[task.rows[r]] = z[r];
+      for (int a = 0; a < k; ++a) z6[task.rows[a]] = z[a];
       dh.head<3>() -= R_og * z6.head<3>();
       dh.tail<3>() -= R_og * z6.tail<3>();
     } else {
@@ -282,7 +302,8 @@ void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const
       const Eigen::Matrix<double, 3, 6> Jw = data.chain.J.bottomRows<3>();
       const Eigen::Matrix<double, 6, 3> Jv_pinv = Jv.transpose() * (Jv * Jv.transpose()).inverse();
       const Eigen::Matrix<double, 6, 3> Jw_pinv = Jw.transpose() * (Jw * Jw.transpose()).inverse();
-      const Vec6 My = M_task.transpose() * y;  // (M^T y), size 6
+      Vec6 My = Vec6::Zero();  // M^T y (k = 6 here)
+      for (int a = 0; a < k; ++a) My[a] = r[a];
       dh.head<3>() -= R_og * (Jv_pinv.transpose() * My);
       dh.tail<3>() -= R_og * (Jw_pinv.transpose() * My);
     }
@@ -304,6 +325,17 @@ void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const
     data.grad += wq * data.dh[i];
     data.mean_radius += wq * data.radius[i];
     data.joint_velocity_integral += wq * data.joint_speed[i];
+  }
+}
+
+}  // namespace
+
+void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og,
+                 const VecQ& q_start, Seeding seeding) {
+  switch (model.options.task.size) {
+    case 6: return evaluateTovImpl<6>(chain, model, data, T_og, q_start, seeding);
+    case 2: return evaluateTovImpl<2>(chain, model, data, T_og, q_start, seeding);
+    default: return evaluateTovImpl<Eigen::Dynamic>(chain, model, data, T_og, q_start, seeding);
   }
 }
 

@@ -129,8 +129,6 @@ struct TovData {
 
   // ---- workspace ----
   ChainData chain;
-  IkData ik;
-  Eigen::PartialPivLU<MatKQ> lu;
   Eigen::JacobiSVD<MatKQ> svd;
   std::vector<VecQ> q_prev;
   int prev_evaluated = 0;

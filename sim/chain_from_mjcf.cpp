@@ -64,7 +64,9 @@ Chain chainFromMjcf(const mjModel* m, const std::string& tcp_site, const std::st
       case mjJNT_SLIDE: joint.type = JointType::kPrismatic; break;
       default: throw ModelError("joint '" + joint.name + "' is a free or ball joint: not supported in a chain");
     }
-    joint.T_prev_body = poseInAncestor(m, b, prev);
+    const Pose T_prev_body = poseInAncestor(m, b, prev);
+    joint.R_prev_body = T_prev_body.linear();
+    joint.p_prev_body = T_prev_body.translation();
     joint.axis = Vec3(m->jnt_axis[3 * j], m->jnt_axis[3 * j + 1], m->jnt_axis[3 * j + 2]).normalized();
     joint.anchor = Vec3(m->jnt_pos[3 * j], m->jnt_pos[3 * j + 1], m->jnt_pos[3 * j + 2]);
     joint.q_ref = m->qpos0[m->jnt_qposadr[j]];

@@ -22,13 +22,18 @@
 namespace tov {
 namespace {
 
-const TovSetup& viperT1(GradientMethod gradient = GradientMethod::kExact) {
-  static std::map<GradientMethod, TovSetup> setups;
-  auto it = setups.find(gradient);
+/// Paper path T1 with the intuitive grasp, N = 100 samples. As in the haptic loop, the exact
+/// minimum singular value is not reported (the singular threshold is still checked exactly)
+/// unless `report_sigma`.
+const TovSetup& viperT1(GradientMethod gradient = GradientMethod::kExact, bool report_sigma = false) {
+  static std::map<std::pair<GradientMethod, bool>, TovSetup> setups;
+  const auto key = std::make_pair(gradient, report_sigma);
+  auto it = setups.find(key);
   if (it == setups.end()) {
     Scenario sc = loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/exp2_T1.yaml");
     sc.tov.gradient = gradient;
-    it = setups.emplace(gradient, makeTovSetup(sc)).first;
+    sc.tov.report_min_singular_value = report_sigma;
+    it = setups.emplace(key, makeTovSetup(sc)).first;
   }
   return it->second;
 }
@@ -65,6 +70,11 @@ void warmLoop(benchmark::State& state, const TovSetup& s) {
 
 void BM_TovExactGradientWarm(benchmark::State& state) { warmLoop(state, viperT1()); }
 BENCHMARK(BM_TovExactGradientWarm)->Unit(benchmark::kMicrosecond);
+
+void BM_TovExactGradientWarmWithSigmaReport(benchmark::State& state) {
+  warmLoop(state, viperT1(GradientMethod::kExact, true));
+}
+BENCHMARK(BM_TovExactGradientWarmWithSigmaReport)->Unit(benchmark::kMicrosecond);
 
 void BM_TovPaperGradientWarm(benchmark::State& state) { warmLoop(state, viperT1(GradientMethod::kPaper)); }
 BENCHMARK(BM_TovPaperGradientWarm)->Unit(benchmark::kMicrosecond);

@@ -17,7 +17,6 @@ TEST_F(Ik, ViperRoundTripsFromPerturbedSeeds) {
   MjModelPtr m = loadModel(test::sourcePath("models/viper_s850.xml"));
   const Chain chain = chainFromMjcf(m.get(), "tcp", "flange");
   ChainData data(chain);
-  IkData ik(chain, TaskSpace::spatial());
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> noise(-0.1, 0.1);
   int converged = 0;
@@ -30,7 +29,7 @@ TEST_F(Ik, ViperRoundTripsFromPerturbedSeeds) {
     if (Eigen::JacobiSVD<Mat6Q>(data.J).singularValues().minCoeff() < 0.05) continue;
     VecQ q = q_true;
     for (int i = 0; i < 6; ++i) q[i] += noise(rng);
-    const IkResult r = solveIk(chain, data, ik, TaskSpace::spatial(), IkOptions{}, target, q);
+    const IkResult r = solveIk(chain, data, TaskSpace::spatial(), IkOptions{}, target, q);
     ASSERT_EQ(r.status, IkStatus::kConverged) << "config " << k << " error " << r.error;
     ++converged;
     EXPECT_LT(bodyPoseError(data.T_w_tcp, target).norm(), 1e-12);
@@ -44,11 +43,10 @@ TEST_F(Ik, UnreachableTargetIsReportedNotFaked) {
   MjModelPtr m = loadModel(test::sourcePath("models/viper_s850.xml"));
   const Chain chain = chainFromMjcf(m.get(), "tcp", "flange");
   ChainData data(chain);
-  IkData ik(chain, TaskSpace::spatial());
   VecQ q = VecQ::Zero(6);
   q[4] = 0.5;
   const Pose far_away = makePose(Vec3(3.0, 0.0, 0.5), Mat3::Identity());
-  const IkResult r = solveIk(chain, data, ik, TaskSpace::spatial(), IkOptions{}, far_away, q);
+  const IkResult r = solveIk(chain, data, TaskSpace::spatial(), IkOptions{}, far_away, q);
   EXPECT_NE(r.status, IkStatus::kConverged);
   EXPECT_TRUE(q.allFinite());
 }
@@ -57,14 +55,13 @@ TEST_F(Ik, PlanarArmPositionOnlyRoundTrip) {
   MjModelPtr m = loadModel(test::sourcePath("models/planar_2link.xml"));
   const Chain chain = chainFromMjcf(m.get(), "tcp");
   ChainData data(chain);
-  IkData ik(chain, TaskSpace::planarXZ());
   VecQ q_true(2);
   q_true << 0.4, 1.1;
   forwardKinematics(chain, data, q_true);
   const Pose target = makePose(data.T_w_tcp.translation(), Mat3::Identity());  // orientation ignored
   VecQ q(2);
   q << 0.5, 1.0;
-  const IkResult r = solveIk(chain, data, ik, TaskSpace::planarXZ(), IkOptions{}, target, q);
+  const IkResult r = solveIk(chain, data, TaskSpace::planarXZ(), IkOptions{}, target, q);
   ASSERT_EQ(r.status, IkStatus::kConverged);
   EXPECT_TRUE(test::matricesNear(q, q_true, 1e-10));
 }

@@ -110,5 +110,21 @@ TEST_F(TovFeasibility, MinSingularValueIsExactOverTheSamples) {
   EXPECT_NEAR(data.min_singular_value, brute, 1e-14);
 }
 
+TEST_F(TovFeasibility, SigmaBoundsAreLowerBoundsAtEverySample) {
+  // The cheap per-sample bounds (Lipschitz chain, inverse Frobenius norm) that guard the
+  // singular threshold never exceed the true sigma_min.
+  for (const char* name : {"exp2_T1.yaml", "exp2_T3.yaml"}) {
+    const TovSetup s = makeTovSetup(loadScenario(test::sourcePath(std::string("scenarios/") + name)));
+    TovData data(s.chain, s.model);
+    evaluateTov(s.chain, s.model, data, poseFromArray(s.scenario.grasp), s.seed_q);
+    ASSERT_TRUE(data.feasible);
+    for (int i = 0; i < data.evaluated; ++i) {
+      const double exact = Eigen::JacobiSVD<MatKQ>(data.J_task[i]).singularValues().minCoeff();
+      EXPECT_LE(data.sigma_lower[i], exact * (1 + 1e-12)) << name << " sample " << i;
+      EXPECT_GT(data.sigma_lower[i], 0.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tov
