@@ -13,7 +13,6 @@ namespace tov {
 
 /// Matrices with at most 6 rows and kMaxDof columns, without heap allocation.
 using MatKQ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxDof>;
-using VecK = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
 struct TaskSpace {
   /// Number of selected components, 1..6.
@@ -30,19 +29,6 @@ struct TaskSpace {
   bool positionOnly() const {
     for (int i = 0; i < size; ++i) if (rows[i] >= 3) return false;
     return true;
-  }
-
-  /// S * x for a 6-vector x.
-  template <typename In>
-  void select(const In& x, VecK& out) const {
-    out.resize(size);
-    for (int i = 0; i < size; ++i) out[i] = x[rows[i]];
-  }
-  /// Selected rows of a 6 x m matrix.
-  template <typename In, typename Out>
-  void selectRows(const In& X, Out& out) const {
-    out.resize(size, X.cols());
-    for (int i = 0; i < size; ++i) out.row(i) = X.row(rows[i]);
   }
 };
 

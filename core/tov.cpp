@@ -158,7 +158,7 @@ void evaluateTovImpl(const Chain& chain, const TovModel& model, TovData& data, c
 
   VecQ q = q_start;
   VecQ dq_ds = VecQ::Zero(chain.dof());
-  MatK J(k, k), J_prev(k, k), J_inv(k, k), M_task(k, k);
+  MatK J = MatK::Zero(k, k), J_prev = MatK::Zero(k, k), J_inv = MatK::Zero(k, k), M_task = MatK::Zero(k, k);
   VecKf u_task(k), u_bar(k), w(k), y(k), z(k), Py(k), r(k);
   MatK6 du_dx_task(k, 6);
   Mat6 du_dx;

@@ -14,7 +14,6 @@
 
 #include <vector>
 
-#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include "core/chain.hpp"

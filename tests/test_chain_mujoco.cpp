@@ -177,6 +177,20 @@ TEST_F(ChainFromMjcf, ContractionEqualsCentralDifferencesOfJw) {
   }
 }
 
+TEST_F(ChainFromMjcf, ModelFilesLoadAndSimulateWithoutWarnings) {
+  for (const char* file : {"models/viper_s850.xml", "models/planar_2link.xml"}) {
+    MjModelPtr m = loadModel(test::sourcePath(file));
+    MjDataPtr d = makeData(m.get());
+    for (int key = 0; key < std::max(1, m->nkey); ++key) {
+      if (m->nkey > 0) mj_resetDataKeyframe(m.get(), d.get(), key);
+      for (int step = 0; step < 200; ++step) mj_step(m.get(), d.get());
+      EXPECT_TRUE(std::isfinite(d->qpos[0])) << file;
+      EXPECT_EQ(d->ncon, 0) << file << ": no self-collisions";
+    }
+    expectNoDataWarnings(d.get());
+  }
+}
+
 TEST_F(ChainFromMjcf, ModelErrorsAreClear) {
   EXPECT_THROW(loadModel("/nonexistent/model.xml"), ModelError);
   MjModelPtr m = loadModelFromString(kOddChainXml);

@@ -14,6 +14,9 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// GCC pairs the inlined replacement new with free() and warns; they are a matched pair here.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size ? size : 1)) return p;
@@ -56,7 +59,12 @@ TEST(NoAllocationCounter, CountsAllocations) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Gradients, NoAllocation,
-                         ::testing::Values(GradientMethod::kExact, GradientMethod::kPaper, GradientMethod::kNone));
+                         ::testing::Values(GradientMethod::kExact, GradientMethod::kPaper, GradientMethod::kNone),
+                         [](const auto& info) {
+                           return info.param == GradientMethod::kExact   ? std::string("exact")
+                                  : info.param == GradientMethod::kPaper ? std::string("paper")
+                                                                         : std::string("none");
+                         });
 
 }  // namespace
 }  // namespace tov
