@@ -45,6 +45,8 @@ add_library(tov_sim STATIC
   sim/tov_setup.cpp
   sim/tov_report.cpp
   sim/atomic_file.cpp
+  sim/scene.cpp
+  sim/slave_controller.cpp
   sim/commands.cpp
 )
 target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")

@@ -1,0 +1,66 @@
+<!--
+  Default table-top scene of DESIGN.md section 5 (paper Fig. 1): the Viper s850 with its gripper
+  at the world origin on the table top (z = 0), the elongated box object (20 x 5 x 5 cm, 0.3 kg)
+  lying along x centred at (0.60, -0.10, 0.025), and a second object of another shape (a
+  cylinder, 0.2 kg) to the side. Cameras: front, side, top. Units: m, kg, s, rad.
+  qpos = q1..q6, finger_left, finger_right, box (7: x y z qw qx qy qz), cylinder (7).
+-->
+<mujoco model="scene_tabletop">
+  <include file="viper_s850_robot.xml"/>
+
+  <option timestep="0.001" gravity="0 0 -9.81" cone="elliptic" impratio="10"/>
+  <visual>
+    <global offwidth="1280" offheight="960"/>
+    <quality shadowsize="2048"/>
+    <map znear="0.01"/>
+  </visual>
+
+  <asset>
+    <texture name="floor_tex" type="2d" builtin="checker" rgb1="0.32 0.34 0.36" rgb2="0.26 0.28 0.3" width="256" height="256"/>
+    <material name="floor" texture="floor_tex" texrepeat="8 8"/>
+    <material name="table_top" rgba="0.62 0.5 0.36 1"/>
+    <material name="table_leg" rgba="0.35 0.3 0.25 1"/>
+    <material name="box_object" rgba="0.15 0.45 0.85 1"/>
+    <material name="cylinder_object" rgba="0.9 0.6 0.1 1"/>
+  </asset>
+
+  <worldbody>
+    <light name="key" pos="0.8 -0.6 1.8" dir="-0.3 0.3 -1" diffuse="0.7 0.7 0.7" castshadow="true"/>
+    <light name="fill" pos="-0.5 0.8 1.5" dir="0.3 -0.4 -1" diffuse="0.3 0.3 0.3" castshadow="false"/>
+    <geom name="floor" type="plane" pos="0 0 -0.75" size="3 3 0.1" material="floor" contype="1" conaffinity="1"/>
+
+    <!-- Table: top surface at z = 0. contype/conaffinity 1: the arm, fingers and objects touch it. -->
+    <geom name="table" type="box" pos="0.35 0 -0.02" size="0.65 0.6 0.02" material="table_top"
+          contype="1" conaffinity="1" friction="0.8 0.005 0.0001"/>
+    <geom name="table_leg1" type="box" pos="-0.25 -0.55 -0.385" size="0.03 0.03 0.345" material="table_leg" contype="0" conaffinity="0"/>
+    <geom name="table_leg2" type="box" pos="-0.25 0.55 -0.385" size="0.03 0.03 0.345" material="table_leg" contype="0" conaffinity="0"/>
+    <geom name="table_leg3" type="box" pos="0.95 -0.55 -0.385" size="0.03 0.03 0.345" material="table_leg" contype="0" conaffinity="0"/>
+    <geom name="table_leg4" type="box" pos="0.95 0.55 -0.385" size="0.03 0.03 0.345" material="table_leg" contype="0" conaffinity="0"/>
+
+    <!-- The default object: object frame at its centre of mass, x along its length. -->
+    <body name="box" pos="0.6 -0.1 0.025">
+      <freejoint name="box"/>
+      <geom name="box" type="box" size="0.1 0.025 0.025" mass="0.3" material="box_object"
+            contype="1" conaffinity="3" condim="4" friction="0.9 0.02 0.0001"/>
+      <site name="box" pos="0 0 0" size="0.005" rgba="1 1 1 0.5" group="3"/>
+    </body>
+
+    <!-- A second object of another shape: a cylinder standing upright, out of the box's paths. -->
+    <body name="cylinder" pos="0.45 -0.42 0.04">
+      <freejoint name="cylinder"/>
+      <geom name="cylinder" type="cylinder" size="0.025 0.04" mass="0.2" material="cylinder_object"
+            contype="1" conaffinity="3" condim="4" friction="0.9 0.02 0.0001"/>
+      <site name="cylinder" pos="0 0 0" size="0.005" rgba="1 1 1 0.5" group="3"/>
+    </body>
+
+    <camera name="front" pos="1.75 0.0 0.75" xyaxes="0 1 0 -0.35 0 0.94" fovy="45"/>
+    <camera name="side" pos="0.45 -1.55 0.6" xyaxes="1 0 0 0 0.35 0.94" fovy="45"/>
+    <camera name="top" pos="0.5 0.0 1.9" xyaxes="1 0 0 0 1 0" fovy="45"/>
+  </worldbody>
+
+  <keyframe>
+    <!-- Arm at home (gripper 0.25 m above the box, pointing down), fingers open, objects at rest. -->
+    <key name="home" qpos="-0.16514867741462685 -1.1321382163244147 3.344961752393714 0 0.9287691175204935 -0.16514867741462685 0 0
+                           0.6 -0.1 0.025 1 0 0 0  0.45 -0.42 0.04 1 0 0 0"/>
+  </keyframe>
+</mujoco>

@@ -1,0 +1,65 @@
+// The slave arm's controller: resolved-rate motion from a commanded TCP twist, or tracking of a
+// joint trajectory, both turned into joint torques by computed-torque control with gravity
+// compensation (MuJoCo's own mass matrix and bias forces), written to the arm's motors.
+//
+// Call order each control tick (MuJoCo's control pattern): mj_step1, command*, applyControl,
+// mj_step2.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/chain.hpp"
+#include "sim/scene.hpp"
+
+namespace tov {
+
+struct SlaveControllerConfig {
+  /// Computed-torque gains on the joint error (1/s^2 and 1/s): a critically damped 50 rad/s loop.
+  double kp = 2500.0;
+  double kd = 100.0;
+  /// Damped least squares near singularities: q_dot = J^T (J J^T + lambda^2 I)^-1 V, lambda in
+  /// the Jacobian's mixed units; negligible where sigma_min(J) >> lambda.
+  double damping = 0.01;
+  /// Joint speed limits (rad/s), q1..q6: commanded joint velocities are scaled down together.
+  std::array<double, 6> max_joint_speed{3.0, 3.0, 3.0, 5.0, 5.0, 7.0};
+  /// Gripper closing force per finger (N).
+  double grip_force = 20.0;
+};
+
+class SlaveController {
+ public:
+  SlaveController(const Scene& scene, const SlaveControllerConfig& config);
+
+  /// Sets the reference to the arm's current configuration, at rest.
+  void reset(const mjData* d);
+
+  /// Resolved rate: moves the reference by the TCP twist V_w = (v, w) in the world frame (v of the
+  /// TCP point, m/s; w rad/s) over dt seconds. Returns false if a joint speed or position limit
+  /// cut the motion.
+  bool commandTwist(const Vec6& V_w, double dt);
+
+  /// Joint-space reference (rad, rad/s, rad/s^2), e.g. a post-grasp trajectory.
+  void commandJoints(const VecQ& q, const VecQ& qd, const VecQ& qdd);
+
+  /// Gripper: +1 closes with grip_force, -1 opens, 0 relaxes.
+  void setGripper(int direction) { gripper_ = direction; }
+
+  /// Writes the arm torques and finger forces into d->ctrl. Needs the position and velocity
+  /// stages of d (mj_step1 or mj_forward) computed.
+  void applyControl(const mjModel* m, mjData* d);
+
+  const VecQ& referenceQ() const { return q_ref_; }
+  const VecQ& referenceQd() const { return qd_ref_; }
+  const SlaveControllerConfig& config() const { return config_; }
+
+ private:
+  const Scene& scene_;
+  SlaveControllerConfig config_;
+  ChainData chain_data_;
+  VecQ q_ref_, qd_ref_, qdd_ref_;
+  int gripper_ = 0;
+  std::vector<mjtNum> acc_, tau_;
+};
+
+}  // namespace tov

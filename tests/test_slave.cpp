@@ -1,0 +1,76 @@
+// The slave side in MuJoCo: scene, resolved-rate control, gravity compensation.
+#include <gtest/gtest.h>
+
+#include "sim/scene.hpp"
+#include "sim/slave_controller.hpp"
+#include "test_support.hpp"
+
+namespace tov {
+namespace {
+
+class Slave : public test::MujocoTest {
+ protected:
+  void SetUp() override {
+    test::MujocoTest::SetUp();
+    scene_ = loadScene(test::sourcePath("models/scene_tabletop.xml"));
+    data_ = makeData(scene_.model.get());
+    mj_resetDataKeyframe(scene_.model.get(), data_.get(), scene_.home_key);
+    mj_forward(scene_.model.get(), data_.get());
+  }
+  /// One control tick: step1, command, control, step2.
+  template <typename Command>
+  void tick(SlaveController& c, Command&& command) {
+    mjModel* m = scene_.model.get();
+    mj_step1(m, data_.get());
+    command();
+    c.applyControl(m, data_.get());
+    mj_step2(m, data_.get());
+  }
+  Scene scene_;
+  MjDataPtr data_;
+};
+
+TEST_F(Slave, SceneLoadsWithEverythingNamed) {
+  EXPECT_EQ(scene_.chain.dof(), 6);
+  EXPECT_GE(scene_.home_key, 0);
+  EXPECT_GT(scene_.model->body_mass[scene_.object_body], 0.0);
+  // The box rests on the table at its default pose.
+  const Pose T = bodyPose(scene_.model.get(), data_.get(), scene_.object_body);
+  EXPECT_TRUE(test::matricesNear(T.translation(), Vec3(0.6, -0.1, 0.025), 1e-9));
+  expectNoDataWarnings(data_.get());
+}
+
+TEST_F(Slave, GravityCompensationHoldsTheArmStill) {
+  SlaveController c(scene_, SlaveControllerConfig{});
+  c.reset(data_.get());
+  const VecQ q0 = c.referenceQ();
+  for (int k = 0; k < 1000; ++k) tick(c, [] {});
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(data_->qpos[scene_.arm_qpos[i]], q0[i], 1e-4) << "joint " << i;
+  expectNoDataWarnings(data_.get());
+}
+
+TEST_F(Slave, ConstantTwistIsTracked) {
+  const mjModel* m = scene_.model.get();
+  SlaveController c(scene_, SlaveControllerConfig{});
+  const double dt = m->opt.timestep;
+  for (const Vec6& V : {(Vec6() << 0.05, 0, 0, 0, 0, 0).finished(), (Vec6() << 0, 0.04, 0.03, 0, 0, 0).finished(),
+                        (Vec6() << 0, 0, 0, 0, 0, 0.3).finished(), (Vec6() << 0.02, -0.02, 0.01, 0.1, -0.1, 0.2).finished()}) {
+    mj_resetDataKeyframe(m, data_.get(), scene_.home_key);
+    mj_forward(m, data_.get());
+    c.reset(data_.get());
+    for (int k = 0; k < 300; ++k) tick(c, [&] { c.commandTwist(V, dt); });  // settle in
+    const Pose A = sitePose(m, data_.get(), scene_.tcp_site);
+    const int steps = 500;
+    for (int k = 0; k < steps; ++k) tick(c, [&] { c.commandTwist(V, dt); });
+    const Pose B = sitePose(m, data_.get(), scene_.tcp_site);
+    Vec6 measured;
+    measured.head<3>() = (B.translation() - A.translation()) / (steps * dt);
+    measured.tail<3>() = so3Log(B.linear() * A.linear().transpose()) / (steps * dt);
+    EXPECT_LT((measured - V).norm(), 0.02 * V.norm()) << "commanded " << V.transpose() << "\nmeasured  "
+                                                     << measured.transpose();
+  }
+  expectNoDataWarnings(data_.get());
+}
+
+}  // namespace
+}  // namespace tov
