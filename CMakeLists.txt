@@ -47,6 +47,7 @@ add_library(tov_sim STATIC
   sim/atomic_file.cpp
   sim/scene.cpp
   sim/slave_controller.cpp
+  sim/execution.cpp
   sim/commands.cpp
 )
 target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")

@@ -14,6 +14,7 @@ add_executable(tov_tests
   test_tov_feasibility.cpp
   test_scenario.cpp
   test_slave.cpp
+  test_execution.cpp
 )
 target_compile_definitions(tov_tests PRIVATE ${TOV_TEST_DEFS})
 target_link_libraries(tov_tests PRIVATE tov_sim GTest::gtest GTest::gtest_main)
