@@ -8,7 +8,8 @@
 <mujoco model="scene_tabletop">
   <include file="viper_s850_robot.xml"/>
 
-  <option timestep="0.001" gravity="0 0 -9.81" cone="elliptic" impratio="10"/>
+  <!-- Physics and slave control at 500 Hz (the haptic loop runs at its own rate, DESIGN.md 4). -->
+  <option timestep="0.002" gravity="0 0 -9.81" cone="elliptic" impratio="10"/>
   <visual>
     <global offwidth="1280" offheight="960"/>
     <quality shadowsize="2048"/>
@@ -27,11 +28,13 @@
   <worldbody>
     <light name="key" pos="0.8 -0.6 1.8" dir="-0.3 0.3 -1" diffuse="0.7 0.7 0.7" castshadow="true"/>
     <light name="fill" pos="-0.5 0.8 1.5" dir="0.3 -0.4 -1" diffuse="0.3 0.3 0.3" castshadow="false"/>
-    <geom name="floor" type="plane" pos="0 0 -0.75" size="3 3 0.1" material="floor" contype="1" conaffinity="1"/>
+    <geom name="floor" type="plane" pos="0 0 -0.75" size="3 3 0.1" material="floor" contype="0" conaffinity="0"/>
 
-    <!-- Table: top surface at z = 0. contype/conaffinity 1: the arm, fingers and objects touch it. -->
+    <!-- Table: top surface at z = 0. conaffinity 2: the objects and the fingers touch it, the arm
+         links (contype 1) do not, which keeps the collision checks per step few. The floor is
+         decoration only. -->
     <geom name="table" type="box" pos="0.35 0 -0.02" size="0.65 0.6 0.02" material="table_top"
-          contype="1" conaffinity="1" friction="0.8 0.005 0.0001"/>
+          contype="1" conaffinity="2" friction="0.8 0.005 0.0001"/>
     <geom name="table_leg1" type="box" pos="-0.25 -0.55 -0.385" size="0.03 0.03 0.345" material="table_leg" contype="0" conaffinity="0"/>
     <geom name="table_leg2" type="box" pos="-0.25 0.55 -0.385" size="0.03 0.03 0.345" material="table_leg" contype="0" conaffinity="0"/>
     <geom name="table_leg3" type="box" pos="0.95 -0.55 -0.385" size="0.03 0.03 0.345" material="table_leg" contype="0" conaffinity="0"/>
