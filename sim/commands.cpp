@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/atomic_file.hpp"
+#include "sim/command_support.hpp"
 #include "sim/tov_report.hpp"
 #include "sim/tov_setup.hpp"
 
@@ -19,30 +20,8 @@ namespace tov {
 
 std::string defaultScenariosDir() { return std::string(TOV_SOURCE_DIR) + "/scenarios"; }
 
-namespace {
-
-/// Runs `body`, turning every input error into one line on stderr and exit code 2.
-template <typename Body>
-int guarded(Body&& body) {
-  try {
-    return body();
-  } catch (const ConfigError& e) {
-    std::cerr << "tovsim: error: " << e.what() << "\n";
-  } catch (const ModelError& e) {
-    std::cerr << "tovsim: error: " << e.what() << "\n";
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "tovsim: error: " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "tovsim: error: " << e.what() << "\n";
-    return kExitFailure;
-  }
-  return kExitBadInput;
-}
-
-}  // namespace
-
 int runEval(const EvalArgs& args) {
-  return guarded([&] {
+  return guardedCommand([&] {
     const TovSetup setup = makeTovSetup(loadScenario(args.scenario));
     const Pose T_og = poseFromArray(args.grasp ? parsePose(*args.grasp, "--grasp") : setup.scenario.grasp);
     TovData data(setup.chain, setup.model);
@@ -56,7 +35,7 @@ int runEval(const EvalArgs& args) {
 }
 
 int runReproduce(const ReproduceArgs& args) {
-  return guarded([&] {
+  return guardedCommand([&] {
     namespace fs = std::filesystem;
     const std::string dir = args.scenarios_dir.empty() ? defaultScenariosDir() : args.scenarios_dir;
     nlohmann::json summary;

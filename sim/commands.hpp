@@ -5,11 +5,11 @@
 #include <optional>
 #include <string>
 
+#include "sim/command_support.hpp"
+#include "sim/run_command.hpp"
+
 namespace tov {
 
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitFailure = 1;
 
 struct EvalArgs {
   std::string scenario;

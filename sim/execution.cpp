@@ -48,7 +48,8 @@ double angleDeg(const Mat3& R) { return so3Log(R).norm() * kRadToDeg; }
 
 ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
                              const Pose& T_og, const VecQ& seed_q, const ExecutionConfig& cfg,
-                             const SlaveControllerConfig& controller_config, std::vector<TraceRow>* trace) {
+                             const SlaveControllerConfig& controller_config, std::vector<TraceRow>* trace,
+                             const StepObserver& observer) {
   const mjModel* m = scene.model.get();
   const Chain& chain = scene.chain;
   const int n = chain.dof();
@@ -194,6 +195,7 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
       trace->push_back(row);
     }
 
+    if (observer) observer(d, t);
     controller.applyControl(m, d);
     mj_step2(m, d);
   }

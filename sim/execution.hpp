@@ -4,6 +4,7 @@
 // minimum-jerk timing law) and measure what the robot really did.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -60,12 +61,17 @@ struct ExecutionResult {
   double sim_time = 0.0;  ///< s of simulated time
 };
 
+/// Called at every control tick with the state at simulated time t (s) and the planned object
+/// path and gripper poses (e.g. to render video frames at a fixed rate on simulated time).
+using StepObserver = std::function<void(const mjData* d, double t)>;
+
 /// Runs one trial. `seed_q` seeds the IK at s = 0 (selects the branch); `tov_model` is the core's
 /// model of the same path (used to refuse an infeasible grasp before motion and to predict the
 /// joint speed). The scene's object is first placed at T_ro(0). Trace rows are appended to
 /// `trace` if given.
 ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
                              const Pose& T_og, const VecQ& seed_q, const ExecutionConfig& config,
-                             const SlaveControllerConfig& controller_config, std::vector<TraceRow>* trace);
+                             const SlaveControllerConfig& controller_config, std::vector<TraceRow>* trace,
+                             const StepObserver& observer = nullptr);
 
 }  // namespace tov

@@ -15,6 +15,14 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--grasp", eval.grasp, "grasp T_og as \"x y z qw qx qy qz\" (m; default: the scenario's)");
   eval_cmd->add_flag("--json", eval.json, "print the full result as JSON");
 
+  tov::RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "execution trials in MuJoCo: grasp, post-grasp path, measurements");
+  run_cmd->add_option("scenario", run.scenario, "scenario YAML file with an 'execution' section")->required();
+  run_cmd->add_option("--grasp", run.grasp, "grasp T_og as \"x y z qw qx qy qz\" (m; default: the scenario's)");
+  run_cmd->add_option("--out", run.out_dir, "output folder")->capture_default_str();
+  run_cmd->add_option("--trials", run.trials, "number of trials")->capture_default_str();
+  run_cmd->add_flag("--render", run.render, "write trial_<k>.mp4 and trial_<k>.png");
+
   tov::ReproduceArgs reproduce;
   auto* reproduce_cmd = app.add_subcommand("reproduce", "run the paper's experiments into a folder");
   reproduce_cmd->add_option("--out", reproduce.out_dir, "output folder")->capture_default_str();
@@ -33,6 +41,7 @@ int main(int argc, char** argv) {
     return tov::kExitBadInput;
   }
   if (*eval_cmd) return tov::runEval(eval);
+  if (*run_cmd) return tov::runRun(run);
   if (*reproduce_cmd) {
     reproduce.video = !no_video;
     return tov::runReproduce(reproduce);

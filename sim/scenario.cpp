@@ -10,11 +10,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+std::string resolvePath(const std::string& dir, const std::string& file);
+
 void readRobot(YamlMap map, const std::string& scenario_dir, RobotConfig& robot) {
-  const std::string model = map.string("model");
-  robot.model = std::filesystem::path(model).is_absolute()
-                    ? model
-                    : (std::filesystem::path(scenario_dir) / model).lexically_normal().string();
+  robot.model = resolvePath(scenario_dir, map.string("model"));
   robot.tcp_site = map.string("tcp_site", robot.tcp_site);
   robot.flange_site = map.string("flange_site", robot.flange_site);
   robot.seed_q.clear();
@@ -48,6 +47,40 @@ void readPath(YamlMap map, PathConfig& path) {
         if (!(path.knots[i] > path.knots[i - 1])) map.fail("knots", "knots must increase strictly");
       if (path.knots.front() != 0.0 || path.knots.back() != 1.0)
         map.fail("knots", "knots must start at 0 and end at 1");
+    }
+  }
+  map.finish();
+}
+
+std::string resolvePath(const std::string& dir, const std::string& file) {
+  return std::filesystem::path(file).is_absolute()
+             ? file
+             : (std::filesystem::path(dir) / file).lexically_normal().string();
+}
+
+void readExecution(YamlMap map, const std::string& dir, ExecutionScenario& ex) {
+  ex.present = true;
+  ex.scene = resolvePath(dir, map.string("scene"));
+  ex.object_body = map.string("object_body", ex.object_body);
+  ExecutionConfig& c = ex.config;
+  c.duration = map.number("duration", c.duration, 0.1, 600.0);
+  c.approach_height = map.number("approach_height", c.approach_height, 0.0, 0.5);
+  c.approach_speed = map.number("approach_speed", c.approach_speed, 1e-3, 1.0);
+  c.close_time = map.number("close_time", c.close_time, 0.0, 10.0);
+  c.hold_time = map.number("hold_time", c.hold_time, 0.0, 10.0);
+  c.arrival_position_tolerance = map.number("arrival_position_tolerance", c.arrival_position_tolerance, 0.0, 1.0);
+  c.arrival_angle_tolerance_deg = map.number("arrival_angle_tolerance_deg", c.arrival_angle_tolerance_deg, 0.0, 180.0);
+  c.trace_every = map.integer("trace_every", c.trace_every, 0, 100000);
+  SlaveControllerConfig& k = ex.controller;
+  k.kp = map.number("kp", k.kp, 0.0, 1e6);
+  k.kd = map.number("kd", k.kd, 0.0, 1e5);
+  k.damping = map.number("damping", k.damping, 0.0, 1.0);
+  k.grip_force = map.number("grip_force", k.grip_force, 0.0, 40.0);
+  if (map.has("max_joint_speed")) {
+    const std::vector<double> v = map.numbers("max_joint_speed", 6);
+    for (int i = 0; i < 6; ++i) {
+      if (!(v[i] > 0.0)) map.fail("max_joint_speed", "joint speed limits must be positive (rad/s)");
+      k.max_joint_speed[i] = v[i];
     }
   }
   map.finish();
@@ -88,6 +121,7 @@ Scenario loadScenario(const std::string& file) {
   readPath(top.map("path"), scenario.path);
   scenario.grasp = top.pose("grasp");
   if (auto tov = top.optionalMap("tov")) readTov(*tov, scenario.tov);
+  if (auto ex = top.optionalMap("execution")) readExecution(*ex, dir.empty() ? "." : dir, scenario.execution);
   top.finish();
   try {
     makeObjectPath(scenario);

@@ -8,6 +8,7 @@
 
 #include "core/object_path.hpp"
 #include "core/tov.hpp"
+#include "sim/execution.hpp"
 #include "sim/yaml_strict.hpp"
 
 namespace tov {
@@ -42,6 +43,16 @@ struct PathConfig {
   std::vector<double> knots;
 };
 
+/// Post-grasp execution in MuJoCo (optional `execution:` section; `tovsim run` needs it).
+struct ExecutionScenario {
+  bool present = false;
+  /// Scene MJCF (absolute, resolved against the scenario's folder) and the object's body name.
+  std::string scene;
+  std::string object_body = "box";
+  ExecutionConfig config;
+  SlaveControllerConfig controller;
+};
+
 struct Scenario {
   std::string file;
   std::string name;
@@ -52,6 +63,7 @@ struct Scenario {
   /// Default grasp T_og (gripper pose in the object frame).
   Pose7 grasp{0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
   TovOptions tov;
+  ExecutionScenario execution;
 };
 
 /// Loads and validates a scenario. Throws ConfigError ("file:line:column: message").

@@ -156,3 +156,41 @@ TEST(Cli, ReproduceWritesTheTable) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliRun, ExecutionWritesTrialsSummaryAndTrace) {
+  const std::string out = (std::filesystem::temp_directory_path() / "tov_cli_run").string();
+  std::filesystem::remove_all(out);
+  const CliRun r = tovsim("run " + scenario("execute_T1.yaml") + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream trials(out + "/trials.csv");
+  std::string header, row;
+  std::getline(trials, header);
+  std::getline(trials, row);
+  EXPECT_NE(header.find("mean_joint_speed_rad_s"), std::string::npos) << header;
+  EXPECT_NE(header.find("max_slip_position_m"), std::string::npos) << header;
+  EXPECT_EQ(row.rfind("0,0,1,1,\"ok\"", 0), 0u) << row;
+  std::ifstream in(out + "/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["trials"].size(), 1u);
+  EXPECT_TRUE(j["trials"][0]["arrived"].get<bool>());
+  expectAllFinite(j);
+  EXPECT_TRUE(std::filesystem::file_size(out + "/trace_0.csv") > 1000);
+}
+
+TEST(CliRun, InfeasibleGraspIsRefusedWithTheReason) {
+  const std::string out = (std::filesystem::temp_directory_path() / "tov_cli_run_refused").string();
+  const CliRun r = tovsim("run " + scenario("execute_T2.yaml") + " --grasp \"0 0 0 0 0 1 0\" --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out + "/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["trials"][0]["refused"].get<bool>());
+  EXPECT_NE(j["trials"][0]["reason"].get<std::string>().find("joint_limit"), std::string::npos);
+}
+
+TEST(CliRun, ScenarioWithoutExecutionIsAnError) {
+  expectOneLineError(tovsim("run " + scenario("exp2_T1.yaml") + " --out /tmp/tov_cli_run_bad"));
+}
+
+}  // namespace

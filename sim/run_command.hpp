@@ -1,0 +1,21 @@
+// `tovsim run`: execution trials of a scenario in MuJoCo, with per-trial CSV, a JSON summary,
+// a time trace per trial and, with --render, a video and a still per trial.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace tov {
+
+struct RunArgs {
+  std::string scenario;
+  std::optional<std::string> grasp;  ///< "x y z qw qx qy qz"; default: the scenario's grasp
+  std::string out_dir = "out/run";
+  int trials = 1;
+  bool render = false;
+};
+
+/// Returns the exit code (0 ok; 2 bad input; 1 a failure writing results).
+int runRun(const RunArgs& args);
+
+}  // namespace tov
