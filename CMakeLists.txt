@@ -49,10 +49,28 @@ add_library(tov_sim STATIC
   sim/slave_controller.cpp
   sim/execution.cpp
   sim/run_command.cpp
+  sim/trial_render.cpp
   sim/commands.cpp
 )
 target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
-target_link_libraries(tov_sim PUBLIC tov_core mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(tov_sim PUBLIC tov_core tov_render mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json)
+
+# ---- renders: off-screen rendering (OSMesa, no display), overlays, PNG, MP4 through ffmpeg. ----
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+add_library(tov_render STATIC
+  renders/offscreen_context.cpp
+  renders/camera.cpp
+  renders/projection.cpp
+  renders/overlays.cpp
+  renders/atomic_output.cpp
+  renders/image.cpp
+  renders/video_writer.cpp
+  renders/renderer.cpp
+)
+target_link_libraries(tov_render PUBLIC tov_core mujoco::mujoco
+                                 PRIVATE PkgConfig::OSMESA PNG::PNG ${CMAKE_DL_LIBS})
 
 add_executable(tovsim sim/main.cpp)
 target_link_libraries(tovsim PRIVATE tov_sim CLI11::CLI11)

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev
   libmujoco-dev libmujoco-samples libqhull-dev   # MuJoCo 2.2.2; its CMake target names the qhull headers
   libosmesa6-dev ffmpeg                          # off-screen rendering, MP4 video
+  libpng-dev                                     # PNG images of renders
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev                              # benchmark baseline only

@@ -13,6 +13,7 @@
 #include "sim/scenario.hpp"
 #include "sim/tov_report.hpp"
 #include "sim/tov_setup.hpp"
+#include "sim/trial_render.hpp"
 
 namespace tov {
 
@@ -97,6 +98,8 @@ int runRun(const RunArgs& args) {
     const Scene scene = loadScene(sc.execution.scene, sc.execution.object_body, sc.robot.tcp_site);
     const auto path = makeObjectPath(sc);
     MjDataPtr data = makeData(scene.model.get());
+    TovData plan(setup.chain, setup.model);  // the planned joint path, for the render overlays
+    evaluateTov(setup.chain, setup.model, plan, T_og, setup.seed_q);
 
     std::string trials_csv = kTrialsHeader;
     nlohmann::json summary;
@@ -105,11 +108,9 @@ int runRun(const RunArgs& args) {
     summary["trials"] = nlohmann::json::array();
     for (int k = 0; k < args.trials; ++k) {
       std::vector<TraceRow> trace;
-      // RENDER_HOOK_BEGIN
-      struct NoRenderer { void observe(const mjData*, double) {} void finish(const mjData*) {} };
-      std::unique_ptr<NoRenderer> renderer;
-      if (args.render) throw ConfigError("--render: not available yet");
-      // RENDER_HOOK_END
+      std::unique_ptr<TrialRenderer> renderer;
+      if (args.render && plan.feasible)
+        renderer = std::make_unique<TrialRenderer>(scene, *path, T_og, plan, args.out_dir, k);
       const auto start = std::chrono::steady_clock::now();
       const ExecutionResult r =
           runExecution(scene, data.get(), *path, setup.model, T_og, setup.seed_q, sc.execution.config,

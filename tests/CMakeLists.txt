@@ -15,9 +15,10 @@ add_executable(tov_tests
   test_scenario.cpp
   test_slave.cpp
   test_execution.cpp
+  test_render.cpp
 )
 target_compile_definitions(tov_tests PRIVATE ${TOV_TEST_DEFS})
-target_link_libraries(tov_tests PRIVATE tov_sim GTest::gtest GTest::gtest_main)
+target_link_libraries(tov_tests PRIVATE tov_sim tov_render GTest::gtest GTest::gtest_main)
 gtest_discover_tests(tov_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Allocation test in its own binary: it replaces the global operator new.
@@ -40,4 +41,9 @@ if(TOV_BUILD_BENCHMARKS)
   target_compile_definitions(tovsim_bench PRIVATE ${TOV_TEST_DEFS})
   target_include_directories(tovsim_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(tovsim_bench PRIVATE tov_sim benchmark::benchmark ${orocos_kdl_LIBRARIES})
+
+  # Off-screen rendering: ms per 640x480 frame of the Viper model.
+  add_executable(tov_render_bench bench_render.cpp)
+  target_compile_definitions(tov_render_bench PRIVATE ${TOV_TEST_DEFS})
+  target_link_libraries(tov_render_bench PRIVATE tov_sim tov_render benchmark::benchmark)
 endif()

@@ -16,6 +16,7 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
+#include "sim/execution.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
 
@@ -188,6 +189,27 @@ void BM_KdlBaselineHAndFiniteDifferenceGradient(benchmark::State& state) {
   state.counters["H_kdl_minus_H_tov"] = H - data.H;
 }
 BENCHMARK(BM_KdlBaselineHAndFiniteDifferenceGradient)->Unit(benchmark::kMicrosecond);
+
+// ---- MuJoCo execution ----
+
+/// One execution trial of T1 with the intuitive grasp (approach, close, 4 s path, hold: 6.5 s of
+/// simulated time), no rendering. `real_time_factor` = simulated seconds per wall-clock second.
+void BM_ExecutionTrialT1(benchmark::State& state) {
+  const TovSetup setup = makeTovSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/execute_T1.yaml"));
+  const Scenario& sc = setup.scenario;
+  const Scene scene = loadScene(sc.execution.scene, sc.execution.object_body, sc.robot.tcp_site);
+  const auto path = makeObjectPath(sc);
+  MjDataPtr d = makeData(scene.model.get());
+  double sim_time = 0.0;
+  for (auto _ : state) {
+    const ExecutionResult r = runExecution(scene, d.get(), *path, setup.model, poseFromArray(sc.grasp), setup.seed_q,
+                                           sc.execution.config, sc.execution.controller, nullptr);
+    if (!r.arrived) state.SkipWithError("trial failed");
+    sim_time += r.sim_time;
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(sim_time, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ExecutionTrialT1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Console output as usual, and a record of each benchmark's median (or only) real time.
 class RatioReporter : public benchmark::ConsoleReporter {

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -20,7 +22,8 @@ struct CliRun {
 CliRun tovsim(const std::string& args) {
   namespace fs = std::filesystem;
   static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / "tov_cli";
+  // One folder per test process: ctest runs the tests of this binary in parallel processes.
+  const fs::path dir = fs::temp_directory_path() / ("tov_cli_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string out = (dir / ("out" + std::to_string(counter) + ".txt")).string();
   const std::string err = (dir / ("err" + std::to_string(counter++) + ".txt")).string();
