@@ -12,7 +12,7 @@
   <option timestep="0.002" gravity="0 0 -9.81" cone="elliptic" impratio="10"/>
   <visual>
     <global offwidth="1280" offheight="960"/>
-    <quality shadowsize="2048"/>
+    <quality shadowsize="1024" numslices="20" numstacks="10"/>
     <map znear="0.01"/>
   </visual>
 

@@ -87,6 +87,39 @@ BENCHMARK(BM_RenderViper640x480WithOverlays)
     ->ReportAggregatesOnly(true)
     ->UseRealTime();
 
+/// A frame of a trial video as `tovsim run --render` draws it: the table-top scene (shadows, two
+/// lights, the objects) from its `front` camera with the trial overlays (dotted object path,
+/// planned gripper path as a line strip, 5 manipulability ellipsoids).
+void BM_RenderTabletopTrialFrame640x480(benchmark::State& state) {
+  MjModelPtr model = loadModel(std::string(TOV_SOURCE_DIR) + "/models/scene_tabletop.xml");
+  MjDataPtr data = makeData(model.get());
+  mj_resetDataKeyframe(model.get(), data.get(), mj_name2id(model.get(), mjOBJ_KEY, "home"));
+  mj_forward(model.get(), data.get());
+  Renderer r(model.get(), kWidth, kHeight);
+  const CameraPreset cam = CameraPreset::named("front");
+  std::vector<Vec3> object_path, gripper_path;
+  for (int i = 0; i <= 120; ++i) {
+    object_path.emplace_back(0.6, -0.1 + 0.35 * i / 120.0, 0.025 + 0.15 * i / 120.0);
+    gripper_path.push_back(object_path.back());
+  }
+  auto overlay = [&](mjvScene* scn) {
+    addDottedPolyline(scn, object_path, 0.02);
+    addLineStrip(scn, gripper_path);
+    for (int e = 0; e < 5; ++e)
+      addEllipsoid(scn, object_path[30 * e], Mat3::Identity(), Vec3(0.03, 0.02, 0.01));
+  };
+  r.render(data.get(), cam, overlay);
+  for (auto _ : state) {
+    const RgbImage& img = r.render(data.get(), cam, overlay);
+    benchmark::DoNotOptimize(img.pixels.data());
+  }
+}
+BENCHMARK(BM_RenderTabletopTrialFrame640x480)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->UseRealTime();
+
 }  // namespace
 }  // namespace tov
 
