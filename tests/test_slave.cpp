@@ -1,4 +1,5 @@
 // The slave side in MuJoCo: scene, resolved-rate control, gravity compensation.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include "sim/scene.hpp"
@@ -29,6 +30,18 @@ class Slave : public test::MujocoTest {
   Scene scene_;
   MjDataPtr data_;
 };
+
+TEST_F(Slave, FixtureCatchesMujocoWarnings) {
+  // The fixture's handler sees MuJoCo's warnings (TearDown turns them into failures).
+  mju_warning("a deliberate test warning");
+  ASSERT_EQ(warnings().size(), 1u);
+  EXPECT_NE(warnings()[0].find("deliberate"), std::string::npos);
+  warnings().clear();
+  // And a data warning counter trips expectNoDataWarnings.
+  data_->warning[mjWARN_CONTACTFULL].number = 1;
+  EXPECT_NONFATAL_FAILURE(expectNoDataWarnings(data_.get()), "mjData warning");
+  data_->warning[mjWARN_CONTACTFULL].number = 0;
+}
 
 TEST_F(Slave, SceneLoadsWithEverythingNamed) {
   EXPECT_EQ(scene_.chain.dof(), 6);
