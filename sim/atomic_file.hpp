@@ -6,7 +6,8 @@
 
 namespace tov {
 
-/// Writes `contents` to `path` atomically, creating parent folders. Throws std::runtime_error.
+/// Writes `contents` to `path` atomically (renders/atomic_output.hpp), creating parent folders.
+/// Throws std::runtime_error.
 void writeFileAtomic(const std::string& path, const std::string& contents);
 
 }  // namespace tov
