@@ -1,0 +1,22 @@
+#include "core/haptic_cue.hpp"
+
+namespace tov {
+
+Cue tovCue(const Vec6& grad_o, const Mat3& R_mo, const CueGains& gains, const MasterDeviceParams& device) {
+  Cue cue;
+  cue.raw.head<3>() = -gains.translation * (R_mo * grad_o.head<3>());
+  cue.raw.tail<3>() = -gains.rotation * (R_mo * grad_o.tail<3>());
+  cue.wrench = cue.raw;
+  const double f = cue.raw.head<3>().norm(), t = cue.raw.tail<3>().norm();
+  if (f > device.max_force) {
+    cue.wrench.head<3>() *= device.max_force / f;
+    cue.force_saturated = true;
+  }
+  if (t > device.max_torque) {
+    cue.wrench.tail<3>() *= device.max_torque / t;
+    cue.torque_saturated = true;
+  }
+  return cue;
+}
+
+}  // namespace tov

@@ -1,0 +1,39 @@
+// Velocity coupling (paper eq. 18) and the TOV force cue (eq. 19).
+#pragma once
+
+#include "core/master_device.hpp"
+#include "core/se3.hpp"
+
+namespace tov {
+
+/// Lambda of eq. (18): slave TCP twist (world frame) = diag(scale_translation I, scale_rotation I)
+/// times the master handle twist (master frame, parallel to the world frame).
+struct Coupling {
+  double scale_translation = 1.0;
+  double scale_rotation = 1.0;
+  Vec6 slaveTwist(const Vec6& master_twist) const {
+    Vec6 V;
+    V.head<3>() = scale_translation * master_twist.head<3>();
+    V.tail<3>() = scale_rotation * master_twist.tail<3>();
+    return V;
+  }
+};
+
+struct CueGains {
+  double translation = 0.02;  ///< K_m for the force: N per (unit of H per m)
+  double rotation = 0.002;    ///< K_m for the torque: N m per (unit of H per rad)
+};
+
+struct Cue {
+  Vec6 wrench = Vec6::Zero();  ///< (force N, torque N m) in the master frame, after saturation
+  Vec6 raw = Vec6::Zero();     ///< before saturation
+  bool force_saturated = false;
+  bool torque_saturated = false;
+};
+
+/// f = -K_m Q dH/dx: the gradient (object frame, per m and per rad, DESIGN.md section 3) rotated
+/// into the master frame by R_mo (= R_ro: the master frame is parallel to the world frame), scaled
+/// by the gains, and each part scaled down to the device's limits keeping its direction.
+Cue tovCue(const Vec6& grad_o, const Mat3& R_mo, const CueGains& gains, const MasterDeviceParams& device);
+
+}  // namespace tov

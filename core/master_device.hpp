@@ -1,0 +1,48 @@
+// The master haptic device (paper eq. 17): M xdd + C xd = tau + tau_h, 6-DoF, gravity
+// pre-compensated, with the controller's damping tau = -B_m xd + f (eq. 19) integrated
+// implicitly so that the discrete system stays passive for any damping and time step.
+//
+// State: handle pose T_mh (handle in the master base frame m, parallel to the world frame) and
+// twist (v, w) in frame m. Forces are wrenches (force N, torque N m) in frame m.
+#pragma once
+
+#include "core/se3.hpp"
+
+namespace tov {
+
+struct MasterDeviceParams {
+  /// Effective handle mass (kg) and rotational inertia (kg m^2), isotropic: with a constant,
+  /// isotropic inertia the Coriolis term C vanishes.
+  double mass = 1.0;
+  double inertia = 0.004;
+  /// Controller damping B_m of eq. (19): translational (N s/m) and rotational (N m s/rad).
+  double damping_translation = 8.0;
+  double damping_rotation = 0.05;
+  /// Workspace: a box of half-extents (m) around the base pose, and a rotation range (rad).
+  Vec3 workspace_half_extent{0.2, 0.2, 0.2};
+  double workspace_angle = 1.0;
+  /// Continuous force (N) and torque (N m) the device can render: cue saturation.
+  double max_force = 10.0;
+  double max_torque = 1.0;
+};
+
+struct MasterDeviceState {
+  Pose T_mh = Pose::Identity();  ///< handle pose in the master frame
+  Vec6 twist = Vec6::Zero();     ///< (v m/s, w rad/s), master frame
+};
+
+/// Energy bookkeeping of the device, for passivity checks.
+struct MasterEnergy {
+  double kinetic = 0.0;        ///< J, 1/2 v^T M v after the step
+  double external_work = 0.0;  ///< J, accumulated work of the applied wrench (cue + hand)
+  double dissipated = 0.0;     ///< J, accumulated damping and integration dissipation
+};
+
+/// One step of dt seconds under the applied wrench `wrench` (cue f plus hand tau_h, frame m):
+/// M (v1 - v0) = dt (wrench - B v1), then T_mh advances by v1 and exp(dt w1). The workspace
+/// limits stop the motion at the boundary (the velocity component into it is removed).
+/// Allocates nothing.
+void stepMasterDevice(const MasterDeviceParams& params, double dt, const Vec6& wrench,
+                      MasterDeviceState& state, MasterEnergy* energy = nullptr);
+
+}  // namespace tov
