@@ -52,6 +52,7 @@ add_library(tov_sim STATIC
   sim/execution.cpp
   sim/run_command.cpp
   sim/trial_render.cpp
+  sim/haptic_loop.cpp
   sim/commands.cpp
 )
 target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")

@@ -1,0 +1,42 @@
+// Virtual operators: the hand wrench tau_h a person applies to the master handle at each haptic
+// tick, from what a person could perceive (DESIGN.md section 6).
+#pragma once
+
+#include "core/haptic_cue.hpp"
+#include "core/master_device.hpp"
+
+namespace tov {
+
+/// What the operator perceives at a haptic tick.
+struct OperatorInput {
+  double t = 0.0;                 ///< s since the trial started
+  const MasterDeviceState* master = nullptr;
+  const Cue* cue = nullptr;       ///< the force cue felt at the handle (zero when cues are off)
+  Pose T_og = Pose::Identity();   ///< current gripper pose relative to the object (what they see)
+};
+
+class Operator {
+ public:
+  virtual ~Operator() = default;
+  /// Hand wrench on the handle (N, N m; master frame).
+  virtual Vec6 handWrench(const OperatorInput& in) = 0;
+};
+
+/// Paper experiment 1: holds the handle compliantly and lets the cue move it. The hand adds
+/// only viscous resistance (N s/m, N m s/rad), no intention of its own.
+class PassiveFollower final : public Operator {
+ public:
+  PassiveFollower(double damping_translation = 4.0, double damping_rotation = 0.02)
+      : b_t_(damping_translation), b_r_(damping_rotation) {}
+  Vec6 handWrench(const OperatorInput& in) override {
+    Vec6 w;
+    w.head<3>() = -b_t_ * in.master->twist.head<3>();
+    w.tail<3>() = -b_r_ * in.master->twist.tail<3>();
+    return w;
+  }
+
+ private:
+  double b_t_, b_r_;
+};
+
+}  // namespace tov

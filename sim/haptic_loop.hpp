@@ -1,0 +1,49 @@
+// The closed haptic loop (DESIGN.md section 4), at the haptic rate: operator force -> master
+// device -> coupling -> slave controller -> MuJoCo -> TOV and its gradient at the current
+// relative pose -> cue -> master. This is the approach phase: the gripper moves about the object
+// under the operator's hand and the cue; the grasp chosen is the relative pose at the end.
+#pragma once
+
+#include <vector>
+
+#include "core/haptic_cue.hpp"
+#include "core/master_device.hpp"
+#include "core/object_path.hpp"
+#include "core/tov.hpp"
+#include "operators/operator.hpp"
+#include "sim/scene.hpp"
+#include "sim/slave_controller.hpp"
+
+namespace tov {
+
+struct HapticLoopConfig {
+  double rate = 1000.0;     ///< haptic ticks per second
+  double duration = 6.0;    ///< s
+  bool cues = true;
+  Coupling coupling;
+  CueGains gains;
+  MasterDeviceParams device;
+  int trace_every = 20;     ///< haptic ticks between trace rows
+};
+
+struct HapticTraceRow {
+  double t = 0.0;
+  Pose7 master{}, tcp{}, grasp{};
+  Vec6 master_twist = Vec6::Zero(), grad = Vec6::Zero(), cue = Vec6::Zero();
+  bool saturated = false, feasible = false;
+  double H = 0.0, joint_velocity_integral = 0.0;
+};
+
+struct HapticLoopResult {
+  std::vector<HapticTraceRow> trace;
+  Pose T_og_final = Pose::Identity();
+  int infeasible_ticks = 0;
+};
+
+/// Runs the loop from the arm's current state in `d` (the gripper near the object, its pose
+/// relative to T_ro(0) being the current grasp). The TOV model must be for the same path.
+HapticLoopResult runHapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
+                               Operator& op, const HapticLoopConfig& config,
+                               const SlaveControllerConfig& controller_config);
+
+}  // namespace tov
