@@ -1,75 +1,90 @@
 #include "sim/haptic_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tov {
 
+HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
+                       Operator& op, const HapticLoopConfig& config, const SlaveControllerConfig& controller_config)
+    : scene_(scene),
+      d_(d),
+      tov_model_(tov_model),
+      op_(op),
+      cfg_(config),
+      controller_(scene, controller_config),
+      cd_(scene.chain),
+      tov_(scene.chain, tov_model),
+      T_ro0_(path.sample(0.0).T_ro),
+      q_(scene.chain.dof()),
+      dt_(1.0 / config.rate),
+      ticks_per_step_(std::max(1, static_cast<int>(std::lround(scene.model->opt.timestep * config.rate)))) {
+  mj_forward(scene.model.get(), d);
+  controller_.reset(d);
+}
+
+void HapticLoop::tick() {
+  const Chain& chain = scene_.chain;
+  // The slave's current configuration and the grasp it implies.
+  for (int i = 0; i < chain.dof(); ++i) q_[i] = d_->qpos[scene_.arm_qpos[i]];
+  forwardKinematics(chain, cd_, q_);
+  T_og_ = T_ro0_.inverse() * cd_.T_w_tcp;
+  evaluateTov(chain, tov_model_, tov_, T_og_, q_, k_ > 0 ? Seeding::kWarm : Seeding::kContinuation);
+  cue_ = Cue();
+  // The master frame is parallel to the world frame: R_mo = R_ro(0).
+  if (cfg_.cues && tov_.feasible) cue_ = tovCue(tov_.grad, T_ro0_.linear(), cfg_.gains, cfg_.device);
+
+  OperatorInput in;
+  in.t = time();
+  in.master = &master_;
+  in.cue = &cue_;
+  in.T_og = T_og_;
+  const Vec6 hand = op_.handWrench(in);
+  stepMasterDevice(cfg_.device, dt_, cue_.wrench + hand, master_);
+  controller_.commandTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
+
+  ++k_;
+  if (k_ % ticks_per_step_ == 0) {
+    const mjModel* m = scene_.model.get();
+    mj_step1(m, d_);
+    controller_.applyControl(m, d_);
+    mj_step2(m, d_);
+  }
+}
+
+HapticTraceRow HapticLoop::traceRow() const {
+  HapticTraceRow row;
+  row.t = time();
+  row.master = poseToArray(master_.T_mh);
+  row.master_twist = master_.twist;
+  row.tcp = poseToArray(cd_.T_w_tcp);
+  row.grasp = poseToArray(T_og_);
+  row.grad = tov_.grad;
+  row.cue = cue_.wrench;
+  row.saturated = cue_.force_saturated || cue_.torque_saturated;
+  row.feasible = tov_.feasible;
+  row.H = tov_.H;
+  row.joint_velocity_integral = tov_.joint_velocity_integral;
+  return row;
+}
+
 HapticLoopResult runHapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
                                Operator& op, const HapticLoopConfig& cfg,
                                const SlaveControllerConfig& controller_config) {
-  const mjModel* m = scene.model.get();
-  const Chain& chain = scene.chain;
-  const double dt = 1.0 / cfg.rate;
-  const int ticks_per_step = std::max(1, static_cast<int>(std::lround(m->opt.timestep / dt)));
-  const int ticks = static_cast<int>(std::lround(cfg.duration / dt));
-  const Pose T_ro0 = path.sample(0.0).T_ro;
-  const Mat3 R_mo = T_ro0.linear();  // master frame parallel to the world frame
-
+  HapticLoop loop(scene, d, path, tov_model, op, cfg, controller_config);
   HapticLoopResult result;
-  SlaveController controller(scene, controller_config);
-  mj_forward(m, d);
-  controller.reset(d);
-  ChainData cd(chain);
-  TovData tov(chain, tov_model);
-  MasterDeviceState master;
-  VecQ q(chain.dof());
-  bool have_previous = false;
-
-  for (int k = 0; k < ticks; ++k) {
-    // The slave's current configuration and the grasp it implies.
-    for (int i = 0; i < chain.dof(); ++i) q[i] = d->qpos[scene.arm_qpos[i]];
-    forwardKinematics(chain, cd, q);
-    const Pose T_og = T_ro0.inverse() * cd.T_w_tcp;
-    evaluateTov(chain, tov_model, tov, T_og, q, have_previous ? Seeding::kWarm : Seeding::kContinuation);
-    have_previous = true;
-    Cue cue;
-    if (!tov.feasible) ++result.infeasible_ticks;
-    if (cfg.cues && tov.feasible) cue = tovCue(tov.grad, R_mo, cfg.gains, cfg.device);
-
-    OperatorInput in;
-    in.t = k * dt;
-    in.master = &master;
-    in.cue = &cue;
-    in.T_og = T_og;
-    const Vec6 hand = op.handWrench(in);
-    stepMasterDevice(cfg.device, dt, cue.wrench + hand, master);
-    controller.commandTwist(cfg.coupling.slaveTwist(master.twist), dt);
-
-    if (cfg.trace_every > 0 && k % cfg.trace_every == 0) {
-      HapticTraceRow row;
-      row.t = in.t;
-      row.master = poseToArray(master.T_mh);
-      row.master_twist = master.twist;
-      row.tcp = poseToArray(cd.T_w_tcp);
-      row.grasp = poseToArray(T_og);
-      row.grad = tov.grad;
-      row.cue = cue.wrench;
-      row.saturated = cue.force_saturated || cue.torque_saturated;
-      row.feasible = tov.feasible;
-      row.H = tov.H;
-      row.joint_velocity_integral = tov.joint_velocity_integral;
-      result.trace.push_back(row);
-    }
-    if ((k + 1) % ticks_per_step == 0) {
-      mj_step1(m, d);
-      controller.applyControl(m, d);
-      mj_step2(m, d);
-    }
+  const long ticks = std::lround(cfg.duration * cfg.rate);
+  for (long k = 0; k < ticks; ++k) {
+    loop.tick();
+    if (!loop.tov().feasible) ++result.infeasible_ticks;
+    if (cfg.trace_every > 0 && k % cfg.trace_every == 0) result.trace.push_back(loop.traceRow());
   }
-  mj_forward(m, d);
-  for (int i = 0; i < chain.dof(); ++i) q[i] = d->qpos[scene.arm_qpos[i]];
-  forwardKinematics(chain, cd, q);
-  result.T_og_final = T_ro0.inverse() * cd.T_w_tcp;
+  mj_forward(scene.model.get(), d);
+  VecQ q(scene.chain.dof());
+  for (int i = 0; i < scene.chain.dof(); ++i) q[i] = d->qpos[scene.arm_qpos[i]];
+  ChainData cd(scene.chain);
+  forwardKinematics(scene.chain, cd, q);
+  result.T_og_final = path.sample(0.0).T_ro.inverse() * cd.T_w_tcp;
   return result;
 }
 

@@ -40,6 +40,45 @@ struct HapticLoopResult {
   int infeasible_ticks = 0;
 };
 
+/// The loop, one haptic tick at a time. All workspaces are allocated at construction; tick()
+/// allocates nothing.
+class HapticLoop {
+ public:
+  /// Starts from the arm's current state in `d` (the gripper near the object). The TOV model
+  /// must be for `path`.
+  HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model, Operator& op,
+             const HapticLoopConfig& config, const SlaveControllerConfig& controller_config);
+
+  /// One haptic tick (1 / config.rate seconds); MuJoCo steps whenever its time step is due.
+  void tick();
+
+  double time() const { return k_ * dt_; }
+  const MasterDeviceState& master() const { return master_; }
+  const TovData& tov() const { return tov_; }
+  const Cue& cue() const { return cue_; }
+  /// The current grasp: the TCP pose relative to T_ro(0).
+  const Pose& grasp() const { return T_og_; }
+  /// Fills a trace row with the state of the last tick.
+  HapticTraceRow traceRow() const;
+
+ private:
+  const Scene& scene_;
+  mjData* d_;
+  const TovModel& tov_model_;
+  Operator& op_;
+  HapticLoopConfig cfg_;
+  SlaveController controller_;
+  ChainData cd_;
+  TovData tov_;
+  MasterDeviceState master_;
+  Cue cue_;
+  Pose T_ro0_, T_og_;
+  VecQ q_;
+  double dt_;
+  int ticks_per_step_;
+  long k_ = 0;
+};
+
 /// Runs the loop from the arm's current state in `d` (the gripper near the object, its pose
 /// relative to T_ro(0) being the current grasp). The TOV model must be for the same path.
 HapticLoopResult runHapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,

@@ -16,7 +16,9 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
+#include "core/ik.hpp"
 #include "sim/execution.hpp"
+#include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
 
@@ -210,6 +212,34 @@ void BM_ExecutionTrialT1(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(sim_time, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ExecutionTrialT1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ---- haptic loop ----
+
+/// One whole haptic tick (TOV N = 100 + exact gradient at the current relative pose, cue,
+/// passive-follower hand, master device, coupling, slave control, and every second tick a
+/// MuJoCo step), the gripper moving about near the object under the cue.
+void BM_HapticTick(benchmark::State& state) {
+  Scenario sc = loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/execute_T1.yaml");
+  sc.tov.report_min_singular_value = false;
+  const TovSetup setup = makeTovSetup(sc);
+  const Scene scene = loadScene(sc.execution.scene, sc.execution.object_body, sc.robot.tcp_site);
+  const auto path = makeObjectPath(sc);
+  MjDataPtr d = makeData(scene.model.get());
+  mj_resetDataKeyframe(scene.model.get(), d.get(), scene.home_key);
+  ChainData cd(scene.chain);
+  VecQ q = setup.seed_q;
+  const Pose T_og0 = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished());
+  solveIk(scene.chain, cd, TaskSpace::spatial(), IkOptions{}, path->sample(0).T_ro * T_og0, q);
+  for (int i = 0; i < 6; ++i) d->qpos[scene.arm_qpos[i]] = q[i];
+  PassiveFollower follower;
+  HapticLoop loop(scene, d.get(), *path, setup.model, follower, HapticLoopConfig{}, sc.execution.controller);
+  for (auto _ : state) {
+    loop.tick();
+    if (loop.time() > 20.0) state.SkipWithError("ran past 20 s of haptic time");
+  }
+  if (!loop.tov().feasible) state.SkipWithError("infeasible");
+}
+BENCHMARK(BM_HapticTick)->Unit(benchmark::kMicrosecond)->Iterations(4000)->Repetitions(5)->ReportAggregatesOnly(true);
 
 /// Console output as usual, and a record of each benchmark's median (or only) real time.
 class RatioReporter : public benchmark::ConsoleReporter {

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/ik.hpp"
+#include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
 #include "test_support.hpp"
@@ -47,6 +49,31 @@ TEST_P(NoAllocation, EvaluateTovAllocatesNothing) {
   const long after = g_allocations.load();
   ASSERT_TRUE(data.feasible);
   EXPECT_EQ(after - before, 0) << "heap allocations during two evaluations";
+}
+
+TEST(NoAllocationHaptic, HapticTickAllocatesNothing) {
+  // A whole haptic tick: TOV + gradient, cue, operator, master device, coupling, slave control
+  // and the MuJoCo step when due.
+  Scenario sc = loadScenario(test::sourcePath("scenarios/execute_T1.yaml"));
+  sc.tov.report_min_singular_value = false;
+  const TovSetup setup = makeTovSetup(sc);
+  const Scene scene = loadScene(sc.execution.scene, sc.execution.object_body, sc.robot.tcp_site);
+  const auto path = makeObjectPath(sc);
+  MjDataPtr d = makeData(scene.model.get());
+  mj_resetDataKeyframe(scene.model.get(), d.get(), scene.home_key);
+  ChainData cd(scene.chain);
+  VecQ q = setup.seed_q;
+  const Pose T_og0 = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished());
+  ASSERT_EQ(solveIk(scene.chain, cd, TaskSpace::spatial(), IkOptions{}, path->sample(0).T_ro * T_og0, q).status,
+            IkStatus::kConverged);
+  for (int i = 0; i < 6; ++i) d->qpos[scene.arm_qpos[i]] = q[i];
+  PassiveFollower follower;
+  HapticLoop loop(scene, d.get(), *path, setup.model, follower, HapticLoopConfig{}, sc.execution.controller);
+  loop.tick();  // first tick: cold IK
+  const long before = g_allocations.load();
+  for (int k = 0; k < 500; ++k) loop.tick();
+  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations during 500 haptic ticks";
+  EXPECT_TRUE(loop.tov().feasible);
 }
 
 TEST(NoAllocationCounter, CountsAllocations) {
