@@ -71,10 +71,33 @@ int runReproduce(const ReproduceArgs& args) {
                     nearSingularity(setup.model, data) ? " (near a singularity)" : "");
       md << row;
     }
+    // The same paths executed in MuJoCo (T2 with its feasible tilted grasp, see execute_T2.yaml).
+    md << "\n# Post-grasp execution in MuJoCo\n\n"
+       << "| path | grasped | arrived | mean joint speed (rad/s) | core's prediction | peak (rad/s) | "
+          "max TCP error (mm) | max slip (mm, deg) |\n|---|---|---|---|---|---|---|---|\n";
+    for (const char* path : {"T1", "T2", "T3"}) {
+      RunArgs run;
+      run.scenario = (fs::path(dir) / ("execute_" + std::string(path) + ".yaml")).string();
+      run.out_dir = args.out_dir + "/execution/" + path;
+      run.render = args.video;
+      const ExecutionResult r = executeTrials(run).front();
+      summary["execution"][path] = {{"refused", r.refused}, {"grasped", r.grasped}, {"arrived", r.arrived},
+                                    {"reason", r.reason}, {"mean_joint_speed", r.mean_joint_speed},
+                                    {"predicted_mean_joint_speed", r.predicted_mean_joint_speed},
+                                    {"peak_joint_speed", r.peak_joint_speed}, {"max_tcp_error", r.max_tcp_error},
+                                    {"max_slip_position", r.max_slip_position},
+                                    {"max_slip_angle_deg", r.max_slip_angle_deg}};
+      char row[512];
+      std::snprintf(row, sizeof row, "| %s | %s | %s | %.4f | %.4f | %.3f | %.2f | %.2f, %.2f |\n", path,
+                    r.grasped ? "yes" : "no", r.arrived ? "yes" : "no", r.mean_joint_speed,
+                    r.predicted_mean_joint_speed, r.peak_joint_speed, 1e3 * r.max_tcp_error,
+                    1e3 * r.max_slip_position, r.max_slip_angle_deg);
+      md << row;
+    }
     writeFileAtomic(args.out_dir + "/tov_intuitive.csv", csv.str());
-    writeFileAtomic(args.out_dir + "/tov_intuitive.md", md.str());
+    writeFileAtomic(args.out_dir + "/report.md", md.str());
     writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
-    std::cout << md.str() << "\nwrote " << args.out_dir << "/{tov_intuitive.csv,tov_intuitive.md,summary.json}\n";
+    std::cout << md.str() << "\nwrote " << args.out_dir << "/{report.md,tov_intuitive.csv,summary.json,execution/}\n";
     return kExitOk;
   });
 }

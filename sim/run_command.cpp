@@ -87,8 +87,9 @@ nlohmann::json resultJson(const ExecutionResult& r) {
 
 }  // namespace
 
-int runRun(const RunArgs& args) {
-  return guardedCommand([&] {
+std::vector<ExecutionResult> executeTrials(const RunArgs& args) {
+  {
+    std::vector<ExecutionResult> results;
     const TovSetup setup = makeTovSetup(loadScenario(args.scenario));
     const Scenario& sc = setup.scenario;
     if (!sc.execution.present)
@@ -120,6 +121,7 @@ int runRun(const RunArgs& args) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (renderer) renderer->finish(data.get());
       trials_csv += trialRow(k, r, wall);
+      results.push_back(r);
       nlohmann::json j = resultJson(r);
       j["trial"] = k;
       j["wall_time"] = wall;
@@ -129,7 +131,14 @@ int runRun(const RunArgs& args) {
     }
     writeFileAtomic(args.out_dir + "/trials.csv", trials_csv);
     writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
-    std::cout << "wrote " << args.out_dir << "/{trials.csv,summary.json,trace_*.csv}\n";
+    std::cerr << "wrote " << args.out_dir << "/{trials.csv,summary.json,trace_*.csv}\n";
+    return results;
+  }
+}
+
+int runRun(const RunArgs& args) {
+  return guardedCommand([&] {
+    executeTrials(args);
     return kExitOk;
   });
 }

@@ -4,6 +4,9 @@
 
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "sim/execution.hpp"
 
 namespace tov {
 
@@ -15,7 +18,11 @@ struct RunArgs {
   bool render = false;
 };
 
-/// Returns the exit code (0 ok; 2 bad input; 1 a failure writing results).
+/// Runs the trials and writes their results; throws on bad input (ConfigError, ModelError).
+std::vector<ExecutionResult> executeTrials(const RunArgs& args);
+
+/// `tovsim run`: executeTrials with one-line errors. Returns the exit code (0 ok; 2 bad input;
+/// 1 a failure writing results).
 int runRun(const RunArgs& args);
 
 }  // namespace tov

@@ -154,7 +154,12 @@ TEST(Cli, ReproduceWritesTheTable) {
   EXPECT_TRUE(std::filesystem::exists(out + "/tov_intuitive.csv"));
   std::ifstream in(out + "/summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
-  for (const char* p : {"T1", "T2", "T3"}) EXPECT_TRUE(j["intuitive"].contains(p)) << p;
+  for (const char* p : {"T1", "T2", "T3"}) {
+    EXPECT_TRUE(j["intuitive"].contains(p)) << p;
+    EXPECT_TRUE(j["execution"][p]["arrived"].get<bool>()) << p;
+  }
+  EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/execution/T1/trials.csv"));
   expectAllFinite(j);
 }
 
