@@ -126,11 +126,12 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
       }
       if (k >= approach_ticks + settle_ticks) controller.setGripper(+1);
     } else {
-      const PathSample ps = path.sample(phase == 2 ? minimumJerk(k_path * dt, cfg.duration).s : 1.0);
       timing = phase == 2 ? minimumJerk(k_path * dt, cfg.duration) : TimingSample{1.0, 0.0, 0.0};
+      const PathSample ps = path.sample(timing.s);
       T_target = ps.T_ro * T_og;
       if (k_path == 0) {
-        result.grasped = padContacts(scene, d)[0] && padContacts(scene, d)[1];
+        const auto pads = padContacts(scene, d);
+        result.grasped = pads[0] && pads[1];
         T_go_start = sitePose(m, d, scene.tcp_site).inverse() * bodyPose(m, d, scene.object_body);
         q_path = controller.referenceQ();
         was_both = result.grasped;
