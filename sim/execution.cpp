@@ -77,13 +77,11 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
   const Vec3 approach_w = T_grasp.linear().col(2);
   Pose T_pre = T_grasp;
   T_pre.translation() -= cfg.approach_height * approach_w;
-  VecQ q = tov.q[0];
-  if (solveIk(chain, cd, TaskSpace::spatial(), IkOptions{}, T_pre, q).status != IkStatus::kConverged) {
+  if (!placeArm(scene, d, T_pre, tov.q[0])) {
     result.refused = true;
     result.reason = "pre-grasp pose unreachable";
     return result;
   }
-  for (int i = 0; i < n; ++i) d->qpos[scene.arm_qpos[i]] = q[i];
   for (int k = 0; k < 2; ++k) d->qpos[scene.finger_qpos[k]] = 0.0;
   mj_forward(m, d);
 

@@ -1,5 +1,6 @@
 #include "sim/scene.hpp"
 
+#include "core/ik.hpp"
 #include "sim/chain_from_mjcf.hpp"
 
 namespace tov {
@@ -33,6 +34,18 @@ Scene loadScene(const std::string& file, const std::string& object, const std::s
   s.object_geom = requireId(m, mjOBJ_GEOM, object);
   s.home_key = mj_name2id(m, mjOBJ_KEY, "home");
   return s;
+}
+
+bool placeArm(const Scene& scene, mjData* d, const Pose& T_w_tcp, const VecQ& seed) {
+  ChainData cd(scene.chain);
+  VecQ q = seed;
+  if (solveIk(scene.chain, cd, TaskSpace::spatial(), IkOptions{}, T_w_tcp, q).status != IkStatus::kConverged)
+    return false;
+  for (int i = 0; i < scene.chain.dof(); ++i) {
+    d->qpos[scene.arm_qpos[i]] = q[i];
+    d->qvel[scene.arm_dof[i]] = 0.0;
+  }
+  return true;
 }
 
 Pose bodyPose(const mjModel*, const mjData* d, int body) {

@@ -34,6 +34,10 @@ struct Scene {
 Scene loadScene(const std::string& file, const std::string& object = "box",
                 const std::string& tcp_site = "tcp");
 
+/// Puts the arm in `d` where its TCP reaches T_w_tcp: IK from `seed` (rad), written to the arm's
+/// qpos with zero joint velocities. Returns false (and leaves `d` as it was) if the IK fails.
+bool placeArm(const Scene& scene, mjData* d, const Pose& T_w_tcp, const VecQ& seed);
+
 /// World pose of a body in `d` (after kinematics).
 Pose bodyPose(const mjModel* m, const mjData* d, int body);
 /// World pose of a site in `d` (after kinematics).

@@ -226,11 +226,8 @@ void BM_HapticTick(benchmark::State& state) {
   const auto path = makeObjectPath(sc);
   MjDataPtr d = makeData(scene.model.get());
   mj_resetDataKeyframe(scene.model.get(), d.get(), scene.home_key);
-  ChainData cd(scene.chain);
-  VecQ q = setup.seed_q;
   const Pose T_og0 = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished());
-  solveIk(scene.chain, cd, TaskSpace::spatial(), IkOptions{}, path->sample(0).T_ro * T_og0, q);
-  for (int i = 0; i < 6; ++i) d->qpos[scene.arm_qpos[i]] = q[i];
+  if (!placeArm(scene, d.get(), path->sample(0).T_ro * T_og0, setup.seed_q)) state.SkipWithError("IK failed");
   PassiveFollower follower;
   HapticLoop loop(scene, d.get(), *path, setup.model, follower, HapticLoopConfig{}, sc.execution.controller);
   for (auto _ : state) {

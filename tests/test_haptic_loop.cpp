@@ -32,11 +32,7 @@ TEST_F(PassiveFollowerLoop, HFallsMonotonicallyFromFiveStartingGrasps) {
   for (int k = 0; k < 5; ++k) {
     const Pose T_og0 = perturbGrasp(intuitive, starts[k]);
     mj_resetDataKeyframe(scene.model.get(), d.get(), scene.home_key);
-    ChainData cd(scene.chain);
-    VecQ q = setup.seed_q;
-    ASSERT_EQ(solveIk(scene.chain, cd, TaskSpace::spatial(), IkOptions{}, T_ro0 * T_og0, q).status,
-              IkStatus::kConverged);
-    for (int i = 0; i < 6; ++i) d->qpos[scene.arm_qpos[i]] = q[i];
+    ASSERT_TRUE(placeArm(scene, d.get(), T_ro0 * T_og0, setup.seed_q)) << "start " << k;
     PassiveFollower follower;
     HapticLoopConfig cfg;
     cfg.duration = 4.0;

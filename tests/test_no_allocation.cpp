@@ -61,12 +61,8 @@ TEST(NoAllocationHaptic, HapticTickAllocatesNothing) {
   const auto path = makeObjectPath(sc);
   MjDataPtr d = makeData(scene.model.get());
   mj_resetDataKeyframe(scene.model.get(), d.get(), scene.home_key);
-  ChainData cd(scene.chain);
-  VecQ q = setup.seed_q;
   const Pose T_og0 = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished());
-  ASSERT_EQ(solveIk(scene.chain, cd, TaskSpace::spatial(), IkOptions{}, path->sample(0).T_ro * T_og0, q).status,
-            IkStatus::kConverged);
-  for (int i = 0; i < 6; ++i) d->qpos[scene.arm_qpos[i]] = q[i];
+  ASSERT_TRUE(placeArm(scene, d.get(), path->sample(0).T_ro * T_og0, setup.seed_q));
   PassiveFollower follower;
   HapticLoop loop(scene, d.get(), *path, setup.model, follower, HapticLoopConfig{}, sc.execution.controller);
   loop.tick();  // first tick: cold IK

@@ -12,7 +12,9 @@ namespace tov {
 namespace {
 
 void expectAllFinite(const nlohmann::json& j) {
-  if (j.is_number_float()) EXPECT_TRUE(std::isfinite(j.get<double>()));
+  if (j.is_number_float()) {
+    EXPECT_TRUE(std::isfinite(j.get<double>()));
+  }
   if (j.is_structured())
     for (const auto& item : j) expectAllFinite(item);
 }
