@@ -50,6 +50,7 @@ add_library(tov_sim STATIC
   sim/scene.cpp
   sim/slave_controller.cpp
   sim/execution.cpp
+  sim/execution_setup.cpp
   sim/run_command.cpp
   sim/trial_render.cpp
   sim/haptic_loop.cpp

@@ -10,6 +10,7 @@
 #include "sim/atomic_file.hpp"
 #include "sim/command_support.hpp"
 #include "sim/execution.hpp"
+#include "sim/execution_setup.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_report.hpp"
 #include "sim/tov_setup.hpp"
@@ -90,15 +91,14 @@ nlohmann::json resultJson(const ExecutionResult& r) {
 std::vector<ExecutionResult> executeTrials(const RunArgs& args) {
   {
     std::vector<ExecutionResult> results;
-    const TovSetup setup = makeTovSetup(loadScenario(args.scenario));
-    const Scenario& sc = setup.scenario;
-    if (!sc.execution.present)
-      throw ConfigError(sc.file + ": no 'execution' section: nothing for `tovsim run` to execute");
     if (args.trials < 1) throw ConfigError("--trials must be at least 1");
+    const ExecutionSetup ex = makeExecutionSetup(loadScenario(args.scenario));
+    const TovSetup& setup = ex.tov;
+    const Scenario& sc = ex.scenario();
+    const Scene& scene = ex.scene;
+    const ObjectPath& path = *ex.path;
+    mjData* data = ex.data.get();
     const Pose T_og = poseFromArray(args.grasp ? parsePose(*args.grasp, "--grasp") : sc.grasp);
-    const Scene scene = loadScene(sc.execution.scene, sc.execution.object_body, sc.robot.tcp_site);
-    const auto path = makeObjectPath(sc);
-    MjDataPtr data = makeData(scene.model.get());
     TovData plan(setup.chain, setup.model);  // the planned joint path, for the render overlays
     evaluateTov(setup.chain, setup.model, plan, T_og, setup.seed_q);
 
@@ -111,15 +111,15 @@ std::vector<ExecutionResult> executeTrials(const RunArgs& args) {
       std::vector<TraceRow> trace;
       std::unique_ptr<TrialRenderer> renderer;
       if (args.render && plan.feasible)
-        renderer = std::make_unique<TrialRenderer>(scene, *path, T_og, plan, args.out_dir, k);
+        renderer = std::make_unique<TrialRenderer>(scene, path, T_og, plan, args.out_dir, k);
       const auto start = std::chrono::steady_clock::now();
       const ExecutionResult r =
-          runExecution(scene, data.get(), *path, setup.model, T_og, setup.seed_q, sc.execution.config,
+          runExecution(scene, data, path, setup.model, T_og, setup.seed_q, sc.execution.config,
                        sc.execution.controller, &trace,
                        renderer ? StepObserver([&](const mjData* d, double t) { renderer->observe(d, t); })
                                 : StepObserver());
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (renderer) renderer->finish(data.get());
+      if (renderer) renderer->finish(data);
       trials_csv += trialRow(k, r, wall);
       results.push_back(r);
       nlohmann::json j = resultJson(r);

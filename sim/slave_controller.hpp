@@ -50,8 +50,6 @@ class SlaveController {
   void applyControl(const mjModel* m, mjData* d);
 
   const VecQ& referenceQ() const { return q_ref_; }
-  const VecQ& referenceQd() const { return qd_ref_; }
-  const SlaveControllerConfig& config() const { return config_; }
 
  private:
   const Scene& scene_;

@@ -18,6 +18,7 @@
 
 #include "core/ik.hpp"
 #include "sim/execution.hpp"
+#include "sim/execution_setup.hpp"
 #include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
@@ -197,15 +198,12 @@ BENCHMARK(BM_KdlBaselineHAndFiniteDifferenceGradient)->Unit(benchmark::kMicrosec
 /// One execution trial of T1 with the intuitive grasp (approach, close, 4 s path, hold: 6.5 s of
 /// simulated time), no rendering. `real_time_factor` = simulated seconds per wall-clock second.
 void BM_ExecutionTrialT1(benchmark::State& state) {
-  const TovSetup setup = makeTovSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/execute_T1.yaml"));
-  const Scenario& sc = setup.scenario;
-  const Scene scene = loadScene(sc.execution.scene, sc.execution.object_body, sc.robot.tcp_site);
-  const auto path = makeObjectPath(sc);
-  MjDataPtr d = makeData(scene.model.get());
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/execute_T1.yaml"));
+  const Scenario& sc = ex.scenario();
   double sim_time = 0.0;
   for (auto _ : state) {
-    const ExecutionResult r = runExecution(scene, d.get(), *path, setup.model, poseFromArray(sc.grasp), setup.seed_q,
-                                           sc.execution.config, sc.execution.controller, nullptr);
+    const ExecutionResult r = runExecution(ex.scene, ex.data.get(), *ex.path, ex.tov.model, poseFromArray(sc.grasp),
+                                           ex.tov.seed_q, sc.execution.config, sc.execution.controller, nullptr);
     if (!r.arrived) state.SkipWithError("trial failed");
     sim_time += r.sim_time;
   }
@@ -221,15 +219,14 @@ BENCHMARK(BM_ExecutionTrialT1)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_HapticTick(benchmark::State& state) {
   Scenario sc = loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/execute_T1.yaml");
   sc.tov.report_min_singular_value = false;
-  const TovSetup setup = makeTovSetup(sc);
-  const Scene scene = loadScene(sc.execution.scene, sc.execution.object_body, sc.robot.tcp_site);
-  const auto path = makeObjectPath(sc);
-  MjDataPtr d = makeData(scene.model.get());
-  mj_resetDataKeyframe(scene.model.get(), d.get(), scene.home_key);
+  const ExecutionSetup ex = makeExecutionSetup(sc);
+  mj_resetDataKeyframe(ex.scene.model.get(), ex.data.get(), ex.scene.home_key);
   const Pose T_og0 = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished());
-  if (!placeArm(scene, d.get(), path->sample(0).T_ro * T_og0, setup.seed_q)) state.SkipWithError("IK failed");
+  if (!placeArm(ex.scene, ex.data.get(), ex.path->sample(0).T_ro * T_og0, ex.tov.seed_q))
+    state.SkipWithError("IK failed");
   PassiveFollower follower;
-  HapticLoop loop(scene, d.get(), *path, setup.model, follower, HapticLoopConfig{}, sc.execution.controller);
+  HapticLoop loop(ex.scene, ex.data.get(), *ex.path, ex.tov.model, follower, HapticLoopConfig{},
+                  sc.execution.controller);
   for (auto _ : state) {
     loop.tick();
     if (loop.time() > 20.0) state.SkipWithError("ran past 20 s of haptic time");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/ik.hpp"
+#include "sim/execution_setup.hpp"
 #include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
@@ -17,10 +18,11 @@ TEST_F(PassiveFollowerLoop, HFallsMonotonicallyFromFiveStartingGrasps) {
   Scenario sc = loadScenario(test::sourcePath("scenarios/execute_T1.yaml"));
   sc.tov.samples = 50;
   sc.tov.report_min_singular_value = false;
-  const TovSetup setup = makeTovSetup(sc);
-  const Scene scene = loadScene(sc.execution.scene, sc.execution.object_body, sc.robot.tcp_site);
-  const auto path = makeObjectPath(sc);
-  MjDataPtr d = makeData(scene.model.get());
+  const ExecutionSetup ex = makeExecutionSetup(sc);
+  const TovSetup& setup = ex.tov;
+  const Scene& scene = ex.scene;
+  const auto& path = ex.path;
+  mjData* d = ex.data.get();
   const Pose T_ro0 = path->sample(0.0).T_ro;
   const Pose intuitive = poseFromArray(sc.grasp);
 
@@ -31,14 +33,14 @@ TEST_F(PassiveFollowerLoop, HFallsMonotonicallyFromFiveStartingGrasps) {
       (Vec6() << -0.02, 0.0, 0.05, 0.0, 0.2, 0.6).finished()};
   for (int k = 0; k < 5; ++k) {
     const Pose T_og0 = perturbGrasp(intuitive, starts[k]);
-    mj_resetDataKeyframe(scene.model.get(), d.get(), scene.home_key);
-    ASSERT_TRUE(placeArm(scene, d.get(), T_ro0 * T_og0, setup.seed_q)) << "start " << k;
+    mj_resetDataKeyframe(scene.model.get(), d, scene.home_key);
+    ASSERT_TRUE(placeArm(scene, d, T_ro0 * T_og0, setup.seed_q)) << "start " << k;
     PassiveFollower follower;
     HapticLoopConfig cfg;
     cfg.duration = 4.0;
     cfg.trace_every = 250;  // every 0.25 s
     const HapticLoopResult r =
-        runHapticLoop(scene, d.get(), *path, setup.model, follower, cfg, sc.execution.controller);
+        runHapticLoop(scene, d, *path, setup.model, follower, cfg, sc.execution.controller);
     ASSERT_GE(r.trace.size(), 10u);
     EXPECT_EQ(r.infeasible_ticks, 0) << "start " << k;
     for (size_t i = 1; i < r.trace.size(); ++i) {
@@ -48,7 +50,7 @@ TEST_F(PassiveFollowerLoop, HFallsMonotonicallyFromFiveStartingGrasps) {
     std::printf("[ start %d ] H %.4f -> %.4f, joint-velocity integral %.4f -> %.4f rad\n", k, r.trace.front().H,
                 r.trace.back().H, r.trace.front().joint_velocity_integral, r.trace.back().joint_velocity_integral);
   }
-  expectNoDataWarnings(d.get());
+  expectNoDataWarnings(d);
 }
 
 }  // namespace

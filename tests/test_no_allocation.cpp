@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/ik.hpp"
+#include "sim/execution_setup.hpp"
 #include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
@@ -56,15 +57,13 @@ TEST(NoAllocationHaptic, HapticTickAllocatesNothing) {
   // and the MuJoCo step when due.
   Scenario sc = loadScenario(test::sourcePath("scenarios/execute_T1.yaml"));
   sc.tov.report_min_singular_value = false;
-  const TovSetup setup = makeTovSetup(sc);
-  const Scene scene = loadScene(sc.execution.scene, sc.execution.object_body, sc.robot.tcp_site);
-  const auto path = makeObjectPath(sc);
-  MjDataPtr d = makeData(scene.model.get());
-  mj_resetDataKeyframe(scene.model.get(), d.get(), scene.home_key);
+  const ExecutionSetup ex = makeExecutionSetup(sc);
+  mj_resetDataKeyframe(ex.scene.model.get(), ex.data.get(), ex.scene.home_key);
   const Pose T_og0 = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished());
-  ASSERT_TRUE(placeArm(scene, d.get(), path->sample(0).T_ro * T_og0, setup.seed_q));
+  ASSERT_TRUE(placeArm(ex.scene, ex.data.get(), ex.path->sample(0).T_ro * T_og0, ex.tov.seed_q));
   PassiveFollower follower;
-  HapticLoop loop(scene, d.get(), *path, setup.model, follower, HapticLoopConfig{}, sc.execution.controller);
+  HapticLoop loop(ex.scene, ex.data.get(), *ex.path, ex.tov.model, follower, HapticLoopConfig{},
+                  sc.execution.controller);
   loop.tick();  // first tick: cold IK
   const long before = g_allocations.load();
   for (int k = 0; k < 500; ++k) loop.tick();
