@@ -32,6 +32,8 @@ TovModel makeTovModel(const ObjectPath& path, const TovOptions& options) {
   if (!(options.singular_threshold >= 0.0) || !(options.near_singular_threshold >= 0.0))
     throw std::invalid_argument("singular thresholds must be non-negative");
   if (!(options.max_joint_step > 0.0)) throw std::invalid_argument("max_joint_step must be > 0");
+  if (!(options.joint_limit_margin >= 0.0) || !(options.joint_limit_weight >= 0.0))
+    throw std::invalid_argument("joint-limit margin and weight must be non-negative");
 
   TovModel model;
   model.options = options;
@@ -61,6 +63,8 @@ TovData::TovData(const Chain& chain, const TovModel& model)
       radius(model.s.size(), 0.0),
       joint_speed(model.s.size(), 0.0),
       dh(model.s.size(), Vec6::Zero()),
+      psi(model.s.size(), 0.0),
+      dpsi(model.s.size(), Vec6::Zero()),
       sigma_lower(model.s.size(), 0.0),
       sigma(model.s.size(), -1.0),
       J_task(model.s.size(), MatKQ::Zero(model.options.task.size, chain.dof())),
@@ -98,6 +102,23 @@ void findMinSingularValue(TovData& data) {
   }
   data.min_singular_value = best;
   data.min_singular_sample = best_i;
+}
+
+/// Joint-limit penalty integrand psi(q) = sum_j ((d_j - m) / m)^2 over the joints within m of a
+/// limit (d_j: signed distance to the nearer limit), and its gradient d psi / dq in `g`.
+double limitPenalty(const Chain& chain, double m, const VecQ& q, VecQ& g) {
+  double psi = 0.0;
+  for (int j = 0; j < chain.dof(); ++j) {
+    const double to_lower = q[j] - chain.joints[j].lower, to_upper = chain.joints[j].upper - q[j];
+    const bool upper_side = to_upper < to_lower;
+    const double d = upper_side ? to_upper : to_lower;
+    g[j] = 0.0;
+    if (d >= m) continue;
+    const double e = (m - d) / m;
+    psi += e * e;
+    g[j] = (upper_side ? 2.0 : -2.0) * e / m;  // d psi/dq: d falls as q nears the limit
+  }
+  return psi;
 }
 
 /// Re-tracks the joint path from sample i-1 to sample i in kSubsteps continuation steps along the
@@ -160,6 +181,8 @@ void evaluateTovImpl(const Chain& chain, const TovModel& model, TovData& data, c
   VecQ dq_ds = VecQ::Zero(chain.dof());
   MatK J = MatK::Zero(k, k), J_prev = MatK::Zero(k, k), J_inv = MatK::Zero(k, k), M_task = MatK::Zero(k, k);
   VecKf u_task(k), u_bar(k), w(k), y(k), z(k), Py(k), r(k);
+  VecQ g_limit = VecQ::Zero(chain.dof());
+  const bool limit_penalty = opt.joint_limit_margin > 0.0;
   MatK6 du_dx_task(k, 6);
   Mat6 du_dx;
   SmallLu<K> lu(k);
@@ -189,7 +212,7 @@ void evaluateTovImpl(const Chain& chain, const TovModel& model, TovData& data, c
       fail(i, Infeasibility::kIkFailed);
       break;
     }
-    int joint = chain.firstLimitViolation(q);
+    int joint = opt.joint_limits ? chain.firstLimitViolation(q) : -1;
     if (joint < 0 && i > 0 && (q - data.q[i - 1]).cwiseAbs().maxCoeff() > opt.max_joint_step) {
       // A large step is either fast but continuous motion (near a singularity) or a jump to
       // another IK branch: track the interval in small steps to tell which.
@@ -198,7 +221,7 @@ void evaluateTovImpl(const Chain& chain, const TovModel& model, TovData& data, c
         break;
       }
       q = data.q[i];
-      joint = chain.firstLimitViolation(q);
+      joint = opt.joint_limits ? chain.firstLimitViolation(q) : -1;
     }
     if (joint >= 0) {
       fail(i, Infeasibility::kJointLimit);
@@ -260,9 +283,23 @@ void evaluateTovImpl(const Chain& chain, const TovModel& model, TovData& data, c
       data.sigma_lower[i] = data.sigma[i];
     }
 
+    data.psi[i] = limit_penalty ? limitPenalty(chain, opt.joint_limit_margin, q, g_limit) : 0.0;
     if (opt.gradient == GradientMethod::kNone) {
       data.dh[i].setZero();
+      data.dpsi[i].setZero();
       continue;
+    }
+    if (limit_penalty) {
+      // d psi/dx = (dq/dx)^T g with dq = J^-1 S G dx, G = blockdiag(R_go, R_go).
+      data.dpsi[i].setZero();
+      if (data.psi[i] > 0.0) {
+        for (int a = 0; a < k; ++a) r[a] = g_limit[a];
+        z = lu.solveTranspose(r);
+        Vec6 z6 = Vec6::Zero();
+        for (int a = 0; a < k; ++a) z6[task.rows[a]] = z[a];
+        data.dpsi[i].head<3>() = R_og * z6.head<3>();
+        data.dpsi[i].tail<3>() = position_only ? Vec3::Zero() : Vec3(R_og * z6.tail<3>());
+      }
     }
     // du/dx for x = (dt, dtheta): linear rows R_go [w_o]x dt + R_go [v_go]x dtheta,
     // angular rows R_go [w_o]x dtheta.
@@ -318,9 +355,13 @@ void evaluateTovImpl(const Chain& chain, const TovModel& model, TovData& data, c
   data.grad.setZero();
   data.mean_radius = 0.0;
   data.joint_velocity_integral = 0.0;
+  data.limit_penalty = 0.0;
+  data.limit_grad.setZero();
   if (!data.feasible) return;
   for (int i = 0; i < N; ++i) {
     const double wq = model.weight[i];
+    data.limit_penalty += wq * data.psi[i];
+    data.limit_grad += wq * data.dpsi[i];
     data.H += wq * data.h[i];
     data.grad += wq * data.dh[i];
     data.mean_radius += wq * data.radius[i];

@@ -59,6 +59,16 @@ struct TovOptions {
   double near_singular_threshold = 0.05;
   /// Largest allowed change of any joint between consecutive samples (rad or m).
   double max_joint_step = 0.35;
+  /// Whether leaving a joint's range makes the grasp infeasible ("hard" limits). Off ("soft"),
+  /// the joint path may leave the ranges and only the limit penalty below sees them, so a cue
+  /// exists where the real arm would hit a limit and can steer the grasp back into range.
+  bool joint_limits = true;
+  /// Joint-limit penalty P = integral over s of sum_j psi(q_j(s)) ds, psi = ((d - m) / m)^2 for a
+  /// joint within m of a limit or past it (d: signed distance to the limit, negative past it),
+  /// 0 elsewhere. m = joint_limit_margin (rad or m); 0 turns the penalty off. Beyond the paper:
+  /// the haptic cue follows the gradient of H + joint_limit_weight * P.
+  double joint_limit_margin = 0.0;
+  double joint_limit_weight = 0.0;
   /// Compute the exact minimum singular value along the path (costs a few SVDs).
   bool report_min_singular_value = true;
   IkOptions ik;
@@ -105,6 +115,10 @@ struct TovData {
   double H = 0.0;
   /// dH/dx for x = (dt, dtheta) in the object frame, per m and per rad; zero when infeasible.
   Vec6 grad = Vec6::Zero();
+  /// Joint-limit penalty P and dP/dx (object frame, per m and per rad; see TovOptions); zero
+  /// when the margin is zero or the grasp infeasible.
+  double limit_penalty = 0.0;
+  Vec6 limit_grad = Vec6::Zero();
   /// Mean ellipsoid radius along the path: integral of a(s) ds.
   double mean_radius = 0.0;
   /// Joint-velocity integral: integral of |dq/ds| ds (rad).
@@ -122,6 +136,8 @@ struct TovData {
   std::vector<double> radius;     ///< a(s_i) = 1/sqrt(h)
   std::vector<double> joint_speed;///< |dq/ds|(s_i)
   std::vector<Vec6> dh;           ///< dh/dx at s_i (zero with GradientMethod::kNone)
+  std::vector<double> psi;        ///< joint-limit penalty integrand at s_i
+  std::vector<Vec6> dpsi;         ///< its gradient d psi/dx at s_i
   std::vector<double> sigma_lower;///< lower bound 1/|J^-1|_F of sigma_min at s_i
   std::vector<double> sigma;      ///< exact sigma_min where computed, else -1
   std::vector<MatKQ> J_task;      ///< selected Jacobian at s_i

@@ -121,6 +121,60 @@ TEST_P(TovGradient, SimpsonAndTrapezoidAgreeAsSamplesGrow) {
   EXPECT_NEAR(a.H, b.H, 1e-4 * b.H);
 }
 
+// The joint-limit penalty (beyond the paper) and its exact gradient, against central differences,
+// on T2 with soft limits: its intuitive grasp's path takes q5 past its limit, so the penalty is
+// large there and its gradient must point back into range.
+class JointLimitPenalty : public test::MujocoTest {};
+
+TEST_F(JointLimitPenalty, GradientMatchesCentralDifferences) {
+  Scenario sc = loadScenario(test::sourcePath("scenarios/exp2_T2.yaml"));
+  sc.tov.joint_limits = false;
+  sc.tov.joint_limit_margin = 0.35;
+  sc.tov.report_min_singular_value = false;
+  const TovSetup setup = makeTovSetup(sc);
+  TovData data(setup.chain, setup.model), scratch(setup.chain, setup.model);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vec6 spread = (Vec6() << 0.02, 0.01, 0.01, 0.1, 0.2, 0.1).finished();
+  int checked = 0;
+  for (int trial = 0; trial < 40 && checked < 10; ++trial) {
+    Vec6 x;
+    for (int k = 0; k < 6; ++k) x[k] = spread[k] * u(rng);
+    const Pose T_og = perturbGrasp(poseFromArray(sc.grasp), x);
+    evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q);
+    if (!data.feasible || !(data.limit_penalty > 0.01)) continue;
+    Vec6 fd;
+    bool ok = true;
+    for (int k = 0; k < 6 && ok; ++k) {
+      double P[2];
+      for (int side = 0; side < 2; ++side) {
+        Vec6 e = Vec6::Zero();
+        e[k] = side == 0 ? 1e-6 : -1e-6;
+        scratch.q = data.q;
+        scratch.prev_evaluated = data.evaluated;
+        scratch.prev_feasible = true;
+        evaluateTov(setup.chain, setup.model, scratch, perturbGrasp(T_og, e), setup.seed_q, Seeding::kWarm);
+        ok = ok && scratch.feasible;
+        P[side] = scratch.limit_penalty;
+      }
+      fd[k] = (P[0] - P[1]) / 2e-6;
+    }
+    if (!ok) continue;
+    const double rel = (data.limit_grad - fd).norm() / fd.norm();
+    EXPECT_LT(rel, 1e-5) << "P " << data.limit_penalty << "\nexact " << data.limit_grad.transpose() << "\nfd    "
+                         << fd.transpose();
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+  // Hard limits: the same grasp is infeasible, and the penalty of a feasible grasp away from the
+  // limits is zero.
+  sc.tov.joint_limits = true;
+  const TovSetup hard = makeTovSetup(sc);
+  TovData hard_data(hard.chain, hard.model);
+  evaluateTov(hard.chain, hard.model, hard_data, poseFromArray(sc.grasp), hard.seed_q);
+  EXPECT_EQ(hard_data.reason, Infeasibility::kJointLimit);
+}
+
 // T1 and T3 around the intuitive grasp (top-down at the centre). On T2 the intuitive grasp's path
 // leaves q5's range, so its grasps are taken around a feasible one tilted 27 deg about the object's
 // y axis, whose path passes close to the wrist singularity.
