@@ -34,6 +34,7 @@ add_library(tov_core STATIC
   core/tov.cpp
   core/master_device.cpp
   core/haptic_cue.cpp
+  core/grasp_admissibility.cpp
 )
 target_include_directories(tov_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tov_core PUBLIC Eigen3::Eigen)

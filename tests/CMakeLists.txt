@@ -16,6 +16,7 @@ add_executable(tov_tests
   test_slave.cpp
   test_execution.cpp
   test_haptic.cpp
+  test_grasp_admissibility.cpp
   test_haptic_loop.cpp
   test_render.cpp
 )

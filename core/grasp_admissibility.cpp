@@ -1,0 +1,164 @@
+#include "core/grasp_admissibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tov {
+
+namespace {
+
+/// The graspable box axis nearest the closing axis (or -1), and |cos| of the angle to it.
+int nearestGraspableAxis(const GraspAdmissibility& p, const Vec3& closing_o, double* cosine) {
+  int best = -1;
+  double best_cos = -1.0;
+  for (int a = 0; a < 3; ++a) {
+    if (p.size[a] + 2.0 * p.limits.clearance > p.gripper.max_opening) continue;
+    // The closing axis is perpendicular to the approach, so it cannot be steeper than the largest
+    // approach tilt (plus the closing-axis tolerance): a vertical pair needs a sideways approach.
+    const double steepest = std::min(p.limits.max_approach_tilt + p.limits.closing_axis_tolerance, 1.5707963267948966);
+    if (std::abs(p.up_o[a]) > std::sin(steepest) + 1e-12) continue;
+    const double c = std::abs(closing_o[a]);
+    if (c > best_cos) {
+      best = a;
+      best_cos = c;
+    }
+  }
+  if (cosine) *cosine = best_cos;
+  return best;
+}
+
+double angleBetween(double cosine) { return std::acos(std::clamp(cosine, -1.0, 1.0)); }
+
+/// Lowest height above the table of the open gripper's fingertip corners.
+double lowestFingertip(const GraspAdmissibility& p, const Pose& T_og) {
+  const ParallelGripper& g = p.gripper;
+  const Mat3& R = T_og.linear();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (double sx : {-1.0, 1.0})
+    for (double sy : {-1.0, 1.0})
+      for (double outer : {0.0, g.finger_thickness}) {
+        const Vec3 corner_g(sx * g.finger_half_width, sy * (0.5 * g.max_opening + outer), g.tip_extension);
+        lowest = std::min(lowest, p.table_offset + p.up_o.dot(T_og.translation() + R * corner_g));
+      }
+  return lowest;
+}
+
+/// Half-range of the TCP along each box axis, given the face axis.
+Vec3 tcpHalfRange(const GraspAdmissibility& p, int face_axis) {
+  Vec3 r;
+  for (int b = 0; b < 3; ++b)
+    r[b] = b == face_axis ? 0.5 * (p.gripper.max_opening - p.size[b]) - p.limits.clearance
+                          : 0.5 * p.size[b] - p.limits.contact_margin;
+  return r.cwiseMax(0.0);
+}
+
+/// Rotates R (left-multiplied, object frame) so that its column `col` comes within `max_angle` of
+/// the unit vector `target`, about the axis perpendicular to both: the smallest such rotation.
+void rotateIntoCone(Mat3& R, int col, const Vec3& target, double max_angle) {
+  const Vec3 c = R.col(col);
+  const double angle = angleBetween(c.dot(target));
+  if (angle <= max_angle) return;
+  Vec3 axis = c.cross(target);
+  if (axis.norm() < 1e-12) axis = c.unitOrthogonal();  // opposite: any perpendicular axis
+  R = so3Exp(axis.normalized() * (angle - max_angle)) * R;
+}
+
+}  // namespace
+
+GraspAdmissibility makeGraspAdmissibility(const Vec3& size, const Pose& T_ro, double table_z,
+                                          const ParallelGripper& gripper, const AdmissibilityLimits& limits) {
+  GraspAdmissibility p;
+  p.size = size;
+  p.gripper = gripper;
+  p.limits = limits;
+  p.up_o = T_ro.linear().transpose() * Vec3::UnitZ();
+  p.table_offset = T_ro.translation().z() - table_z;
+  return p;
+}
+
+const char* graspFaultName(GraspFault fault) {
+  switch (fault) {
+    case GraspFault::kNone: return "ok";
+    case GraspFault::kNoGraspableFaces: return "no_graspable_faces";
+    case GraspFault::kOpening: return "opening";
+    case GraspFault::kOutsideExtent: return "outside_extent";
+    case GraspFault::kApproachTilt: return "approach_tilt";
+    case GraspFault::kTableCollision: return "table_collision";
+  }
+  return "unknown";
+}
+
+GraspCheck checkGrasp(const GraspAdmissibility& p, const Pose& T_og) {
+  GraspCheck check;
+  const Mat3& R = T_og.linear();
+  double cosine = 0.0;
+  const int a = nearestGraspableAxis(p, R.col(1), &cosine);
+  check.table_height = lowestFingertip(p, T_og);
+  constexpr double kEps = 1e-9;  // projected grasps sit on the boundaries
+  if (a < 0 || angleBetween(cosine) > p.limits.closing_axis_tolerance + kEps) {
+    check.fault = GraspFault::kNoGraspableFaces;
+    return check;
+  }
+  check.face_axis = a;
+  const Vec3 range = tcpHalfRange(p, a);
+  const Vec3 t = T_og.translation();
+  if (std::abs(t[a]) > range[a] + kEps) {
+    check.fault = GraspFault::kOpening;
+  } else if ((t.cwiseAbs() - range).maxCoeff() > kEps) {
+    check.fault = GraspFault::kOutsideExtent;
+  } else if (angleBetween(R.col(2).dot(-p.up_o)) > p.limits.max_approach_tilt + kEps) {
+    check.fault = GraspFault::kApproachTilt;
+  } else if (check.table_height < p.limits.clearance - kEps) {
+    check.fault = GraspFault::kTableCollision;
+  }
+  return check;
+}
+
+Pose projectGrasp(const GraspAdmissibility& p, const Pose& T_og) {
+  if (checkGrasp(p, T_og).admissible()) return T_og;
+  double cosine = 0.0;
+  const int a = nearestGraspableAxis(p, T_og.linear().col(1), &cosine);
+  if (a < 0) return T_og;
+  const Vec3 down = -p.up_o;
+
+  // Orientation: alternate the two cone projections (closing axis, approach); both cones are
+  // convex and intersect (a top-down grasp lies in both), so this converges.
+  Mat3 R = T_og.linear();
+  const Vec3 face = Vec3::Unit(a) * (R.col(1)[a] >= 0.0 ? 1.0 : -1.0);
+  for (int it = 0; it < 20; ++it) {
+    rotateIntoCone(R, 1, face, p.limits.closing_axis_tolerance);
+    rotateIntoCone(R, 2, down, p.limits.max_approach_tilt);
+    if (angleBetween(R.col(1).dot(face)) <= p.limits.closing_axis_tolerance + 1e-10) break;
+  }
+  // Orthonormalise against rounding.
+  const Eigen::Quaterniond q(R);
+  R = q.normalized().toRotationMatrix();
+
+  const Vec3 range = tcpHalfRange(p, a);
+  Pose out = makePose(T_og.translation().cwiseMax(-range).cwiseMin(range), R);
+  // Off the table: raise the TCP within its range, then tilt towards straight down if needed.
+  for (int it = 0; it < 40; ++it) {
+    const double lowest = lowestFingertip(p, out);
+    if (lowest >= p.limits.clearance) break;
+    Vec3 t = out.translation() + (p.limits.clearance - lowest) * p.up_o;
+    out.translation() = t.cwiseMax(-range).cwiseMin(range);
+    if (lowestFingertip(p, out) >= p.limits.clearance) break;
+    // Still too low: halve the approach tilt (about the axis that brings z_g down).
+    const Vec3 z = out.linear().col(2);
+    Vec3 axis = z.cross(down);
+    const double tilt = angleBetween(z.dot(down));
+    if (axis.norm() < 1e-12 || tilt < 1e-6) break;
+    out.linear() = so3Exp(axis.normalized() * 0.5 * tilt) * out.linear();
+  }
+  if (checkGrasp(p, out).admissible()) return out;
+  // Fallback: straight down, fingers across the face pair, the TCP as high as its range allows.
+  Mat3 R_down;
+  R_down.col(1) = face;
+  R_down.col(2) = (down - down.dot(face) * face).normalized();
+  R_down.col(0) = R_down.col(1).cross(R_down.col(2));
+  Vec3 t = out.translation() + range.cwiseProduct(p.up_o.cwiseAbs()) * 2.0;
+  return makePose(t.cwiseMax(-range).cwiseMin(range), R_down);
+}
+
+}  // namespace tov

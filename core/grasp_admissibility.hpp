@@ -1,0 +1,76 @@
+// Grasp admissibility (beyond the paper): whether a parallel-jaw grasp T_og of a box can be
+// carried out at all, whatever its TOV cost. A grasp is admissible when
+//   - the fingers close across a graspable pair of faces: the closing axis y_g lies within a
+//     tolerance of a box axis whose width fits the open gripper with clearance on both sides;
+//   - the open fingers clear the object: the TCP's offset along that axis leaves both pads
+//     outside the faces;
+//   - the TCP lies within the object's extent along the two other axes (the pads land on the
+//     faces, `contact_margin` inside their edges);
+//   - the gripper approaches from above: y_g's companion approach axis z_g is within
+//     `max_approach_tilt` of straight down;
+//   - no fingertip corner of the open gripper comes closer than `clearance` to the table.
+// Frames: everything in the object frame o at the grasp (T_ro(0)); lengths in m, angles in rad.
+#pragma once
+
+#include "core/se3.hpp"
+
+namespace tov {
+
+/// A parallel-jaw gripper, in its TCP frame g (z approach, y closing; TCP between the pads).
+struct ParallelGripper {
+  double max_opening = 0.08;        ///< m between the pad faces when fully open
+  double tip_extension = 0.02;      ///< m: the fingertips reach this far past the TCP along z_g
+  double finger_half_width = 0.012; ///< m, along x_g
+  double finger_thickness = 0.012;  ///< m, from the pad face outwards along y_g
+};
+
+struct AdmissibilityLimits {
+  double clearance = 0.005;               ///< m: open pad to face, and fingertip to table
+  double contact_margin = 0.005;          ///< m: TCP inside the face edges
+  double closing_axis_tolerance = 0.2618; ///< rad (15 deg) between y_g and the face normal
+  double max_approach_tilt = 1.0472;      ///< rad (60 deg) between z_g and straight down
+};
+
+/// Everything admissibility needs about one grasp problem.
+struct GraspAdmissibility {
+  Vec3 size{0.20, 0.05, 0.05};  ///< box full extents along the object's x, y, z (m)
+  ParallelGripper gripper;
+  AdmissibilityLimits limits;
+  Vec3 up_o = Vec3::UnitZ();    ///< the world's up direction in the object frame (unit)
+  double table_offset = 0.025;  ///< m: height of the object origin above the table top
+};
+
+/// Builds the problem for a box lying at T_ro (world frame, z up) on a table whose top is at
+/// world height `table_z`.
+GraspAdmissibility makeGraspAdmissibility(const Vec3& size, const Pose& T_ro, double table_z,
+                                          const ParallelGripper& gripper = {},
+                                          const AdmissibilityLimits& limits = {});
+
+enum class GraspFault {
+  kNone,
+  kNoGraspableFaces,  ///< the closing axis is near no box axis whose width fits the gripper
+  kOpening,           ///< the open fingers would not clear the object
+  kOutsideExtent,     ///< the pads would miss the faces
+  kApproachTilt,      ///< the approach is too far from straight down
+  kTableCollision,    ///< a fingertip would hit the table
+};
+
+/// Stable lowercase name ("ok", "no_graspable_faces", ...).
+const char* graspFaultName(GraspFault fault);
+
+struct GraspCheck {
+  GraspFault fault = GraspFault::kNone;
+  int face_axis = -1;  ///< the box axis the fingers close across (0 x, 1 y, 2 z), -1 if none
+  double table_height = 0.0;  ///< m, lowest fingertip corner above the table
+  bool admissible() const { return fault == GraspFault::kNone; }
+};
+
+GraspCheck checkGrasp(const GraspAdmissibility& problem, const Pose& T_og);
+
+/// A nearby admissible grasp: the closing axis and the approach rotated the least into their
+/// cones, the TCP clamped into its box, raised off the table (and the tilt reduced if that is not
+/// enough). Admissible grasps are returned unchanged. If no face pair fits the gripper, T_og is
+/// returned as it is (checkGrasp says why). Allocates nothing.
+Pose projectGrasp(const GraspAdmissibility& problem, const Pose& T_og);
+
+}  // namespace tov
