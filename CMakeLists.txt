@@ -39,6 +39,12 @@ add_library(tov_core STATIC
 target_include_directories(tov_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tov_core PUBLIC Eigen3::Eigen)
 
+# ---- operators: virtual people at the master (core only, no MuJoCo). ----
+add_library(tov_operators STATIC
+  operators/human_operator.cpp
+)
+target_link_libraries(tov_operators PUBLIC tov_core)
+
 # ---- sim: MuJoCo adapter, scenario loading, the commands. ----
 add_library(tov_sim STATIC
   sim/mujoco_model.cpp
@@ -55,10 +61,15 @@ add_library(tov_sim STATIC
   sim/run_command.cpp
   sim/trial_render.cpp
   sim/haptic_loop.cpp
+  sim/haptic_trial.cpp
+  sim/haptic_batch.cpp
+  sim/haptic_results.cpp
+  sim/haptic_render.cpp
   sim/commands.cpp
 )
 target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
-target_link_libraries(tov_sim PUBLIC tov_core tov_render mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(tov_sim PUBLIC Threads::Threads tov_core tov_operators tov_render mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json)
 
 # ---- renders: off-screen rendering (OSMesa, no display), overlays, PNG, MP4 through ffmpeg. ----
 find_package(PkgConfig REQUIRED)

@@ -49,7 +49,7 @@ Vec3 tcpHalfRange(const GraspAdmissibility& p, int face_axis) {
   Vec3 r;
   for (int b = 0; b < 3; ++b)
     r[b] = b == face_axis ? 0.5 * (p.gripper.max_opening - p.size[b]) - p.limits.clearance
-                          : 0.5 * p.size[b] - p.limits.contact_margin;
+                          : std::min(0.5 * p.size[b] - p.limits.contact_margin, p.limits.max_centre_offset);
   return r.cwiseMax(0.0);
 }
 
@@ -137,19 +137,40 @@ Pose projectGrasp(const GraspAdmissibility& p, const Pose& T_og) {
 
   const Vec3 range = tcpHalfRange(p, a);
   Pose out = makePose(T_og.translation().cwiseMax(-range).cwiseMin(range), R);
-  // Off the table: raise the TCP within its range, then tilt towards straight down if needed.
-  for (int it = 0; it < 40; ++it) {
-    const double lowest = lowestFingertip(p, out);
-    if (lowest >= p.limits.clearance) break;
-    Vec3 t = out.translation() + (p.limits.clearance - lowest) * p.up_o;
-    out.translation() = t.cwiseMax(-range).cwiseMin(range);
-    if (lowestFingertip(p, out) >= p.limits.clearance) break;
-    // Still too low: halve the approach tilt (about the axis that brings z_g down).
+  // Off the table: raise the TCP within its range; if that is not enough, tilt towards straight
+  // down (about the axis that brings z_g down) by the least fraction that clears the table.
+  auto raise = [&](Pose& T) {
+    const double lowest = lowestFingertip(p, T);
+    if (lowest >= p.limits.clearance) return true;
+    const Vec3 t = T.translation() + (p.limits.clearance - lowest) * p.up_o;
+    T.translation() = t.cwiseMax(-range).cwiseMin(range);
+    return lowestFingertip(p, T) >= p.limits.clearance - 1e-12;
+  };
+  if (!raise(out)) {
     const Vec3 z = out.linear().col(2);
-    Vec3 axis = z.cross(down);
+    const Vec3 axis = z.cross(down);
     const double tilt = angleBetween(z.dot(down));
-    if (axis.norm() < 1e-12 || tilt < 1e-6) break;
-    out.linear() = so3Exp(axis.normalized() * 0.5 * tilt) * out.linear();
+    if (axis.norm() > 1e-12 && tilt > 1e-9) {
+      const Vec3 u = axis.normalized();
+      const Pose tilted = out;
+      double lo = 0.0, hi = 1.0;  // fraction of the tilt removed: lo fails, hi (straight down) is tried
+      Pose best = tilted;
+      best.linear() = so3Exp(u * tilt) * tilted.linear();
+      if (raise(best)) {
+        for (int it = 0; it < 40; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          Pose trial = tilted;
+          trial.linear() = so3Exp(u * (mid * tilt)) * tilted.linear();
+          if (raise(trial)) {
+            hi = mid;
+            best = trial;
+          } else {
+            lo = mid;
+          }
+        }
+      }
+      out = best;
+    }
   }
   if (checkGrasp(p, out).admissible()) return out;
   // Fallback: straight down, fingers across the face pair, the TCP as high as its range allows.

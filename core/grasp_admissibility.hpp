@@ -5,7 +5,8 @@
 //   - the open fingers clear the object: the TCP's offset along that axis leaves both pads
 //     outside the faces;
 //   - the TCP lies within the object's extent along the two other axes (the pads land on the
-//     faces, `contact_margin` inside their edges);
+//     faces, `contact_margin` inside their edges), and no further than `max_centre_offset` from
+//     the centre (the grip holds the load's gravity torque);
 //   - the gripper approaches from above: y_g's companion approach axis z_g is within
 //     `max_approach_tilt` of straight down;
 //   - no fingertip corner of the open gripper comes closer than `clearance` to the table.
@@ -29,6 +30,10 @@ struct AdmissibilityLimits {
   double contact_margin = 0.005;          ///< m: TCP inside the face edges
   double closing_axis_tolerance = 0.2618; ///< rad (15 deg) between y_g and the face normal
   double max_approach_tilt = 1.0472;      ///< rad (60 deg) between z_g and straight down
+  /// m: largest TCP offset from the object's centre across the closing axis. The grip must hold
+  /// the load's gravity torque: in MuJoCo the 0.3 kg box held at 20 N per pad turns by 3 deg in
+  /// the grip along T1 when held 5.5 cm off centre and by 10 deg at 8.3 cm.
+  double max_centre_offset = 0.05;
 };
 
 /// Everything admissibility needs about one grasp problem.

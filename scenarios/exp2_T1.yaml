@@ -1,5 +1,6 @@
 # Paper experiment 2, post-grasp path T1 (Ghalamzan et al., IROS 2017, section VI-B).
-# Default table-top scene of DESIGN.md section 5. Units: m, degrees where a key says _deg.
+# The table-top scene of DESIGN.md section 5 with the box 15 cm nearer the robot (see object).
+# Units: m, degrees where a key says _deg.
 name: exp2_T1
 description: "Trajectory 1: pure translation of 35 cm along y and 15 cm along z"
 
@@ -13,7 +14,11 @@ robot:
 object:
   shape: box
   size: [0.20, 0.05, 0.05]              # elongated box lying along x
-  pose: [0.60, -0.10, 0.025, 1, 0, 0, 0] # on the table (z = 0), centre of mass
+  # On the table (z = 0), centre of mass. The paper reproduction places the box at x = 0.45, 15 cm
+  # nearer the robot than DESIGN.md's default 0.60 (execute_T*.yaml): at 0.60 the intuitive
+  # grasp cannot follow T2 at all (q5 passes its 120 deg limit), yet the paper's subjects executed
+  # it; from x = 0.45 on it can, just (see the README's results section).
+  pose: [0.45, -0.10, 0.025, 1, 0, 0, 0]
 
 path:
   type: screw            # straight line + uniform rotation about a world axis through the centre
@@ -29,3 +34,38 @@ tov:
   gradient: exact
   singular_threshold: 0.01       # sigma_min(J) below this: infeasible
   near_singular_threshold: 0.05  # below this: reported as nearing a singularity
+
+# MuJoCo scene and post-grasp execution (as in execute_T*.yaml).
+execution:
+  scene: ../models/scene_tabletop.xml
+  object_body: box
+  duration: 4.0            # s, post-grasp path under the minimum-jerk timing law
+  close_time: 0.5          # s
+  hold_time: 0.3           # s
+  grip_force: 20           # N per finger (the object weighs 0.3 kg)
+  trace_every: 10          # control ticks (2 ms each) between trace rows
+  # Arrival: within 1 cm and 10 deg of T_ro(1). Closing re-seats the box against the fingers (by
+  # the person's few degrees of yaw error), and the soft pad contacts let it turn 1-4 deg more
+  # along the path; 5 deg (execute_T*.yaml, scripted exact grasps) would count those as misses.
+  arrival_position_tolerance: 0.01
+  arrival_angle_tolerance_deg: 10
+
+# Paper experiment 2: the noise-modelled human reaches from the home pose and grasps, without
+# and with the TOV cues (each trial index runs both conditions with the same person: the same
+# intended grasp and noise seed), then the robot executes the path with the chosen grasp.
+haptic:
+  rate_hz: 1000
+  max_approach_time: 12.0  # s
+  operator: human
+  human: operators/noise_human.yaml
+  device: devices/virtuose_6d.yaml
+  conditions: [unguided, guided]
+  coupling:                # Lambda of eq. (18): slave twist = scale * master twist
+    translation: 1.5       # the 45 cm master workspace covers the 25 cm reach with margin
+    rotation: 1.0
+  cue_gains:               # K_m of eq. (19)
+    translation: 0.2       # N per (unit of H per m): ~2 N at T1's intuitive grasp, clearly felt
+    rotation: 0.02         # N m per (unit of H per rad)
+  cue_tov:                 # the cue's TOV, evaluated at every haptic tick
+    samples: 50            # half the scoring samples: the tick stays well under 100 us
+  trace_every: 20          # haptic ticks between trace rows

@@ -68,27 +68,30 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
   result.predicted_mean_joint_speed = tov.joint_velocity_integral / cfg.duration;
 
   // Initial state: object at T_ro(0), fingers open, arm at the pre-grasp pose on the IK branch
-  // of the evaluated path.
-  if (scene.home_key >= 0) mj_resetDataKeyframe(m, d, scene.home_key); else mj_resetData(m, d);
+  // of the evaluated path (or the state as it is, the gripper at the grasp).
   const Pose T_ro0 = path.sample(0.0).T_ro;
-  setObjectPose(scene, d, T_ro0);
   ChainData cd(chain);
   const Pose T_grasp = T_ro0 * T_og;
   const Vec3 approach_w = T_grasp.linear().col(2);
-  Pose T_pre = T_grasp;
-  T_pre.translation() -= cfg.approach_height * approach_w;
-  if (!placeArm(scene, d, T_pre, tov.q[0])) {
-    result.refused = true;
-    result.reason = "pre-grasp pose unreachable";
-    return result;
+  if (!cfg.start_from_current_state) {
+    if (scene.home_key >= 0) mj_resetDataKeyframe(m, d, scene.home_key); else mj_resetData(m, d);
+    setObjectPose(scene, d, T_ro0);
+    Pose T_pre = T_grasp;
+    T_pre.translation() -= cfg.approach_height * approach_w;
+    if (!placeArm(scene, d, T_pre, tov.q[0])) {
+      result.refused = true;
+      result.reason = "pre-grasp pose unreachable";
+      return result;
+    }
+    for (int k = 0; k < 2; ++k) d->qpos[scene.finger_qpos[k]] = 0.0;
   }
-  for (int k = 0; k < 2; ++k) d->qpos[scene.finger_qpos[k]] = 0.0;
   mj_forward(m, d);
 
   SlaveController controller(scene, controller_config);
   controller.reset(d);
 
-  const int approach_ticks = static_cast<int>(std::lround(cfg.approach_height / cfg.approach_speed / dt));
+  const int approach_ticks =
+      cfg.start_from_current_state ? 0 : static_cast<int>(std::lround(cfg.approach_height / cfg.approach_speed / dt));
   const int settle_ticks = static_cast<int>(std::lround(0.1 / dt));
   const int close_ticks = static_cast<int>(std::lround(cfg.close_time / dt));
   const int path_ticks = static_cast<int>(std::lround(cfg.duration / dt));

@@ -25,6 +25,10 @@ struct ExecutionConfig {
   double arrival_angle_tolerance_deg = 5.0;
   double limit_margin_deg = 0.5;  ///< a joint this close to a limit counts as a limit hit
   int trace_every = 10;           ///< control ticks between trace rows (0: no trace)
+  /// Start from the state already in mjData (the gripper at the grasp, fingers open: after a
+  /// haptic approach) instead of resetting to the pre-grasp pose and approaching. Not a scenario
+  /// key: the haptic trial sets it.
+  bool start_from_current_state = false;
 };
 
 /// One row of a trial's time trace.

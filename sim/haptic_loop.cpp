@@ -32,13 +32,21 @@ void HapticLoop::tick() {
   evaluateTov(chain, tov_model_, tov_, T_og_, q_, k_ > 0 ? Seeding::kWarm : Seeding::kContinuation);
   cue_ = Cue();
   // The master frame is parallel to the world frame: R_mo = R_ro(0).
-  if (cfg_.cues && tov_.feasible) cue_ = tovCue(tov_.grad, T_ro0_.linear(), cfg_.gains, cfg_.device);
+  // The cue follows H plus the (optional) joint-limit penalty.
+  if (cfg_.cues && tov_.feasible) {
+    const Vec6 grad = tov_.grad + tov_model_.options.joint_limit_weight * tov_.limit_grad;
+    cue_ = tovCue(grad, T_ro0_.linear(), cfg_.gains, cfg_.device);
+    ++cue_ticks_;
+    if (cue_.force_saturated || cue_.torque_saturated) ++saturated_ticks_;
+  }
 
   OperatorInput in;
   in.t = time();
+  in.dt = dt_;
   in.master = &master_;
   in.cue = &cue_;
   in.T_og = T_og_;
+  in.R_mo = T_ro0_.linear();
   const Vec6 hand = op_.handWrench(in);
   stepMasterDevice(cfg_.device, dt_, cue_.wrench + hand, master_);
   controller_.commandTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
@@ -65,6 +73,10 @@ HapticTraceRow HapticLoop::traceRow() const {
   row.feasible = tov_.feasible;
   row.H = tov_.H;
   row.joint_velocity_integral = tov_.joint_velocity_integral;
+  row.limit_penalty = tov_.limit_penalty;
+  const OperatorState st = op_.state();
+  row.operator_phase = st.phase;
+  row.target = poseToArray(st.T_og_target);
   return row;
 }
 

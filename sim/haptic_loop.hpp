@@ -26,12 +26,16 @@ struct HapticLoopConfig {
   int trace_every = 20;     ///< haptic ticks between trace rows
 };
 
+/// One row of the haptic trace (master frame m parallel to the world; grasps in the object frame).
 struct HapticTraceRow {
-  double t = 0.0;
-  Pose7 master{}, tcp{}, grasp{};
-  Vec6 master_twist = Vec6::Zero(), grad = Vec6::Zero(), cue = Vec6::Zero();
+  double t = 0.0;                                  ///< s
+  Pose7 master{}, tcp{}, grasp{}, target{};        ///< handle (m), TCP (world), T_og, operator's target
+  Vec6 master_twist = Vec6::Zero();                ///< m/s, rad/s (frame m)
+  Vec6 grad = Vec6::Zero();                        ///< dH/dx (object frame, per m, per rad)
+  Vec6 cue = Vec6::Zero();                         ///< N, N m (frame m), after saturation
   bool saturated = false, feasible = false;
-  double H = 0.0, joint_velocity_integral = 0.0;
+  double H = 0.0, joint_velocity_integral = 0.0, limit_penalty = 0.0;
+  int operator_phase = -1;
 };
 
 struct HapticLoopResult {
@@ -56,6 +60,10 @@ class HapticLoop {
   const MasterDeviceState& master() const { return master_; }
   const TovData& tov() const { return tov_; }
   const Cue& cue() const { return cue_; }
+  const Operator& op() const { return op_; }
+  /// Cue ticks so far, and those with the force or torque saturated.
+  long cueTicks() const { return cue_ticks_; }
+  long saturatedTicks() const { return saturated_ticks_; }
   /// The current grasp: the TCP pose relative to T_ro(0).
   const Pose& grasp() const { return T_og_; }
   /// Fills a trace row with the state of the last tick.
@@ -72,11 +80,12 @@ class HapticLoop {
   TovData tov_;
   MasterDeviceState master_;
   Cue cue_;
-  Pose T_ro0_, T_og_;
+  Pose T_ro0_ = Pose::Identity(), T_og_ = Pose::Identity();
   VecQ q_;
   double dt_;
   int ticks_per_step_;
   long k_ = 0;
+  long cue_ticks_ = 0, saturated_ticks_ = 0;
 };
 
 /// Runs the loop from the arm's current state in `d` (the gripper near the object, its pose

@@ -16,12 +16,17 @@ int main(int argc, char** argv) {
   eval_cmd->add_flag("--json", eval.json, "print the full result as JSON");
 
   tov::RunArgs run;
-  auto* run_cmd = app.add_subcommand("run", "execution trials in MuJoCo: grasp, post-grasp path, measurements");
-  run_cmd->add_option("scenario", run.scenario, "scenario YAML file with an 'execution' section")->required();
+  auto* run_cmd = app.add_subcommand("run", "trials in MuJoCo: haptic approach (if the scenario has one), grasp, post-grasp path");
+  run_cmd->add_option("scenario", run.scenario, "scenario YAML file with an 'execution' (and optionally 'haptic') section")->required();
   run_cmd->add_option("--grasp", run.grasp, "grasp T_og as \"x y z qw qx qy qz\" (m; default: the scenario's)");
   run_cmd->add_option("--out", run.out_dir, "output folder")->capture_default_str();
   run_cmd->add_option("--trials", run.trials, "number of trials")->capture_default_str();
-  run_cmd->add_flag("--render", run.render, "write trial_<k>.mp4 and trial_<k>.png");
+  run_cmd->add_option("--seed", run.seed, "haptic trials: batch seed (operator k is seeded from it and k)")
+      ->capture_default_str();
+  run_cmd->add_option("--threads", run.threads, "haptic trials: worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  run_cmd->add_flag("--render", run.render, "write a video and a still per trial");
 
   tov::ReproduceArgs reproduce;
   auto* reproduce_cmd = app.add_subcommand("reproduce", "run the paper's experiments into a folder");

@@ -11,6 +11,9 @@
 #include "sim/command_support.hpp"
 #include "sim/execution.hpp"
 #include "sim/execution_setup.hpp"
+#include "sim/haptic_batch.hpp"
+#include "sim/haptic_render.hpp"
+#include "sim/haptic_results.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_report.hpp"
 #include "sim/tov_setup.hpp"
@@ -136,9 +139,76 @@ std::vector<ExecutionResult> executeTrials(const RunArgs& args) {
   }
 }
 
+std::vector<HapticTrialResult> runHapticTrials(const RunArgs& args) {
+  if (args.trials < 1) throw ConfigError("--trials must be at least 1");
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(args.scenario));
+  const Scenario& sc = ex.scenario();
+  if (!sc.haptic.present) throw ConfigError(sc.file + ": no 'haptic' section: no haptic trials to run");
+  const std::vector<HapticJob> jobs = hapticJobs(sc, args.trials);
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<double> wall(jobs.size(), 0.0);
+  size_t finished = 0;
+  auto progress = [&](size_t j, const HapticTrialResult& r, double seconds) {
+    wall[j] = seconds;
+    ++finished;
+    writeFileAtomic(args.out_dir + "/trace_" + std::to_string(jobs[j].trial) + "_" + conditionName(jobs[j].condition) +
+                        ".csv",
+                    hapticTraceCsv(r.trace));
+    std::cerr << "trial " << jobs[j].trial << " " << conditionName(jobs[j].condition) << " (" << finished << "/"
+              << jobs.size() << "): " << r.reason << ", H " << (r.feasible ? std::to_string(r.H) : "-") << " ("
+              << seconds << " s)\n";
+  };
+  std::vector<HapticTrialResult> results;
+  if (args.render) {
+    // Rendering runs on this thread, one trial at a time (one GL context).
+    const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
+    MjDataPtr data = makeData(ex.scene.model.get());
+    for (size_t j = 0; j < jobs.size(); ++j) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::string stem = "trial_" + std::to_string(jobs[j].trial) + "_" + conditionName(jobs[j].condition);
+      HapticTrialRenderer renderer(ex.scene, *ex.path, args.out_dir, stem);
+      std::unique_ptr<Operator> op = makeOperator(ex, jobs[j], args.seed);
+      results.push_back(runHapticTrial(ex, data.get(), cue_model, *op, jobs[j].condition,
+                                       [&](const mjData* d, double t, const Cue& cue) { renderer.observe(d, t, cue); }));
+      renderer.finish(data.get());
+      progress(j, results.back(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  } else {
+    results = runHapticBatch(ex, jobs, args.seed, args.threads, progress);
+  }
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const std::string stem = std::to_string(jobs[j].trial) + "_" + conditionName(jobs[j].condition);
+    if (!results[j].execution_trace.empty())
+      writeFileAtomic(args.out_dir + "/execution_" + stem + ".csv", traceCsv(results[j].execution_trace));
+  }
+  writeFileAtomic(args.out_dir + "/trials.csv", hapticTrialsCsv(jobs, results));
+  nlohmann::json summary = hapticSummaryJson(jobs, results);
+  summary["scenario"] = sc.name;
+  summary["seed"] = args.seed;
+  summary["trials"] = args.trials;
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double simulated = 0.0, busy = 0.0;
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    simulated += results[j].approach_time + results[j].execution.sim_time;
+    busy += wall[j];
+  }
+  summary["timing"] = {{"wall_s", total},
+                       {"threads", args.render ? 1 : resolveThreads(args.threads, jobs.size())},
+                       {"simulated_s", simulated},
+                       {"real_time_factor_per_thread", busy > 0.0 ? simulated / busy : 0.0}};
+  writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
+  std::cerr << "wrote " << args.out_dir << "/{trials.csv,summary.json,trace_*.csv,execution_*.csv} in " << total
+            << " s\n";
+  return results;
+}
+
 int runRun(const RunArgs& args) {
   return guardedCommand([&] {
-    executeTrials(args);
+    const Scenario sc = loadScenario(args.scenario);
+    if (sc.haptic.present && !args.grasp)
+      runHapticTrials(args);
+    else
+      executeTrials(args);
     return kExitOk;
   });
 }

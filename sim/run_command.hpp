@@ -2,11 +2,13 @@
 // a time trace per trial and, with --render, a video and a still per trial.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/execution.hpp"
+#include "sim/haptic_trial.hpp"
 
 namespace tov {
 
@@ -15,13 +17,20 @@ struct RunArgs {
   std::optional<std::string> grasp;  ///< "x y z qw qx qy qz"; default: the scenario's grasp
   std::string out_dir = "out/run";
   int trials = 1;
+  std::uint64_t seed = 1;  ///< haptic trials: operator k is seeded from (seed, k)
+  int threads = 0;         ///< haptic trials: 0 = all cores
   bool render = false;
 };
 
 /// Runs the trials and writes their results; throws on bad input (ConfigError, ModelError).
 std::vector<ExecutionResult> executeTrials(const RunArgs& args);
 
-/// `tovsim run`: executeTrials with one-line errors. Returns the exit code (0 ok; 2 bad input;
+/// Runs the haptic trials of a scenario with a `haptic` section (every trial in every condition)
+/// and writes trials.csv, summary.json and the traces; throws on bad input.
+std::vector<HapticTrialResult> runHapticTrials(const RunArgs& args);
+
+/// `tovsim run`: haptic trials if the scenario has a `haptic` section and no --grasp is given,
+/// execution trials otherwise; one-line errors. Returns the exit code (0 ok; 2 bad input;
 /// 1 a failure writing results).
 int runRun(const RunArgs& args);
 

@@ -9,6 +9,7 @@
 #include "core/object_path.hpp"
 #include "core/tov.hpp"
 #include "sim/execution.hpp"
+#include "sim/haptic_trial.hpp"
 #include "sim/yaml_strict.hpp"
 
 namespace tov {
@@ -64,6 +65,8 @@ struct Scenario {
   Pose7 grasp{0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
   TovOptions tov;
   ExecutionScenario execution;
+  /// Closed-loop haptic trials (optional `haptic:` section; needs `execution:` too).
+  HapticScenario haptic;
 };
 
 /// Loads and validates a scenario. Throws ConfigError ("file:line:column: message").

@@ -141,6 +141,17 @@ std::vector<double> YamlMap::numbers(const std::string& key, int size) {
   return out;
 }
 
+std::vector<std::string> YamlMap::strings(const std::string& key) {
+  const YAML::Node n = require(key);
+  if (!n.IsSequence()) fail(n, "'" + qualified(key) + "' must be a list of strings");
+  std::vector<std::string> out;
+  for (const auto& item : n) {
+    if (!item.IsScalar()) fail(item, "'" + qualified(key) + "' must be a list of strings");
+    out.push_back(item.as<std::string>());
+  }
+  return out;
+}
+
 std::array<double, 7> YamlMap::toPose(const YAML::Node& n, const std::string& what) const {
   if (!n.IsSequence() || n.size() != 7)
     fail(n, "'" + what + "' must be a pose [x, y, z, qw, qx, qy, qz]");

@@ -45,6 +45,8 @@ class YamlMap {
   bool boolean(const std::string& key, bool fallback);
   /// A list of finite numbers; `size` < 0 accepts any length.
   std::vector<double> numbers(const std::string& key, int size = -1);
+  /// A list of strings.
+  std::vector<std::string> strings(const std::string& key);
   /// A pose [x y z qw qx qy qz] whose quaternion has unit norm (within 1e-6).
   std::array<double, 7> pose(const std::string& key);
   /// A list of poses.

@@ -77,13 +77,14 @@ TEST(Cli, EvalTextSaysWhetherThePathNearsASingularity) {
   EXPECT_NE(clear.out.find("clear of singularities"), std::string::npos) << clear.out;
   // On T2 a grasp tilted 27 deg about the object's y axis is feasible but skirts the wrist
   // singularity.
-  const CliRun near = tovsim("eval " + scenario("exp2_T2.yaml") + " --grasp \"0 0 0 0.2334453638559 0 0.9723699203977 0\"");
+  const CliRun near = tovsim("eval " + scenario("execute_T2.yaml") + " --grasp \"0 0 0 0.2334453638559 0 0.9723699203977 0\"");
   ASSERT_EQ(near.exit_code, 0) << near.err;
   EXPECT_NE(near.out.find("NEARS A SINGULARITY"), std::string::npos) << near.out;
 }
 
 TEST(Cli, IntuitiveGraspOnT2IsReportedInfeasibleWithItsReason) {
-  const CliRun r = tovsim("eval " + scenario("exp2_T2.yaml") + " --json");
+  // The box at DESIGN.md's default place (execute_T2.yaml), the intuitive grasp.
+  const CliRun r = tovsim("eval " + scenario("execute_T2.yaml") + " --grasp \"0 0 0 0 0 1 0\" --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j["feasible"].get<bool>());
@@ -122,17 +123,24 @@ TEST(Cli, MalformedInputIsOneLineAndExitTwo) {
   expectOneLineError(tovsim("eval " + scenario("exp2_T1.yaml") + " --no-such-flag"));
 }
 
-TEST(Cli, BadScenarioNamesFileLineColumn) {
-  const std::string file = (std::filesystem::temp_directory_path() / "tov_cli_bad.yaml").string();
-  std::ifstream in(scenario("exp2_T1.yaml"));
+/// A copy of a scenario in the temporary folder (model paths made absolute), cut before `cut_at`
+/// if given, with `extra` appended. Returns its path.
+std::string scenarioCopy(const std::string& name, const std::string& copy, const std::string& extra,
+                         const std::string& cut_at = "") {
+  std::ifstream in(scenario(name));
   std::stringstream text;
   text << in.rdbuf();
   std::string yaml = text.str();
-  // Model paths are relative to the scenario folder: make it absolute for the copy.
-  const auto pos = yaml.find("../models/");
-  ASSERT_NE(pos, std::string::npos);
-  yaml.replace(pos, 10, std::string(TOV_SOURCE_DIR) + "/models/");
-  std::ofstream(file) << yaml << "colour: red\n";
+  if (!cut_at.empty()) yaml = yaml.substr(0, yaml.find(cut_at));
+  for (size_t pos; (pos = yaml.find("../models/")) != std::string::npos;)
+    yaml.replace(pos, 10, std::string(TOV_SOURCE_DIR) + "/models/");
+  const std::string file = (std::filesystem::temp_directory_path() / copy).string();
+  std::ofstream(file) << yaml << extra;
+  return file;
+}
+
+TEST(Cli, BadScenarioNamesFileLineColumn) {
+  const std::string file = scenarioCopy("execute_T1.yaml", "tov_cli_bad.yaml", "colour: red\n");
   const CliRun r = tovsim("eval " + file);
   expectOneLineError(r);
   EXPECT_NE(r.err.find(file + ":"), std::string::npos) << r.err;
@@ -198,7 +206,8 @@ TEST(CliRun, InfeasibleGraspIsRefusedWithTheReason) {
 }
 
 TEST(CliRun, ScenarioWithoutExecutionIsAnError) {
-  expectOneLineError(tovsim("run " + scenario("exp2_T1.yaml") + " --out /tmp/tov_cli_run_bad"));
+  const std::string file = scenarioCopy("execute_T1.yaml", "tov_cli_no_execution.yaml", "", "execution:");
+  expectOneLineError(tovsim("run " + file + " --out /tmp/tov_cli_run_bad"));
 }
 
 }  // namespace

@@ -49,8 +49,10 @@ TEST_F(Execution, IntuitiveGraspCarriesTheObjectAlongT1AndT3) {
 }
 
 TEST_F(Execution, InfeasibleGraspIsRefusedBeforeMotion) {
-  // T2 with the intuitive grasp leaves q5's range (see the TOV tests).
-  const ExecutionResult r = run("exp2_T2.yaml");
+  // T2 with the intuitive grasp and the box at DESIGN.md's default place leaves q5's range (see
+  // the TOV tests).
+  const Pose intuitive = poseFromArray({0, 0, 0, 0, 0, 1, 0});
+  const ExecutionResult r = run("execute_T2.yaml", &intuitive);
   EXPECT_TRUE(r.refused);
   EXPECT_NE(r.reason.find("joint_limit"), std::string::npos) << r.reason;
   EXPECT_EQ(r.sim_time, 0.0);

@@ -27,9 +27,16 @@ TEST_F(GraspAdmissibilityTest, HandWorkedCases) {
   EXPECT_EQ(checkGrasp(problem_, intuitive_).face_axis, 1);
   // Fingertips 2 cm past the TCP, the TCP 2.5 cm above the table: 5 mm left, exactly the clearance.
   EXPECT_NEAR(checkGrasp(problem_, intuitive_).table_height, 0.005, 1e-12);
-  // Along the box (x) the TCP may go to 10 cm - 5 mm; past that the pads miss the end faces.
-  EXPECT_EQ(fault(perturbGrasp(intuitive_, (Vec6() << 0.094, 0, 0.01, 0, 0, 0).finished())), GraspFault::kNone);
-  EXPECT_EQ(fault(perturbGrasp(intuitive_, (Vec6() << 0.096, 0, 0.01, 0, 0, 0).finished())),
+  // Along the box (x) the TCP may go 5 cm from the centre (the grip's torque); with that limit
+  // lifted, to 10 cm - 5 mm, past which the pads miss the end faces.
+  EXPECT_EQ(fault(perturbGrasp(intuitive_, (Vec6() << 0.049, 0, 0.01, 0, 0, 0).finished())), GraspFault::kNone);
+  EXPECT_EQ(fault(perturbGrasp(intuitive_, (Vec6() << 0.051, 0, 0.01, 0, 0, 0).finished())),
+            GraspFault::kOutsideExtent);
+  GraspAdmissibility long_reach = problem_;
+  long_reach.limits.max_centre_offset = 1.0;
+  EXPECT_EQ(checkGrasp(long_reach, perturbGrasp(intuitive_, (Vec6() << 0.094, 0, 0.01, 0, 0, 0).finished())).fault,
+            GraspFault::kNone);
+  EXPECT_EQ(checkGrasp(long_reach, perturbGrasp(intuitive_, (Vec6() << 0.096, 0, 0.01, 0, 0, 0).finished())).fault,
             GraspFault::kOutsideExtent);
   // Across the width: open pads 4 cm from the TCP, faces 2.5 cm: 1.5 cm of offset, less the 5 mm
   // clearance.

@@ -8,6 +8,7 @@
 
 #include "core/ik.hpp"
 #include "sim/execution_setup.hpp"
+#include "sim/haptic_batch.hpp"
 #include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
@@ -69,6 +70,31 @@ TEST(NoAllocationHaptic, HapticTickAllocatesNothing) {
   for (int k = 0; k < 500; ++k) loop.tick();
   EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations during 500 haptic ticks";
   EXPECT_TRUE(loop.tov().feasible);
+}
+
+TEST(NoAllocationHaptic, GuidedHumanTickAllocatesNothing) {
+  // The noise-modelled human yielding to the cue (delay line, tremor, drift, admissibility
+  // projection) from the home pose, through the reach, the descent and the settling, on T1 and on
+  // T2 (soft joint limits and the limit penalty).
+  for (const char* name : {"scenarios/exp2_T1.yaml", "scenarios/exp2_T2.yaml"}) {
+    const ExecutionSetup ex = makeExecutionSetup(loadScenario(test::sourcePath(name)));
+    const Scenario& sc = ex.scenario();
+    mj_resetDataKeyframe(ex.scene.model.get(), ex.data.get(), ex.scene.home_key);
+    const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
+    const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, CueCondition::kGuided}, 3);
+    HapticLoopConfig cfg = sc.haptic.loop;
+    HapticLoop loop(ex.scene, ex.data.get(), *ex.path, cue_model, *op, cfg, sc.execution.controller);
+    loop.tick();
+    const long before = g_allocations.load();
+    int cue_ticks = 0;
+    for (int k = 0; k < 5000; ++k) {
+      loop.tick();
+      cue_ticks += loop.cue().wrench.norm() > 0.0;
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << name << ": heap allocations during 5000 haptic ticks";
+    EXPECT_GT(cue_ticks, 1000) << name << ": the cue was on for too few ticks to test its path";
+    EXPECT_GE(op->state().phase, kSettle) << name;
+  }
 }
 
 TEST(NoAllocationCounter, CountsAllocations) {

@@ -29,10 +29,11 @@ class TovFeasibility : public test::MujocoTest {
 };
 
 TEST_F(TovFeasibility, IntuitiveGraspOnT2LeavesTheWristRange) {
-  // Turning the top-down gripper 90 deg about y bends the wrist past q5's 120 deg limit.
-  const TovSetup s = makeTovSetup(loadScenario(test::sourcePath("scenarios/exp2_T2.yaml")));
+  // With the box at DESIGN.md's default place (x = 0.60, execute_T2.yaml), turning the top-down
+  // gripper 90 deg about y bends the wrist past q5's 120 deg limit.
+  const TovSetup s = makeTovSetup(loadScenario(test::sourcePath("scenarios/execute_T2.yaml")));
   TovData data(s.chain, s.model);
-  evaluateTov(s.chain, s.model, data, poseFromArray(s.scenario.grasp), s.seed_q);
+  evaluateTov(s.chain, s.model, data, poseFromArray({0, 0, 0, 0, 0, 1, 0}), s.seed_q);
   EXPECT_FALSE(data.feasible);
   EXPECT_EQ(data.reason, Infeasibility::kJointLimit);
   EXPECT_EQ(data.failed_joint, 4);

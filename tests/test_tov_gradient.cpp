@@ -127,7 +127,8 @@ TEST_P(TovGradient, SimpsonAndTrapezoidAgreeAsSamplesGrow) {
 class JointLimitPenalty : public test::MujocoTest {};
 
 TEST_F(JointLimitPenalty, GradientMatchesCentralDifferences) {
-  Scenario sc = loadScenario(test::sourcePath("scenarios/exp2_T2.yaml"));
+  Scenario sc = loadScenario(test::sourcePath("scenarios/execute_T2.yaml"));
+  sc.grasp = {0, 0, 0, 0, 0, 1, 0};  // intuitive: past q5's limit with the box at x = 0.60
   sc.tov.joint_limits = false;
   sc.tov.joint_limit_margin = 0.35;
   sc.tov.report_min_singular_value = false;
@@ -185,9 +186,12 @@ const Vec6 kNarrow = (Vec6() << 0.01, 0.01, 0.01, 0.02, 0.02, 0.1).finished();
 
 INSTANTIATE_TEST_SUITE_P(PaperPaths, TovGradient,
                          ::testing::Values(GradientCase{"exp2_T1.yaml", kIntuitive, kWide},
-                                           GradientCase{"exp2_T2.yaml", kTiltedT2, kNarrow},
+                                           GradientCase{"execute_T2.yaml", kTiltedT2, kNarrow},
                                            GradientCase{"exp2_T3.yaml", kIntuitive, kWide}),
-                         [](const auto& info) { return std::string(info.param.scenario).substr(5, 2); });
+                         [](const auto& info) {
+                           const std::string name = info.param.scenario;
+                           return name.substr(name.find('_') + 1, 2);
+                         });
 
 }  // namespace
 }  // namespace tov

@@ -1,0 +1,39 @@
+// A batch of haptic trials of one scenario: every (trial, condition) pair is a job, run on a pool
+// of threads with one mjData per thread over the shared model. Job j's operator is seeded from
+// (seed, trial) only, so both conditions of a trial meet the same person, and the results do not
+// depend on the thread count or order.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "sim/execution_setup.hpp"
+#include "sim/haptic_trial.hpp"
+
+namespace tov {
+
+struct HapticJob {
+  int trial = 0;
+  CueCondition condition = CueCondition::kGuided;
+};
+
+/// The scenario's jobs for trials [0, trials): each trial in each of the scenario's conditions.
+std::vector<HapticJob> hapticJobs(const Scenario& scenario, int trials);
+
+/// The operator of a job (the scenario's kind; a human yields to the cue only when guided).
+std::unique_ptr<Operator> makeOperator(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed);
+
+/// Called once per finished job (from the worker thread, serialised by the batch).
+using JobDone = std::function<void(size_t job, const HapticTrialResult& result, double wall_seconds)>;
+
+/// Runs the jobs on `threads` threads (0: all cores). A job that throws is recorded as failed
+/// (reason "error: ...") and the batch goes on. Results are in job order.
+std::vector<HapticTrialResult> runHapticBatch(const ExecutionSetup& ex, const std::vector<HapticJob>& jobs,
+                                              std::uint64_t seed, int threads, const JobDone& done = nullptr);
+
+/// Threads to use for `requested` (0: all cores) and `jobs` jobs.
+int resolveThreads(int requested, size_t jobs);
+
+}  // namespace tov

@@ -1,0 +1,95 @@
+#include "sim/haptic_trial.hpp"
+
+#include <cmath>
+
+#include "sim/execution_setup.hpp"
+
+namespace tov {
+
+const char* conditionName(CueCondition c) { return c == CueCondition::kGuided ? "guided" : "unguided"; }
+
+GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex) {
+  const Scenario& sc = ex.scenario();
+  const HapticScenario& h = sc.haptic;
+  const Vec3 size(sc.object.size[0], sc.object.size[1], sc.object.size[2]);
+  return makeGraspAdmissibility(size, ex.path->sample(0.0).T_ro, h.table_z, h.gripper, h.admissibility);
+}
+
+HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, Operator& op,
+                                 CueCondition condition, const HapticObserver& observer) {
+  const Scenario& sc = ex.scenario();
+  const HapticScenario& h = sc.haptic;
+  const Scene& scene = ex.scene;
+  const mjModel* m = scene.model.get();
+  const Pose T_ro0 = ex.path->sample(0.0).T_ro;
+  HapticTrialResult result;
+  result.condition = condition;
+
+  // Start: home keyframe (gripper above the object), object at T_ro(0); or holding start_grasp.
+  if (scene.home_key >= 0) mj_resetDataKeyframe(m, d, scene.home_key); else mj_resetData(m, d);
+  const Pose7 p = poseToArray(T_ro0);
+  for (int i = 0; i < 7; ++i) d->qpos[scene.object_qpos + i] = p[i];
+  for (int k = 0; k < 2; ++k) d->qpos[scene.finger_qpos[k]] = 0.0;
+  if (h.start_grasp && !placeArm(scene, d, T_ro0 * poseFromArray(*h.start_grasp), ex.tov.seed_q)) {
+    result.reason = "start grasp unreachable";
+    return result;
+  }
+  mj_forward(m, d);
+
+  HapticLoopConfig loop_cfg = h.loop;
+  loop_cfg.cues = condition == CueCondition::kGuided;
+  HapticLoop loop(scene, d, *ex.path, cue_model, op, loop_cfg, sc.execution.controller);
+  const long max_ticks = std::lround(loop_cfg.duration * loop_cfg.rate);
+  const long ticks_per_step = std::max(1L, std::lround(m->opt.timestep * loop_cfg.rate));
+  long k = 0;
+  for (; k < max_ticks; ++k) {
+    loop.tick();
+    if (loop_cfg.trace_every > 0 && k % loop_cfg.trace_every == 0) result.trace.push_back(loop.traceRow());
+    if (observer && (k + 1) % ticks_per_step == 0) observer(d, loop.time(), loop.cue());
+    if (op.state().wants_to_close) {
+      result.operator_closed = true;
+      ++k;
+      break;
+    }
+  }
+  result.approach_time = loop.time();
+  result.cue_ticks = loop.cueTicks();
+  result.saturated_ticks = loop.saturatedTicks();
+  result.trace.push_back(loop.traceRow());
+
+  // The chosen grasp, as the arm really holds it now.
+  mj_forward(m, d);
+  VecQ q(scene.chain.dof());
+  for (int i = 0; i < scene.chain.dof(); ++i) q[i] = d->qpos[scene.arm_qpos[i]];
+  ChainData cd(scene.chain);
+  forwardKinematics(scene.chain, cd, q);
+  result.T_og = T_ro0.inverse() * cd.T_w_tcp;
+  result.admissibility = checkGrasp(makeAdmissibility(ex), result.T_og);
+  TovData tov(scene.chain, ex.tov.model);
+  evaluateTov(scene.chain, ex.tov.model, tov, result.T_og, q);
+  result.feasible = tov.feasible;
+  result.reason = tov.feasible ? "ok"
+                               : std::string(infeasibilityName(tov.reason)) + " at s = " + std::to_string(tov.failed_s);
+  if (tov.feasible) {
+    result.H = tov.H;
+    result.joint_velocity_integral = tov.joint_velocity_integral;
+    result.min_singular_value = tov.min_singular_value;
+  }
+  if (!result.admissibility.admissible())
+    result.reason = std::string("inadmissible grasp: ") + graspFaultName(result.admissibility.fault);
+  if (!h.execute || !result.admissibility.admissible() || !tov.feasible) return result;
+
+  // Close and execute the post-grasp path from where the operator left the gripper.
+  ExecutionConfig exec_cfg = sc.execution.config;
+  exec_cfg.start_from_current_state = true;
+  const double t0 = result.approach_time;
+  const Cue no_cue;
+  result.execution = runExecution(
+      scene, d, *ex.path, ex.tov.model, result.T_og, q, exec_cfg, sc.execution.controller, &result.execution_trace,
+      observer ? StepObserver([&](const mjData* dd, double t) { observer(dd, t0 + t, no_cue); }) : StepObserver());
+  result.executed = !result.execution.refused;
+  if (result.executed) result.reason = result.execution.reason;
+  return result;
+}
+
+}  // namespace tov

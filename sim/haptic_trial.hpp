@@ -1,0 +1,76 @@
+// One closed-loop haptic trial (DESIGN.md sections 4-6): from the home pose (or a given starting
+// grasp) the operator moves the master, the slave follows in MuJoCo and the TOV cue pushes back,
+// until the operator closes the gripper; the chosen grasp is then checked (admissibility, TOV
+// with hard limits) and, if it can be carried out, executed along the post-grasp path.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/grasp_admissibility.hpp"
+#include "operators/human_operator.hpp"
+#include "sim/execution.hpp"
+#include "sim/haptic_loop.hpp"
+
+namespace tov {
+
+enum class OperatorKind { kPassive, kScripted, kHuman };
+enum class CueCondition { kUnguided, kGuided };
+const char* conditionName(CueCondition c);
+
+/// The `haptic:` section of a scenario.
+struct HapticScenario {
+  bool present = false;
+  /// Haptic rate, coupling, cue gains, device; loop.duration is the longest approach (s).
+  HapticLoopConfig loop;
+  OperatorKind op = OperatorKind::kHuman;
+  HumanParams human;
+  double passive_damping_translation = 4.0;  ///< N s/m (passive follower)
+  double passive_damping_rotation = 0.02;    ///< N m s/rad
+  std::vector<CueCondition> conditions{CueCondition::kUnguided, CueCondition::kGuided};
+  /// The TOV options of the cue (the scenario's `tov`, with `cue_tov` overrides).
+  TovOptions cue_tov;
+  /// Start with the arm holding this grasp (experiment 1); otherwise from the home keyframe.
+  std::optional<Pose7> start_grasp;
+  /// The grasp the operator heads for (default: the scenario's grasp).
+  std::optional<Pose7> intended_grasp;
+  bool execute = true;
+  ParallelGripper gripper;
+  AdmissibilityLimits admissibility;
+  double table_z = 0.0;  ///< m, world height of the table top
+};
+
+struct HapticTrialResult {
+  CueCondition condition = CueCondition::kGuided;
+  Pose T_og = Pose::Identity();  ///< the chosen grasp (TCP relative to T_ro(0)) at closing
+  double approach_time = 0.0;    ///< s from the start to closing
+  bool operator_closed = false;  ///< the operator settled (else the approach timed out)
+  GraspCheck admissibility;
+  /// The chosen grasp's TOV with the scenario's options (hard limits): the experiment's H.
+  bool feasible = false;
+  std::string reason;
+  double H = 0.0, joint_velocity_integral = 0.0, min_singular_value = 0.0;
+  long cue_ticks = 0, saturated_ticks = 0;
+  bool executed = false;
+  ExecutionResult execution;
+  std::vector<HapticTraceRow> trace;
+  std::vector<TraceRow> execution_trace;
+};
+
+/// Called at every MuJoCo step of the trial with the trial time (s) and the cue (N, N m; zero in
+/// the execution phase), e.g. to render frames.
+using HapticObserver = std::function<void(const mjData* d, double t, const Cue& cue)>;
+
+struct ExecutionSetup;
+
+/// Runs one trial in `d` (a data of ex.scene.model) with `op`. `cue_model` is the TOV model of
+/// the cue (the scenario's haptic cue_tov); the chosen grasp is scored with ex.tov.model.
+HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, Operator& op,
+                                 CueCondition condition, const HapticObserver& observer = nullptr);
+
+/// The admissibility problem of the scenario's object on its table.
+GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex);
+
+}  // namespace tov
