@@ -22,7 +22,7 @@ HapticTrialRenderer::HapticTrialRenderer(const Scene& scene, const ObjectPath& p
 void HapticTrialRenderer::draw(mjvScene* scn) const {
   addDottedPolyline(scn, object_path_, 0.02, 0.004, kOverlayRed);
   if (trail_.size() > 1) addLineStrip(scn, trail_, 2.0, kOverlayBlue);
-  if (force_.norm() > 1e-6) addArrow(scn, tcp_, force_, arrow_scale_, 0.008, kOverlayOrange);
+  if (force_.norm() > 1e-6) addArrow(scn, tcp_, force_, arrow_scale_, 0.012, kOverlayOrange);
 }
 
 void HapticTrialRenderer::observe(const mjData* d, double t, const Cue& cue) {

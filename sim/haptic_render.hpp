@@ -19,8 +19,15 @@ namespace tov {
 class HapticTrialRenderer {
  public:
   /// Opens `out_dir`/`stem`.mp4; the still goes to `stem`.png.
+  /// The arrow is `arrow_m_per_n` long per newton of cue force.
   HapticTrialRenderer(const Scene& scene, const ObjectPath& path, const std::string& out_dir, const std::string& stem,
-                      const TrialRenderConfig& config = {}, double arrow_m_per_n = 0.03);
+                      const TrialRenderConfig& config = closeUp(), double arrow_m_per_n = 0.04);
+  /// The default view: the scene's `grasp` camera, close on the object.
+  static TrialRenderConfig closeUp() {
+    TrialRenderConfig c;
+    c.camera = "grasp";
+    return c;
+  }
   /// Renders a frame whenever the trial time t (s) passes the next frame time.
   void observe(const mjData* d, double t, const Cue& cue);
   void finish(const mjData* d);

@@ -17,6 +17,8 @@ add_executable(tov_tests
   test_execution.cpp
   test_haptic.cpp
   test_grasp_admissibility.cpp
+  test_operators.cpp
+  test_haptic_trial.cpp
   test_haptic_loop.cpp
   test_render.cpp
 )

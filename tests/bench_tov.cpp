@@ -19,6 +19,7 @@
 #include "core/ik.hpp"
 #include "sim/execution.hpp"
 #include "sim/execution_setup.hpp"
+#include "sim/haptic_batch.hpp"
 #include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
@@ -234,6 +235,37 @@ void BM_HapticTick(benchmark::State& state) {
   if (!loop.tov().feasible) state.SkipWithError("infeasible");
 }
 BENCHMARK(BM_HapticTick)->Unit(benchmark::kMicrosecond)->Iterations(4000)->Repetitions(5)->ReportAggregatesOnly(true);
+
+/// One haptic tick of a guided trial as exp2_T1.yaml runs it: the noise-modelled human yielding
+/// to the cue (delay line, tremor, drift, admissibility projection), the cue's TOV with N = 50,
+/// master, coupling, slave control and a MuJoCo step every second tick; from the home pose
+/// through the reach, the descent and the settling.
+void BM_HapticTickGuidedHuman(benchmark::State& state) {
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/exp2_T1.yaml"));
+  const Scenario& sc = ex.scenario();
+  mj_resetDataKeyframe(ex.scene.model.get(), ex.data.get(), ex.scene.home_key);
+  const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
+  const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, CueCondition::kGuided}, 1);
+  HapticLoop loop(ex.scene, ex.data.get(), *ex.path, cue_model, *op, sc.haptic.loop, sc.execution.controller);
+  for (auto _ : state) loop.tick();
+}
+BENCHMARK(BM_HapticTickGuidedHuman)->Unit(benchmark::kMicrosecond)->Iterations(6000)->Repetitions(5)->ReportAggregatesOnly(true);
+
+/// A whole guided trial of exp2_T1.yaml without rendering: the haptic approach from home until the
+/// person closes, the closing and the post-grasp execution. real_time_factor = simulated / wall.
+void BM_GuidedTrialT1(benchmark::State& state) {
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/exp2_T1.yaml"));
+  const TovModel cue_model = makeTovModel(*ex.path, ex.scenario().haptic.cue_tov);
+  double sim_time = 0.0;
+  for (auto _ : state) {
+    const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, CueCondition::kGuided}, 1);
+    const HapticTrialResult r = runHapticTrial(ex, ex.data.get(), cue_model, *op, CueCondition::kGuided);
+    if (!r.executed) state.SkipWithError("trial not executed");
+    sim_time += r.approach_time + r.execution.sim_time;
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(sim_time, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GuidedTrialT1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
 
 /// Console output as usual, and a record of each benchmark's median (or only) real time.
 class RatioReporter : public benchmark::ConsoleReporter {

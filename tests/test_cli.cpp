@@ -211,3 +211,39 @@ TEST(CliRun, ScenarioWithoutExecutionIsAnError) {
 }
 
 }  // namespace
+
+namespace tov {
+namespace {
+
+std::string fileBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(CliRun, HapticTrialsGiveByteIdenticalCsvsWithOneAndTwoThreads) {
+  const auto base = std::filesystem::temp_directory_path() / "tov_cli_haptic_threads";
+  std::filesystem::remove_all(base);
+  for (const char* threads : {"1", "2"}) {
+    const CliRun r = tovsim("run " + scenario("exp2_T1.yaml") + " --trials 1 --seed 5 --threads " + threads +
+                            " --out " + (base / threads).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(base / "1")) {
+    if (entry.path().extension() != ".csv") continue;
+    const auto other = base / "2" / entry.path().filename();
+    ASSERT_TRUE(std::filesystem::exists(other)) << other;
+    EXPECT_EQ(fileBytes(entry.path()), fileBytes(other)) << entry.path().filename();
+    ++compared;
+  }
+  // trials.csv, and per condition (guided, unguided) a haptic trace and an execution trace.
+  EXPECT_EQ(compared, 5);
+  const nlohmann::json summary = nlohmann::json::parse(fileBytes(base / "1" / "summary.json"));
+  EXPECT_EQ(summary["conditions"]["guided"]["trials"], 1);
+  EXPECT_EQ(summary["conditions"]["unguided"]["trials"], 1);
+}
+
+}  // namespace
+}  // namespace tov
