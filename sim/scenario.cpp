@@ -249,6 +249,7 @@ void readHaptic(YamlMap map, const std::string& dir, Scenario& sc) {
     a.closing_axis_tolerance =
         m->number("closing_axis_tolerance_deg", a.closing_axis_tolerance * 180.0 / kPi, 0.0, 90.0) * kPi / 180.0;
     a.max_approach_tilt = m->number("max_approach_tilt_deg", a.max_approach_tilt * 180.0 / kPi, 0.0, 180.0) * kPi / 180.0;
+    a.max_centre_offset = m->number("max_centre_offset", a.max_centre_offset, 0.0, 10.0);
     m->finish();
   }
   map.finish();
