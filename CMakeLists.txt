@@ -65,6 +65,7 @@ add_library(tov_sim STATIC
   sim/haptic_batch.cpp
   sim/haptic_results.cpp
   sim/haptic_render.cpp
+  sim/haptic_study.cpp
   sim/commands.cpp
 )
 target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")

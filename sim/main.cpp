@@ -1,9 +1,12 @@
 // tovsim: the command-line front end (DESIGN.md section 7).
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "sim/commands.hpp"
+#include "sim/haptic_study.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"tovsim: haptic shared-control grasping testbed (TOV cost, MuJoCo 2.2)"};
@@ -26,7 +29,16 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "haptic trials: worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  run_cmd->add_option("--shard", run.shard,
+                      "haptic trials: run shard K of N (0 <= K < N: trials k with k % N == K); default: "
+                      "SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT if set, else all");
   run_cmd->add_flag("--render", run.render, "write a video and a still per trial");
+
+  std::string merge_out;
+  std::vector<std::string> merge_shards;
+  auto* merge_cmd = app.add_subcommand("merge", "join the shard folders of one haptic batch");
+  merge_cmd->add_option("out", merge_out, "output folder")->required();
+  merge_cmd->add_option("shards", merge_shards, "the shard folders (tovsim run --shard K/N --out ...)")->required();
 
   tov::ReproduceArgs reproduce;
   auto* reproduce_cmd = app.add_subcommand("reproduce", "run the paper's experiments into a folder");
@@ -47,6 +59,11 @@ int main(int argc, char** argv) {
   }
   if (*eval_cmd) return tov::runEval(eval);
   if (*run_cmd) return tov::runRun(run);
+  if (*merge_cmd) return tov::guardedCommand([&] {
+    tov::mergeStudies(merge_out, merge_shards);
+    std::cerr << "merged " << merge_shards.size() << " shards into " << merge_out << "\n";
+    return tov::kExitOk;
+  });
   if (*reproduce_cmd) {
     reproduce.video = !no_video;
     return tov::runReproduce(reproduce);

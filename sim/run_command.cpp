@@ -1,6 +1,7 @@
 #include "sim/run_command.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -11,9 +12,7 @@
 #include "sim/command_support.hpp"
 #include "sim/execution.hpp"
 #include "sim/execution_setup.hpp"
-#include "sim/haptic_batch.hpp"
-#include "sim/haptic_render.hpp"
-#include "sim/haptic_results.hpp"
+#include "sim/haptic_study.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_report.hpp"
 #include "sim/tov_setup.hpp"
@@ -47,6 +46,8 @@ std::string trialRow(int k, const ExecutionResult& r, double wall) {
   return out.str();
 }
 
+}  // namespace
+
 std::string traceCsv(const std::vector<TraceRow>& rows) {
   std::ostringstream out;
   out.precision(10);
@@ -68,6 +69,8 @@ std::string traceCsv(const std::vector<TraceRow>& rows) {
   return out.str();
 }
 
+namespace {
+
 nlohmann::json resultJson(const ExecutionResult& r) {
   return {{"refused", r.refused},
           {"grasped", r.grasped},
@@ -87,6 +90,27 @@ nlohmann::json resultJson(const ExecutionResult& r) {
           {"joint_limit_events", r.joint_limit_events},
           {"contact_loss_events", r.contact_loss_events},
           {"sim_time", r.sim_time}};
+}
+
+/// The shard of this run: --shard K/N, else a Slurm job array's task (SLURM_ARRAY_TASK_ID among
+/// SLURM_ARRAY_TASK_COUNT tasks, counted from SLURM_ARRAY_TASK_MIN), else the whole batch.
+void shardFromArgs(const RunArgs& args, int& index, int& count) {
+  index = 0;
+  count = 1;
+  if (args.shard) {
+    parseShard(*args.shard, "--shard", index, count);
+    return;
+  }
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  const char* n = std::getenv("SLURM_ARRAY_TASK_COUNT");
+  if (!id || !n) return;
+  const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+  try {
+    const int k = std::stoi(id) - (min ? std::stoi(min) : 0);
+    parseShard(std::to_string(k) + "/" + n, "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT", index, count);
+  } catch (const std::logic_error&) {
+    throw ConfigError(std::string("SLURM_ARRAY_TASK_ID/COUNT are not numbers: '") + id + "', '" + n + "'");
+  }
 }
 
 }  // namespace
@@ -139,75 +163,20 @@ std::vector<ExecutionResult> executeTrials(const RunArgs& args) {
   }
 }
 
-std::vector<HapticTrialResult> runHapticTrials(const RunArgs& args) {
-  if (args.trials < 1) throw ConfigError("--trials must be at least 1");
-  const ExecutionSetup ex = makeExecutionSetup(loadScenario(args.scenario));
-  const Scenario& sc = ex.scenario();
-  if (!sc.haptic.present) throw ConfigError(sc.file + ": no 'haptic' section: no haptic trials to run");
-  const std::vector<HapticJob> jobs = hapticJobs(sc, args.trials);
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<double> wall(jobs.size(), 0.0);
-  size_t finished = 0;
-  auto progress = [&](size_t j, const HapticTrialResult& r, double seconds) {
-    wall[j] = seconds;
-    ++finished;
-    writeFileAtomic(args.out_dir + "/trace_" + std::to_string(jobs[j].trial) + "_" + conditionName(jobs[j].condition) +
-                        ".csv",
-                    hapticTraceCsv(r.trace));
-    std::cerr << "trial " << jobs[j].trial << " " << conditionName(jobs[j].condition) << " (" << finished << "/"
-              << jobs.size() << "): " << r.reason << ", H " << (r.feasible ? std::to_string(r.H) : "-") << " ("
-              << seconds << " s)\n";
-  };
-  std::vector<HapticTrialResult> results;
-  if (args.render) {
-    // Rendering runs on this thread, one trial at a time (one GL context).
-    const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
-    MjDataPtr data = makeData(ex.scene.model.get());
-    for (size_t j = 0; j < jobs.size(); ++j) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const std::string stem = "trial_" + std::to_string(jobs[j].trial) + "_" + conditionName(jobs[j].condition);
-      HapticTrialRenderer renderer(ex.scene, *ex.path, args.out_dir, stem);
-      std::unique_ptr<Operator> op = makeOperator(ex, jobs[j], args.seed);
-      results.push_back(runHapticTrial(ex, data.get(), cue_model, *op, jobs[j].condition,
-                                       [&](const mjData* d, double t, const Cue& cue) { renderer.observe(d, t, cue); }));
-      renderer.finish(data.get());
-      progress(j, results.back(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-  } else {
-    results = runHapticBatch(ex, jobs, args.seed, args.threads, progress);
-  }
-  for (size_t j = 0; j < jobs.size(); ++j) {
-    const std::string stem = std::to_string(jobs[j].trial) + "_" + conditionName(jobs[j].condition);
-    if (!results[j].execution_trace.empty())
-      writeFileAtomic(args.out_dir + "/execution_" + stem + ".csv", traceCsv(results[j].execution_trace));
-  }
-  writeFileAtomic(args.out_dir + "/trials.csv", hapticTrialsCsv(jobs, results));
-  nlohmann::json summary = hapticSummaryJson(jobs, results);
-  summary["scenario"] = sc.name;
-  summary["seed"] = args.seed;
-  summary["trials"] = args.trials;
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  double simulated = 0.0, busy = 0.0;
-  for (size_t j = 0; j < jobs.size(); ++j) {
-    simulated += results[j].approach_time + results[j].execution.sim_time;
-    busy += wall[j];
-  }
-  summary["timing"] = {{"wall_s", total},
-                       {"threads", args.render ? 1 : resolveThreads(args.threads, jobs.size())},
-                       {"simulated_s", simulated},
-                       {"real_time_factor_per_thread", busy > 0.0 ? simulated / busy : 0.0}};
-  writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
-  std::cerr << "wrote " << args.out_dir << "/{trials.csv,summary.json,trace_*.csv,execution_*.csv} in " << total
-            << " s\n";
-  return results;
-}
-
 int runRun(const RunArgs& args) {
   return guardedCommand([&] {
     const Scenario sc = loadScenario(args.scenario);
-    if (sc.haptic.present && !args.grasp)
-      runHapticTrials(args);
-    else
+    if (sc.haptic.present && !args.grasp) {
+      StudyArgs study;
+      study.scenario = args.scenario;
+      study.out_dir = args.out_dir;
+      study.trials = args.trials;
+      study.seed = args.seed;
+      study.threads = args.threads;
+      study.render = args.render;
+      shardFromArgs(args, study.shard_index, study.shard_count);
+      runStudy(study);
+    } else
       executeTrials(args);
     return kExitOk;
   });

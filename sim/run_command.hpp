@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "sim/execution.hpp"
-#include "sim/haptic_trial.hpp"
 
 namespace tov {
 
@@ -19,18 +18,18 @@ struct RunArgs {
   int trials = 1;
   std::uint64_t seed = 1;  ///< haptic trials: operator k is seeded from (seed, k)
   int threads = 0;         ///< haptic trials: 0 = all cores
+  std::optional<std::string> shard;  ///< haptic trials: "K/N" (default: Slurm's array task, or all)
   bool render = false;
 };
 
 /// Runs the trials and writes their results; throws on bad input (ConfigError, ModelError).
 std::vector<ExecutionResult> executeTrials(const RunArgs& args);
 
-/// Runs the haptic trials of a scenario with a `haptic` section (every trial in every condition)
-/// and writes trials.csv, summary.json and the traces; throws on bad input.
-std::vector<HapticTrialResult> runHapticTrials(const RunArgs& args);
+/// An execution trace as CSV (time, phase, s, joints, TCP / planned / object poses, errors).
+std::string traceCsv(const std::vector<TraceRow>& rows);
 
-/// `tovsim run`: haptic trials if the scenario has a `haptic` section and no --grasp is given,
-/// execution trials otherwise; one-line errors. Returns the exit code (0 ok; 2 bad input;
+/// `tovsim run`: haptic trials (runStudy: resumable, shardable) if the scenario has a `haptic`
+/// section and no --grasp is given, execution trials otherwise; one-line errors. Returns the exit code (0 ok; 2 bad input;
 /// 1 a failure writing results).
 int runRun(const RunArgs& args);
 

@@ -134,6 +134,10 @@ std::string scenarioCopy(const std::string& name, const std::string& copy, const
   if (!cut_at.empty()) yaml = yaml.substr(0, yaml.find(cut_at));
   for (size_t pos; (pos = yaml.find("../models/")) != std::string::npos;)
     yaml.replace(pos, 10, std::string(TOV_SOURCE_DIR) + "/models/");
+  for (const std::string key : {"human: ", "device: "}) {
+    const size_t pos = yaml.find(key);
+    if (pos != std::string::npos) yaml.insert(pos + key.size(), std::string(TOV_SOURCE_DIR) + "/scenarios/");
+  }
   const std::string file = (std::filesystem::temp_directory_path() / copy).string();
   std::ofstream(file) << yaml << extra;
   return file;
@@ -243,6 +247,83 @@ TEST(CliRun, HapticTrialsGiveByteIdenticalCsvsWithOneAndTwoThreads) {
   const nlohmann::json summary = nlohmann::json::parse(fileBytes(base / "1" / "summary.json"));
   EXPECT_EQ(summary["conditions"]["guided"]["trials"], 1);
   EXPECT_EQ(summary["conditions"]["unguided"]["trials"], 1);
+}
+
+
+/// Runs `tovsim run` and fails the test on a non-zero exit.
+void runOk(const std::string& args) {
+  const CliRun r = tovsim("run " + args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(CliBatch, ShardedAndMergedEqualsUnsharded) {
+  const auto base = std::filesystem::temp_directory_path() / "tov_cli_shards";
+  std::filesystem::remove_all(base);
+  const std::string common = scenario("exp2_T3.yaml") + " --trials 3 --seed 4 --threads 2";
+  runOk(common + " --out " + (base / "all").string());
+  for (int k = 0; k < 2; ++k)
+    runOk(common + " --shard " + std::to_string(k) + "/2 --out " + (base / ("shard" + std::to_string(k))).string());
+  const CliRun m = tovsim("merge " + (base / "merged").string() + " " + (base / "shard0").string() + " " +
+                          (base / "shard1").string());
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  for (const char* f : {"trials.csv", "summary.json", "batch.json", "trace_2_guided.csv"})
+    EXPECT_EQ(fileBytes(base / "all" / f), fileBytes(base / "merged" / f)) << f;
+  // A shard alone, or twice, does not merge.
+  expectOneLineError(tovsim("merge " + (base / "bad").string() + " " + (base / "shard0").string()));
+  expectOneLineError(tovsim("merge " + (base / "bad").string() + " " + (base / "shard0").string() + " " +
+                            (base / "shard0").string()));
+  expectOneLineError(tovsim("run " + common + " --shard 2/2 --out " + (base / "x").string()));
+}
+
+TEST(CliBatch, AnInterruptedBatchResumesWithoutRedoingFinishedTrials) {
+  const auto base = std::filesystem::temp_directory_path() / "tov_cli_resume";
+  std::filesystem::remove_all(base);
+  const std::string common = scenario("exp2_T3.yaml") + " --trials 3 --seed 2 --threads 1";
+  runOk(common + " --out " + (base / "whole").string());
+  // Killed (SIGKILL, no chance to tidy up) part-way through.
+  const std::string cut = (base / "cut").string();
+  std::system(("timeout -s KILL 1.5 " + std::string(TOVSIM_EXE) + " run " + common + " --out " + cut +
+               " > /dev/null 2>&1").c_str());
+  int finished = 0;
+  if (std::filesystem::exists(base / "cut" / "jobs"))
+    for (const auto& e : std::filesystem::directory_iterator(base / "cut" / "jobs"))
+      finished += e.path().extension() == ".json";
+  ASSERT_GT(finished, 0) << "nothing finished before the kill: lengthen the timeout";
+  ASSERT_LT(finished, 6) << "everything finished before the kill: shorten the timeout";
+  EXPECT_FALSE(std::filesystem::exists(base / "cut" / "trials.csv"));
+  const CliRun r = tovsim("run " + common + " --out " + cut);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("resuming: " + std::to_string(finished) + " of 6"), std::string::npos) << r.err;
+  EXPECT_EQ(fileBytes(base / "whole" / "trials.csv"), fileBytes(base / "cut" / "trials.csv"));
+  EXPECT_EQ(fileBytes(base / "whole" / "summary.json"), fileBytes(base / "cut" / "summary.json"));
+  // A different batch into the same folder is refused, not mixed in.
+  expectOneLineError(tovsim("run " + scenario("exp2_T3.yaml") + " --trials 3 --seed 3 --out " + cut));
+}
+
+TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
+  // T2 with the box where DESIGN.md puts it (x = 0.60): the unguided person's top-down grasp
+  // takes q5 past its limit, so the robot cannot execute it.
+  std::string extra;
+  const std::string file = scenarioCopy("exp2_T2.yaml", "tov_cli_t2_far.yaml", "");
+  {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    yaml.replace(yaml.find("pose: [0.45"), 11, "pose: [0.60");
+    yaml.replace(yaml.find("conditions: [unguided, guided]"), 30, "conditions: [unguided]");
+    std::ofstream(file) << yaml;
+  }
+  const auto out = std::filesystem::temp_directory_path() / "tov_cli_failed";
+  std::filesystem::remove_all(out);
+  runOk(file + " --trials 2 --out " + out.string());
+  const std::string csv = fileBytes(out / "trials.csv");
+  EXPECT_NE(csv.find(",unguided,failed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("joint_limit"), std::string::npos) << csv;
+  const nlohmann::json s = nlohmann::json::parse(fileBytes(out / "summary.json"));
+  EXPECT_EQ(s["conditions"]["unguided"]["trials"], 2);
+  EXPECT_GE(s["conditions"]["unguided"]["failed"].get<int>(), 1);
+  EXPECT_EQ(s["conditions"]["unguided"]["errors"], 0);
 }
 
 }  // namespace

@@ -92,16 +92,22 @@ TEST_F(HapticTrial, NoiseModelledHumanEndsWithALowerHWithCuesOnT1AndT2) {
   }
 }
 
+std::string csvOf(const std::vector<HapticJob>& jobs, const std::vector<HapticTrialResult>& r) {
+  std::vector<TrialRecord> records;
+  for (size_t j = 0; j < jobs.size(); ++j) records.push_back(makeRecord(jobs[j], r[j], true));
+  return trialsCsv(records);
+}
+
 TEST_F(HapticTrial, ResultsDoNotDependOnTheThreadCount) {
   const ExecutionSetup ex = setup("exp2_T1.yaml");
   const std::vector<HapticJob> jobs = hapticJobs(ex.scenario(), 2);
   const std::vector<HapticTrialResult> one = runHapticBatch(ex, jobs, 9, 1);
   const std::vector<HapticTrialResult> two = runHapticBatch(ex, jobs, 9, 2);
-  EXPECT_EQ(hapticTrialsCsv(jobs, one), hapticTrialsCsv(jobs, two));
+  EXPECT_EQ(csvOf(jobs, one), csvOf(jobs, two));
   for (size_t j = 0; j < jobs.size(); ++j) EXPECT_EQ(hapticTraceCsv(one[j].trace), hapticTraceCsv(two[j].trace));
   // And a different seed is a different person.
   const std::vector<HapticTrialResult> other = runHapticBatch(ex, jobs, 10, 2);
-  EXPECT_NE(hapticTrialsCsv(jobs, one), hapticTrialsCsv(jobs, other));
+  EXPECT_NE(csvOf(jobs, one), csvOf(jobs, other));
 }
 
 }  // namespace

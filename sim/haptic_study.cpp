@@ -1,0 +1,262 @@
+#include "sim/haptic_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "sim/atomic_file.hpp"
+#include "sim/execution_setup.hpp"
+#include "sim/haptic_render.hpp"
+#include "sim/run_command.hpp"
+#include "sim/scenario.hpp"
+
+namespace tov {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string jobStem(const HapticJob& job) { return std::to_string(job.trial) + "_" + conditionName(job.condition); }
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+nlohmann::json batchJson(const Scenario& sc, const StudyArgs& args) {
+  nlohmann::json conditions = nlohmann::json::array();
+  for (CueCondition c : sc.haptic.conditions) conditions.push_back(conditionName(c));
+  return {{"scenario", fs::absolute(args.scenario).lexically_normal().string()},
+          {"name", sc.name},
+          {"seed", args.seed},
+          {"trials", args.trials},
+          {"conditions", conditions},
+          {"shard", {args.shard_index, args.shard_count}}};
+}
+
+/// The batch description without the shard (what all shards of one batch share).
+nlohmann::json withoutShard(nlohmann::json j) {
+  j.erase("shard");
+  return j;
+}
+
+/// Job order: trial-major, conditions in the scenario's order.
+void sortRecords(std::vector<TrialRecord>& records, const nlohmann::json& conditions) {
+  auto rank = [&](CueCondition c) {
+    for (size_t i = 0; i < conditions.size(); ++i)
+      if (conditions[i].get<std::string>() == conditionName(c)) return static_cast<int>(i);
+    return 99;
+  };
+  std::sort(records.begin(), records.end(), [&](const TrialRecord& a, const TrialRecord& b) {
+    return a.trial != b.trial ? a.trial < b.trial : rank(a.condition) < rank(b.condition);
+  });
+}
+
+nlohmann::json summaryFor(const std::vector<TrialRecord>& records, const nlohmann::json& batch) {
+  nlohmann::json summary = hapticSummaryJson(records);
+  summary["scenario"] = batch["name"];
+  summary["seed"] = batch["seed"];
+  summary["trials"] = batch["trials"];
+  return summary;
+}
+
+std::string duration(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  return buf;
+}
+
+}  // namespace
+
+void parseShard(const std::string& text, const std::string& what, int& index, int& count) {
+  const size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument(text);
+    size_t a = 0, b = 0;
+    index = std::stoi(text.substr(0, slash), &a);
+    count = std::stoi(text.substr(slash + 1), &b);
+    if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument(text);
+  } catch (const std::exception&) {
+    throw ConfigError(what + ": expected K/N (shard K of N, 0 <= K < N), got '" + text + "'");
+  }
+  if (count < 1 || index < 0 || index >= count)
+    throw ConfigError(what + ": need 0 <= K < N, got '" + text + "'");
+}
+
+StudyOutcome runStudy(const StudyArgs& args) {
+  if (args.trials < 1) throw ConfigError("--trials must be at least 1");
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(args.scenario));
+  const Scenario& sc = ex.scenario();
+  if (!sc.haptic.present) throw ConfigError(sc.file + ": no 'haptic' section: no haptic trials to run");
+  const auto start = std::chrono::steady_clock::now();
+
+  // The batch this folder holds: a new one, or the same one to resume.
+  const nlohmann::json batch = batchJson(sc, args);
+  const fs::path out(args.out_dir), batch_file = out / "batch.json", jobs_dir = out / "jobs";
+  if (fs::exists(batch_file)) {
+    nlohmann::json existing;
+    try {
+      existing = nlohmann::json::parse(readText(batch_file));
+    } catch (const std::exception&) {
+      throw ConfigError(batch_file.string() + ": unreadable; remove it or choose another --out");
+    }
+    if (existing != batch)
+      throw ConfigError(args.out_dir + " holds another batch (" + existing.dump() +
+                        "); choose another --out or remove it");
+  } else {
+    writeFileAtomic(batch_file.string(), batch.dump(2) + "\n");
+  }
+
+  std::vector<HapticJob> mine;
+  for (const HapticJob& job : hapticJobs(sc, args.trials))
+    if (job.trial % args.shard_count == args.shard_index) mine.push_back(job);
+
+  StudyOutcome outcome;
+  std::vector<TrialRecord> records(mine.size());
+  std::vector<bool> done(mine.size(), false);
+  std::vector<HapticJob> todo;
+  std::vector<size_t> todo_slot;
+  for (size_t i = 0; i < mine.size(); ++i) {
+    const fs::path f = jobs_dir / (jobStem(mine[i]) + ".json");
+    if (fs::exists(f)) {
+      try {
+        records[i] = recordFromJson(nlohmann::json::parse(readText(f)));
+        done[i] = true;
+        ++outcome.resumed;
+        continue;
+      } catch (const std::exception&) {
+        // A damaged record (cannot happen with atomic writes, but a disk can fill): redo it.
+      }
+    }
+    todo.push_back(mine[i]);
+    todo_slot.push_back(i);
+  }
+  if (outcome.resumed > 0 && !args.quiet)
+    std::cerr << "resuming: " << outcome.resumed << " of " << mine.size() << " trials already done\n";
+
+  const bool executes = sc.haptic.execute;
+  size_t finished = 0;
+  auto finish = [&](size_t t, const HapticTrialResult& r, double seconds) {
+    const HapticJob& job = todo[t];
+    const std::string stem = jobStem(job);
+    writeFileAtomic((out / ("trace_" + stem + ".csv")).string(), hapticTraceCsv(r.trace));
+    if (!r.execution_trace.empty())
+      writeFileAtomic((out / ("execution_" + stem + ".csv")).string(), traceCsv(r.execution_trace));
+    TrialRecord rec = makeRecord(job, r, executes);
+    writeFileAtomic((jobs_dir / (stem + ".json")).string(), recordJson(rec).dump() + "\n");
+    records[todo_slot[t]] = std::move(rec);
+    done[todo_slot[t]] = true;
+    ++finished;
+    if (!args.quiet) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double rate = finished / std::max(elapsed, 1e-9);
+      std::cerr << "[" << finished << "/" << todo.size() << "] trial " << job.trial << " "
+                << conditionName(job.condition) << ": " << r.reason << ", H "
+                << (r.feasible ? std::to_string(r.H) : std::string("-")) << " (" << seconds << " s) | "
+                << rate << " trials/s, ETA " << duration((todo.size() - finished) / rate) << "\n";
+    }
+  };
+
+  if (args.render) {
+    const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
+    MjDataPtr data = makeData(ex.scene.model.get());
+    for (size_t t = 0; t < todo.size(); ++t) {
+      const auto t0 = std::chrono::steady_clock::now();
+      HapticTrialResult r;
+      try {
+        HapticTrialRenderer renderer(ex.scene, *ex.path, args.out_dir, "trial_" + jobStem(todo[t]));
+        std::unique_ptr<Operator> op = makeOperator(ex, todo[t], args.seed);
+        r = runHapticTrial(ex, data.get(), cue_model, *op, todo[t].condition,
+                           [&](const mjData* d, double time, const Cue& cue) { renderer.observe(d, time, cue); });
+        renderer.finish(data.get());
+      } catch (const std::exception& e) {
+        r = HapticTrialResult{};
+        r.condition = todo[t].condition;
+        r.reason = std::string("error: ") + e.what();
+      }
+      finish(t, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  } else {
+    runHapticBatch(ex, todo, args.seed, args.threads,
+                   [&](size_t t, const HapticTrialResult& r, double seconds) { finish(t, r, seconds); });
+  }
+  outcome.ran = static_cast<int>(todo.size());
+  outcome.records = records;
+
+  writeFileAtomic((out / "trials.csv").string(), trialsCsv(records));
+  writeFileAtomic((out / "summary.json").string(), summaryFor(records, batch).dump(2) + "\n");
+  outcome.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double simulated = 0.0;
+  for (const TrialRecord& r : records) simulated += r.approach_time;
+  const nlohmann::json timing = {{"wall_s", outcome.wall_seconds},
+                                 {"threads", args.render ? 1 : resolveThreads(args.threads, std::max<size_t>(1, todo.size()))},
+                                 {"ran", outcome.ran},
+                                 {"resumed", outcome.resumed},
+                                 {"approach_simulated_s", simulated}};
+  writeFileAtomic((out / "timing.json").string(), timing.dump(2) + "\n");
+  if (!args.quiet)
+    std::cerr << "wrote " << args.out_dir << "/{trials.csv,summary.json,trace_*,jobs/} (" << outcome.ran
+              << " run, " << outcome.resumed << " resumed) in " << outcome.wall_seconds << " s\n";
+  return outcome;
+}
+
+void mergeStudies(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
+  if (shard_dirs.empty()) throw ConfigError("merge: no shard folders given");
+  fs::create_directories(out_dir);
+  nlohmann::json common;
+  int count = -1;
+  std::set<int> shards;
+  std::vector<TrialRecord> records;
+  const fs::path out(out_dir);
+  for (const std::string& dir : shard_dirs) {
+    const fs::path batch_file = fs::path(dir) / "batch.json";
+    if (!fs::exists(batch_file)) throw ConfigError(dir + ": no batch.json: not a batch folder");
+    nlohmann::json b;
+    try {
+      b = nlohmann::json::parse(readText(batch_file));
+    } catch (const std::exception&) {
+      throw ConfigError(batch_file.string() + ": unreadable");
+    }
+    if (common.is_null()) common = withoutShard(b);
+    else if (withoutShard(b) != common) throw ConfigError(dir + ": a shard of another batch");
+    const int k = b["shard"][0].get<int>(), n = b["shard"][1].get<int>();
+    if (count >= 0 && n != count) throw ConfigError(dir + ": shard count " + std::to_string(n) + " differs");
+    count = n;
+    if (!shards.insert(k).second) throw ConfigError(dir + ": shard " + std::to_string(k) + " given twice");
+    if (fs::exists(fs::path(dir) / "jobs"))
+      for (const auto& entry : fs::directory_iterator(fs::path(dir) / "jobs")) {
+        if (entry.path().extension() != ".json") continue;
+        records.push_back(recordFromJson(nlohmann::json::parse(readText(entry.path()))));
+        fs::create_directories(out / "jobs");
+        fs::copy_file(entry.path(), out / "jobs" / entry.path().filename(), fs::copy_options::overwrite_existing);
+      }
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.is_regular_file() && (name.rfind("trace_", 0) == 0 || name.rfind("execution_", 0) == 0 ||
+                                      name.rfind("trial_", 0) == 0))
+        fs::copy_file(entry.path(), out / name, fs::copy_options::overwrite_existing);
+    }
+  }
+  if (static_cast<int>(shards.size()) != count)
+    throw ConfigError("merge: " + std::to_string(shards.size()) + " of " + std::to_string(count) + " shards given");
+  const int expected = common["trials"].get<int>() * static_cast<int>(common["conditions"].size());
+  if (static_cast<int>(records.size()) != expected)
+    throw ConfigError("merge: " + std::to_string(records.size()) + " of " + std::to_string(expected) +
+                      " trials finished; rerun the unfinished shards (they resume)");
+  sortRecords(records, common["conditions"]);
+  nlohmann::json batch = common;
+  batch["shard"] = {0, 1};
+  writeFileAtomic((out / "batch.json").string(), batch.dump(2) + "\n");
+  writeFileAtomic((out / "trials.csv").string(), trialsCsv(records));
+  writeFileAtomic((out / "summary.json").string(), summaryFor(records, batch).dump(2) + "\n");
+}
+
+}  // namespace tov
