@@ -69,7 +69,8 @@ haptic:
     translation: 0.2       # N per (unit of H per m): ~2 N at T1's intuitive grasp, clearly felt
     rotation: 0.02         # N m per (unit of H per rad)
   cue_tov:                 # the cue's TOV, evaluated at every haptic tick
-    samples: 50            # half the scoring samples: the tick stays well under 100 us
+    # 50 samples: T2's wrist motion is sharp; 20 samples would put dH/dx 15-30 % off.
+    samples: 50
     # On T2 the intuitive grasp ends within a few degrees of q5's limit, and small deviations
     # cross it: with hard limits there is no cue there at all. Soft limits plus a penalty within
     # 10 deg of each limit give a cue that steers the grasp back into range (beyond the paper).

@@ -69,5 +69,7 @@ haptic:
     translation: 0.2       # N per (unit of H per m): ~2 N at T1's intuitive grasp, clearly felt
     rotation: 0.02         # N m per (unit of H per rad)
   cue_tov:                 # the cue's TOV, evaluated at every haptic tick
-    samples: 50            # half the scoring samples: the tick stays well under 100 us
+    # 20 samples: on this smooth path H is within 0.01 % and dH/dx within 0.1 % of 100 samples
+    # (tovsim eval with samples 20 and 100 at two grasps), at 40 % of the cost per tick.
+    samples: 20
   trace_every: 20          # haptic ticks between trace rows

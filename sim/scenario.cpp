@@ -104,6 +104,7 @@ void readTov(YamlMap map, TovOptions& tov) {
   tov.near_singular_threshold =
       map.number("near_singular_threshold", tov.near_singular_threshold, 0.0, 1e3);
   tov.max_joint_step = map.number("max_joint_step", tov.max_joint_step, 1e-6, 10.0);
+  tov.ik.tolerance = map.number("ik_tolerance", tov.ik.tolerance, 1e-15, 1e-3);
   tov.joint_limits = map.choice("joint_limits", {"hard", "soft"}, "hard") == "hard";
   tov.joint_limit_margin =
       map.number("joint_limit_margin_deg", tov.joint_limit_margin * 180.0 / kPi, 0.0, 90.0) * kPi / 180.0;
