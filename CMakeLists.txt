@@ -67,6 +67,7 @@ add_library(tov_sim STATIC
   sim/haptic_render.cpp
   sim/haptic_study.cpp
   sim/commands.cpp
+  sim/reproduce.cpp
 )
 target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
 find_package(Threads REQUIRED)

@@ -35,6 +35,24 @@ PathSample ScrewPath::sample(double s) const {
   return screwSample(T_ro_start_, translation_, rotation_, std::clamp(s, 0.0, 1.0), 1.0);
 }
 
+ArcPath::ArcPath(const Pose& T_ro_start, const Vec3& centre, const Vec3& axis, double angle)
+    : T_ro_start_(T_ro_start), centre_(centre) {
+  if (!(axis.norm() > 1e-9)) throw std::invalid_argument("arc axis is zero");
+  rotation_ = axis.normalized() * angle;
+  const Vec3 r = T_ro_start.translation() - centre;
+  if (rotation_.cross(r).norm() < kMinMotion) throw std::invalid_argument("arc does not move the object");
+}
+
+PathSample ArcPath::sample(double s) const {
+  s = std::clamp(s, 0.0, 1.0);
+  PathSample out;
+  const Vec3 r = so3Exp(s * rotation_) * (T_ro_start_.translation() - centre_);
+  out.T_ro = makePose(centre_ + r, T_ro_start_.linear());
+  out.V_o.head<3>() = T_ro_start_.linear().transpose() * rotation_.cross(r);
+  out.V_o.tail<3>().setZero();
+  return out;
+}
+
 PiecewisePath::PiecewisePath(std::vector<Pose> waypoints, std::vector<double> knots)
     : waypoints_(std::move(waypoints)), knots_(std::move(knots)) {
   const size_t n = waypoints_.size();

@@ -41,6 +41,21 @@ class ScrewPath final : public ObjectPath {
   Vec3 rotation_;  // axis * angle, world frame
 };
 
+/// The object's centre moves along a circular arc: rotated by `angle` (rad) about the world-fixed
+/// line through `centre` along `axis`, uniformly in s, while the object keeps its orientation
+/// (paper Fig. 3: a half circle).
+class ArcPath final : public ObjectPath {
+ public:
+  /// Throws std::invalid_argument if the arc does not move the object.
+  ArcPath(const Pose& T_ro_start, const Vec3& centre, const Vec3& axis, double angle);
+  PathSample sample(double s) const override;
+
+ private:
+  Pose T_ro_start_;
+  Vec3 centre_;
+  Vec3 rotation_;  // axis * angle, world frame
+};
+
 /// A piecewise path through several poses: between consecutive waypoints the object moves as a
 /// ScrewPath (straight line for the centre, geodesic rotation). Knots are at given s values
 /// (strictly increasing from 0 to 1), by default uniform. At a knot, the twist is the one of the

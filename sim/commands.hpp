@@ -2,6 +2,7 @@
 // as one line on stderr and exit code 2.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -22,7 +23,12 @@ struct ReproduceArgs {
   std::string out_dir = "out/paper";
   std::string scenarios_dir;  ///< default: the source tree's scenarios/
   bool video = true;
+  int trials = 6;             ///< experiment 2: trials per path and condition (the paper's six)
+  int study_trials = 100;     ///< the larger study: virtual operators per path and condition
+  int threads = 0;            ///< 0: all cores
+  std::uint64_t seed = 1;
 };
+/// `tovsim reproduce` (sim/reproduce.cpp): every experiment and figure into out_dir.
 int runReproduce(const ReproduceArgs& args);
 
 /// The scenarios/ folder of the source tree this binary was built from.

@@ -93,7 +93,12 @@ void parseShard(const std::string& text, const std::string& what, int& index, in
 
 StudyOutcome runStudy(const StudyArgs& args) {
   if (args.trials < 1) throw ConfigError("--trials must be at least 1");
-  const ExecutionSetup ex = makeExecutionSetup(loadScenario(args.scenario));
+  Scenario loaded = loadScenario(args.scenario);
+  if (!args.traces) {
+    loaded.haptic.loop.trace_every = 0;
+    loaded.execution.config.trace_every = 0;
+  }
+  const ExecutionSetup ex = makeExecutionSetup(loaded);
   const Scenario& sc = ex.scenario();
   if (!sc.haptic.present) throw ConfigError(sc.file + ": no 'haptic' section: no haptic trials to run");
   const auto start = std::chrono::steady_clock::now();
@@ -147,8 +152,8 @@ StudyOutcome runStudy(const StudyArgs& args) {
   auto finish = [&](size_t t, const HapticTrialResult& r, double seconds) {
     const HapticJob& job = todo[t];
     const std::string stem = jobStem(job);
-    writeFileAtomic((out / ("trace_" + stem + ".csv")).string(), hapticTraceCsv(r.trace));
-    if (!r.execution_trace.empty())
+    if (args.traces) writeFileAtomic((out / ("trace_" + stem + ".csv")).string(), hapticTraceCsv(r.trace));
+    if (args.traces && !r.execution_trace.empty())
       writeFileAtomic((out / ("execution_" + stem + ".csv")).string(), traceCsv(r.execution_trace));
     TrialRecord rec = makeRecord(job, r, executes);
     writeFileAtomic((jobs_dir / (stem + ".json")).string(), recordJson(rec).dump() + "\n");

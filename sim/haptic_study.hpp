@@ -26,6 +26,7 @@ struct StudyArgs {
   int shard_count = 1;      ///< N
   bool render = false;      ///< a video and a still per trial (runs on one thread)
   bool quiet = false;       ///< no progress lines on stderr
+  bool traces = true;       ///< write trace_*.csv and execution_*.csv (large studies skip them)
 };
 
 struct StudyOutcome {

@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
                       "haptic trials: run shard K of N (0 <= K < N: trials k with k % N == K); default: "
                       "SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT if set, else all");
   run_cmd->add_flag("--render", run.render, "write a video and a still per trial");
+  bool no_traces = false;
+  run_cmd->add_flag("--no-traces", no_traces, "haptic trials: skip the per-trial trace files (large batches)");
 
   std::string merge_out;
   std::vector<std::string> merge_shards;
@@ -46,6 +48,14 @@ int main(int argc, char** argv) {
   reproduce_cmd->add_option("--scenarios", reproduce.scenarios_dir, "scenario folder (default: the source tree's)");
   bool no_video = false;
   reproduce_cmd->add_flag("--no-video", no_video, "skip the videos");
+  reproduce_cmd->add_option("--trials", reproduce.trials, "experiment 2: trials per path and condition")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  reproduce_cmd->add_option("--study-trials", reproduce.study_trials,
+                            "the larger study: virtual operators per path and condition")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  reproduce_cmd->add_option("--threads", reproduce.threads, "worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  reproduce_cmd->add_option("--seed", reproduce.seed, "batch seed")->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -58,7 +68,10 @@ int main(int argc, char** argv) {
     return tov::kExitBadInput;
   }
   if (*eval_cmd) return tov::runEval(eval);
-  if (*run_cmd) return tov::runRun(run);
+  if (*run_cmd) {
+    run.traces = !no_traces;
+    return tov::runRun(run);
+  }
   if (*merge_cmd) return tov::guardedCommand([&] {
     tov::mergeStudies(merge_out, merge_shards);
     std::cerr << "merged " << merge_shards.size() << " shards into " << merge_out << "\n";

@@ -32,9 +32,11 @@ const char* kTrialsHeader =
     "trial,refused,grasped,arrived,reason,predicted_H,predicted_mean_joint_speed_rad_s,"
     "mean_joint_speed_rad_s,joint_speed_integral_rad,peak_joint_speed_rad_s,max_tcp_error_m,"
     "mean_tcp_error_m,max_slip_position_m,max_slip_angle_deg,final_position_error_m,"
-    "final_angle_error_deg,joint_limit_events,contact_loss_events,sim_time_s,wall_time_s\n";
+    "final_angle_error_deg,joint_limit_events,contact_loss_events,sim_time_s\n";
 
-std::string trialRow(int k, const ExecutionResult& r, double wall) {
+/// One row of trials.csv: results only (the wall time goes to summary.json), so that two runs
+/// write the same bytes.
+std::string trialRow(int k, const ExecutionResult& r) {
   std::ostringstream out;
   out.precision(10);
   out << k << "," << r.refused << "," << r.grasped << "," << r.arrived << "," << csvQuote(r.reason) << ","
@@ -42,7 +44,7 @@ std::string trialRow(int k, const ExecutionResult& r, double wall) {
       << r.joint_speed_integral << "," << r.peak_joint_speed << "," << r.max_tcp_error << "," << r.mean_tcp_error
       << "," << r.max_slip_position << "," << r.max_slip_angle_deg << "," << r.final_position_error << ","
       << r.final_angle_error_deg << "," << r.joint_limit_events << "," << r.contact_loss_events << ","
-      << r.sim_time << "," << wall << "\n";
+      << r.sim_time << "\n";
   return out.str();
 }
 
@@ -147,7 +149,7 @@ std::vector<ExecutionResult> executeTrials(const RunArgs& args) {
                                 : StepObserver());
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (renderer) renderer->finish(data);
-      trials_csv += trialRow(k, r, wall);
+      trials_csv += trialRow(k, r);
       results.push_back(r);
       nlohmann::json j = resultJson(r);
       j["trial"] = k;
@@ -174,6 +176,7 @@ int runRun(const RunArgs& args) {
       study.seed = args.seed;
       study.threads = args.threads;
       study.render = args.render;
+      study.traces = args.traces;
       shardFromArgs(args, study.shard_index, study.shard_count);
       runStudy(study);
     } else

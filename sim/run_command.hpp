@@ -20,6 +20,7 @@ struct RunArgs {
   int threads = 0;         ///< haptic trials: 0 = all cores
   std::optional<std::string> shard;  ///< haptic trials: "K/N" (default: Slurm's array task, or all)
   bool render = false;
+  bool traces = true;      ///< haptic trials: write the per-trial traces
 };
 
 /// Runs the trials and writes their results; throws on bad input (ConfigError, ModelError).

@@ -33,8 +33,13 @@ void readObject(YamlMap map, ObjectConfig& object) {
 }
 
 void readPath(YamlMap map, PathConfig& path) {
-  path.type = map.choice("type", {"screw", "piecewise"}, path.type);
-  if (path.type == "screw") {
+  path.type = map.choice("type", {"screw", "piecewise", "arc"}, path.type);
+  if (path.type == "arc") {
+    const std::vector<double> c = map.numbers("centre", 3);
+    path.centre = {c[0], c[1], c[2]};
+    path.rotation_axis = map.direction("rotation_axis");
+    path.rotation_deg = map.number("rotation_deg", -3600.0, 3600.0);
+  } else if (path.type == "screw") {
     const std::vector<double> t = map.numbers("translation", 3);
     path.translation = {t[0], t[1], t[2]};
     path.rotation_deg = map.number("rotation_deg", 0.0, -3600.0, 3600.0);
@@ -287,6 +292,11 @@ Scenario loadScenario(const std::string& file) {
 std::unique_ptr<ObjectPath> makeObjectPath(const Scenario& sc) {
   const Pose T_ro0 = poseFromArray(sc.object.pose);
   const PathConfig& p = sc.path;
+  if (p.type == "arc") {
+    return std::make_unique<ArcPath>(T_ro0, Vec3(p.centre[0], p.centre[1], p.centre[2]),
+                                     Vec3(p.rotation_axis[0], p.rotation_axis[1], p.rotation_axis[2]),
+                                     p.rotation_deg * kPi / 180.0);
+  }
   if (p.type == "screw") {
     return std::make_unique<ScrewPath>(T_ro0, Vec3(p.translation[0], p.translation[1], p.translation[2]),
                                        Vec3(p.rotation_axis[0], p.rotation_axis[1], p.rotation_axis[2]),

@@ -33,7 +33,7 @@ struct ObjectConfig {
 
 struct PathConfig {
   /// "screw": straight translation + rotation about a world axis through the object centre;
-  /// "piecewise": screw segments through waypoints.
+  /// "piecewise": screw segments through waypoints; "arc": the centre on a circular arc.
   std::string type = "screw";
   std::array<double, 3> translation{0.0, 0.0, 0.0};  ///< m, world frame
   std::array<double, 3> rotation_axis{0.0, 0.0, 1.0};
@@ -42,6 +42,9 @@ struct PathConfig {
   /// including s = 0 for the initial pose).
   std::vector<Pose7> waypoints;
   std::vector<double> knots;
+  /// arc: the object's centre turns by rotation_deg about rotation_axis through `centre` (world,
+  /// m), the object keeping its orientation.
+  std::array<double, 3> centre{0.0, 0.0, 0.0};
 };
 
 /// Post-grasp execution in MuJoCo (optional `execution:` section; `tovsim run` needs it).

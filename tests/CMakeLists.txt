@@ -19,6 +19,7 @@ add_executable(tov_tests
   test_grasp_admissibility.cpp
   test_operators.cpp
   test_haptic_trial.cpp
+  test_scenarios_smoke.cpp
   test_haptic_loop.cpp
   test_render.cpp
 )

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -158,21 +159,60 @@ TEST(Cli, HelpListsTheSubcommands) {
   EXPECT_NE(r.out.find("reproduce"), std::string::npos);
 }
 
-TEST(Cli, ReproduceWritesTheTable) {
-  const std::string out = (std::filesystem::temp_directory_path() / "tov_cli_reproduce").string();
-  std::filesystem::remove_all(out);
-  const CliRun r = tovsim("reproduce --no-video --out " + out);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(std::filesystem::exists(out + "/tov_intuitive.csv"));
+/// Every .csv file under `dir`, relative path -> bytes.
+std::map<std::string, std::string> csvFiles(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.path().extension() != ".csv") continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    files[std::filesystem::relative(e.path(), dir).string()] = s.str();
+  }
+  return files;
+}
+
+TEST(Cli, ReproduceWritesEveryResultAndTwoRunsGiveIdenticalCsvs) {
+  // Small sizes keep the test quick; the default run is 6 and 100 trials per path and condition.
+  const auto base = std::filesystem::temp_directory_path() / "tov_cli_reproduce";
+  std::filesystem::remove_all(base);
+  for (const char* run : {"a", "b"}) {
+    const CliRun r = tovsim("reproduce --no-video --trials 2 --study-trials 3 --out " + (base / run).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string out = (base / "a").string();
   std::ifstream in(out + "/summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   for (const char* p : {"T1", "T2", "T3"}) {
     EXPECT_TRUE(j["intuitive"].contains(p)) << p;
     EXPECT_TRUE(j["execution"][p]["arrived"].get<bool>()) << p;
+    for (const char* key : {"H_reduction_pct", "jointvel_reduction_pct"}) {
+      EXPECT_TRUE(j["exp2"][p].contains(key)) << p << " " << key;
+      EXPECT_TRUE(j["study"][p].contains(key)) << p << " " << key;
+    }
+    EXPECT_EQ(j["exp2"][p]["conditions"]["guided"]["trials"], 2);
+    EXPECT_EQ(j["study"][p]["conditions"]["unguided"]["trials"], 3);
   }
-  EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
-  EXPECT_TRUE(std::filesystem::exists(out + "/execution/T1/trials.csv"));
+  EXPECT_LT(j["exp1"]["H_end"].get<double>(), j["exp1"]["H_start"].get<double>());
   expectAllFinite(j);
+  for (const char* f : {"fig2_planar_line", "fig3_planar_arc", "fig4_exp1", "fig5_exp2", "fig6_grasps",
+                        "ablation_gradient"})
+    for (const char* ext : {".png", ".pdf"})
+      EXPECT_TRUE(std::filesystem::exists(out + "/figures/" + f + ext)) << f << ext;
+  std::ifstream report_in(out + "/report.md");
+  std::stringstream report;
+  report << report_in.rdbuf();
+  EXPECT_NE(report.str().find("| path | H reduction % | mean joint speed reduction % | paper's numbers"),
+            std::string::npos);
+  EXPECT_NE(report.str().find("figures/fig5_exp2.png"), std::string::npos);
+  // Two runs: the same CSV files, byte for byte.
+  const auto a = csvFiles(base / "a"), b = csvFiles(base / "b");
+  EXPECT_GT(a.size(), 30u);
+  EXPECT_EQ(a.size(), b.size());
+  for (const auto& [name, bytes] : a) {
+    ASSERT_TRUE(b.count(name)) << name;
+    EXPECT_EQ(bytes, b.at(name)) << name;
+  }
 }
 
 }  // namespace

@@ -42,6 +42,22 @@ TEST(ObjectPath, PiecewisePathPassesThroughWaypointsWithExactTwists) {
   }
 }
 
+TEST(ObjectPath, ArcPathRunsAHalfCircleKeepingItsOrientation) {
+  // Centre 0.2 m from the start along -x, half a turn about world y.
+  const Vec3 centre = kStart.translation() - Vec3(0.2, 0.0, 0.0);
+  ArcPath path(kStart, centre, Vec3(0, 1, 0), M_PI);
+  const Pose end = path.sample(1.0).T_ro;
+  EXPECT_TRUE(test::matricesNear(end.translation(), Vec3(centre.x() - 0.2, centre.y(), centre.z()), 1e-15));
+  EXPECT_TRUE(test::matricesNear(Mat3(end.linear()), Mat3(kStart.linear()), 1e-15));
+  for (double s : {0.0, 0.25, 0.5, 0.8, 1.0}) {
+    EXPECT_NEAR((path.sample(s).T_ro.translation() - centre).norm(), 0.2, 1e-15) << "s = " << s;
+    const double ds = s == 0.0 || s == 1.0 ? 0.0 : 1e-6;
+    if (ds > 0) EXPECT_TRUE(test::matricesNear(path.sample(s).V_o, numericTwist(path, s), 1e-8)) << "s = " << s;
+    EXPECT_NEAR(path.sample(s).V_o.head<3>().norm(), 0.2 * M_PI, 1e-12);  // constant speed pi r
+  }
+  EXPECT_THROW(ArcPath(kStart, kStart.translation(), Vec3(0, 1, 0), M_PI), std::invalid_argument);
+}
+
 TEST(ObjectPath, RejectsPathsThatDoNotMove) {
   EXPECT_THROW(ScrewPath(kStart, Vec3::Zero(), Vec3(0, 0, 1), 0.0), std::invalid_argument);
   EXPECT_THROW(PiecewisePath({kStart, kStart}), std::invalid_argument);

@@ -1,0 +1,368 @@
+#!/usr/bin/env python3
+"""Figures, statistics and report.md of `tovsim reproduce` (Debian's python3-matplotlib, numpy,
+scipy). Reads only the files tovsim wrote into DIR; writes DIR/figures/*.png and *.pdf,
+DIR/stats.json and DIR/report.md.
+
+    python3 renders/plot_figures.py DIR
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy import stats as sstats  # noqa: E402
+
+PATHS = ["T1", "T2", "T3"]
+COLOURS = {"unguided": "#4c72b0", "guided": "#dd8452"}
+PAPER = {"T1": (40, 25), "T2": (87, 63), "T3": (0, 0)}
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def num(v):
+    return float(v) if v not in ("", None) else math.nan
+
+
+def save(fig, out, name):
+    os.makedirs(os.path.join(out, "figures"), exist_ok=True)
+    for ext in ("png", "pdf"):
+        fig.savefig(os.path.join(out, "figures", f"{name}.{ext}"), dpi=130, bbox_inches="tight")
+    plt.close(fig)
+
+
+def quat_to_R(w, x, y, z):
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def figure2(out):
+    r = rows(os.path.join(out, "fig2", "fig2.csv"))
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4.8), gridspec_kw={"width_ratios": [1.1, 1]})
+    picks = np.linspace(0, len(r) - 1, 7).astype(int)
+    t = np.linspace(0, 2 * np.pi, 100)
+    for i in picks:
+        p = r[i]
+        ex, ez, tx, tz = num(p["elbow_x_m"]), num(p["elbow_z_m"]), num(p["tcp_x_m"]), num(p["tcp_z_m"])
+        ax.plot([0, ex, tx], [0, ez, tz], "-o", color="0.45", lw=2, ms=4)
+        a1 = np.array([num(p["axis1_x"]), num(p["axis1_z"])])
+        a2 = np.array([num(p["axis2_x"]), num(p["axis2_z"])])
+        scale = 0.12
+        e = scale * (np.outer(a1, np.cos(t)) + np.outer(a2, np.sin(t)))
+        ax.plot(tx + e[0], tz + e[1], color="#2a9d8f", lw=1.2)
+        ax.plot([tx - scale * a1[0], tx + scale * a1[0]], [tz - scale * a1[1], tz + scale * a1[1]], color="#2a9d8f", lw=0.8)
+        ax.plot([tx - scale * a2[0], tx + scale * a2[0]], [tz - scale * a2[1], tz + scale * a2[1]], color="#2a9d8f", lw=0.8)
+        rad = num(p["radius"]) * scale
+        ax.annotate("", xy=(tx, tz + rad), xytext=(tx, tz), arrowprops=dict(arrowstyle="->", color="#e76f51", lw=1.6))
+    xs = [num(p["tcp_x_m"]) for p in r]
+    zs = [num(p["tcp_z_m"]) for p in r]
+    ax.plot(xs, zs, ":", color="red", lw=2, label="end-effector path")
+    ax.plot([], [], color="#2a9d8f", label="velocity manipulability ellipse (x0.12)")
+    ax.plot([], [], color="#e76f51", label="TOV radius a(s) along the motion")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    ax.set_title("2-link arm on a vertical line")
+    ax.legend(loc="lower left", fontsize=8)
+    s = [num(p["s"]) for p in r]
+    ax2.plot(s, [num(p["radius"]) for p in r], color="#e76f51", label="a(s) = 1/|J^-1 u|")
+    ax2.plot(s, [math.hypot(num(p["axis1_x"]), num(p["axis1_z"])) for p in r], "--", color="#2a9d8f", label="major semi-axis")
+    ax2.plot(s, [math.hypot(num(p["axis2_x"]), num(p["axis2_z"])) for p in r], ":", color="#2a9d8f", label="minor semi-axis")
+    ax2.set_xlabel("s")
+    ax2.set_ylabel("m/s per rad/s")
+    ax2.set_title("ellipse axes and TOV radius along the path")
+    ax2.legend(fontsize=8)
+    save(fig, out, "fig2_planar_line")
+
+
+def figure3(out):
+    r = [p for p in rows(os.path.join(out, "fig3", "fig3.csv")) if p["feasible"] == "1"]
+    x = np.array([num(p["grasp_x_m"]) for p in r])
+    a = np.array([num(p["avg_radius"]) for p in r])
+    j = np.array([num(p["joint_velocity_integral_rad"]) for p in r])
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    ax.plot(x, a, color="#2a9d8f", label="mean TOV radius (left axis)")
+    ax.axvline(x[np.argmax(a)], color="#2a9d8f", ls="--", lw=1)
+    ax.set_xlabel("grasp position along the rectangle's top edge (m)")
+    ax.set_ylabel("mean a(s)")
+    ax2 = ax.twinx()
+    ax2.plot(x, j, color="#e76f51", label="joint-velocity integral (right axis)")
+    ax2.axvline(x[np.argmin(j)], color="#e76f51", ls=":", lw=1.5)
+    ax2.set_ylabel("integral of |dq/ds| ds (rad)")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper center")
+    ax.set_title("2-link arm, rectangle on a half circle: the two optima nearly coincide")
+    save(fig, out, "fig3_planar_arc")
+    return {"argmax_mean_radius_x": float(x[np.argmax(a)]), "argmin_joint_velocity_integral_x": float(x[np.argmin(j)])}
+
+
+def figure4(out):
+    r = rows(os.path.join(out, "exp1", "trace_0_guided.csv"))
+    t = [num(p["t_s"]) for p in r]
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(t, [num(p["H"]) for p in r], color="#264653", label="H (left axis)")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("H")
+    ax2 = ax.twinx()
+    ax2.plot(t, [num(p["joint_velocity_integral_rad"]) for p in r], color="#e76f51", label="joint-velocity integral (right axis)")
+    ax2.set_ylabel("rad")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=8)
+    ax.set_title("Experiment 1: passively following the cues (T1)")
+    save(fig, out, "fig4_exp1")
+
+
+def ablation(out):
+    r = rows(os.path.join(out, "exp1", "ablation.csv"))
+    t = [num(p["t_s"]) for p in r]
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4))
+    ax.plot(t, [num(p["angle_between_gradients_deg"]) for p in r], color="#6d597a", label="6-D")
+    ax.plot(t, [num(p["translation_angle_deg"]) for p in r], "--", color="#6d597a", label="translation part")
+    ax.plot(t, [num(p["rotation_angle_deg"]) for p in r], ":", color="#6d597a", label="rotation part")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("degrees")
+    ax.set_title("angle between the exact and the eq. (16) gradient")
+    ax.legend(fontsize=8)
+    ax2.plot(t, [num(p["H_exact_run"]) for p in r], color="#264653", label="cue from the exact gradient")
+    ax2.plot(t, [num(p["H_paper_run"]) for p in r], "--", color="#e9c46a", label="cue from eq. (16)")
+    ax2.set_xlabel("time (s)")
+    ax2.set_ylabel("H")
+    ax2.set_title("H while following each cue")
+    ax2.legend(fontsize=8)
+    save(fig, out, "ablation_gradient")
+
+
+def trial_table(out, sub, path):
+    return rows(os.path.join(out, sub, path, "trials.csv"))
+
+
+def values(tr, condition, key, need):
+    return [num(p[key]) for p in tr if p["condition"] == condition and all(p[k] == "1" for k in need)]
+
+
+def figure5(out):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    width = 0.35
+    for k, (key, need, label) in enumerate([("mean_joint_speed_rad_s", ["executed"], "mean joint speed (rad/s)"),
+                                            ("H", ["admissible", "feasible"], "H")]):
+        ax = axes[k]
+        for c, cond in enumerate(["unguided", "guided"]):
+            means, stds, ns = [], [], []
+            for path in PATHS:
+                v = values(trial_table(out, "exp2", path), cond, key, need)
+                means.append(np.mean(v) if v else 0.0)
+                stds.append(np.std(v, ddof=1) if len(v) > 1 else 0.0)
+                ns.append(len(v))
+            pos = np.arange(len(PATHS)) + (c - 0.5) * width
+            ax.bar(pos, means, width, yerr=stds, capsize=4, color=COLOURS[cond], label=f"{cond}")
+            total = len([p for p in trial_table(out, "exp2", PATHS[0]) if p["condition"] == cond])
+            for x, m, n in zip(pos, means, ns):
+                ax.text(x, m, f"n={n}", ha="center", va="bottom", fontsize=7)
+        ax.set_xticks(np.arange(len(PATHS)))
+        ax.set_xticklabels(PATHS)
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8)
+    axes[0].set_title("mean joint speed over the post-grasp path")
+    axes[1].set_title("H of the chosen grasp (feasible grasps)")
+    fig.suptitle("Experiment 2: mean and standard deviation over the trials, without and with cues")
+    save(fig, out, "fig5_exp2")
+
+
+def figure6(out, summary):
+    """Per path: the chosen grasps over the box seen from above (object frame x-y) and from the
+    side (x-z, with the approach axis of each grasp), and the post-grasp path (world y-z)."""
+    fig, axes = plt.subplots(3, 3, figsize=(13, 10), gridspec_kw={"width_ratios": [1.3, 1.3, 1]})
+    L, W, Hh = 0.20, 0.05, 0.05
+    for r_i, path in enumerate(PATHS):
+        tr = trial_table(out, "exp2", path)
+        obj = rows(os.path.join(out, "exp2", path, "path.csv"))
+        top, side, world = axes[r_i]
+        top.add_patch(plt.Rectangle((-L / 2, -W / 2), L, W, fill=False, color="#1d3557", lw=1.5))
+        side.add_patch(plt.Rectangle((-L / 2, -Hh / 2), L, Hh, fill=False, color="#1d3557", lw=1.5))
+        side.axhline(-Hh / 2, color="0.6", lw=3)  # the table
+        for p in tr:
+            cond = p["condition"]
+            t = np.array([num(p["grasp_x_m"]), num(p["grasp_y_m"]), num(p["grasp_z_m"])])
+            R = quat_to_R(num(p["grasp_qw"]), num(p["grasp_qx"]), num(p["grasp_qy"]), num(p["grasp_qz"]))
+            ok = p["feasible"] == "1" and p["admissible"] == "1"
+            colour = COLOURS[cond]
+            marker = "o" if ok else "x"
+            top.scatter(t[0], t[1], color=colour, marker=marker, s=40, zorder=3)
+            a = -0.05 * R[:, 2]
+            side.plot([t[0], t[0] + a[0]], [t[2], t[2] + a[2]], color=colour, lw=1.5)
+            side.scatter(t[0], t[2], color=colour, marker=marker, s=40, zorder=3)
+        for ax in (top, side):
+            ax.set_xlim(-0.13, 0.13)
+            ax.set_aspect("equal")
+        top.set_ylim(-0.05, 0.05)
+        side.set_ylim(-0.04, 0.09)
+        top.set_ylabel(f"{path}\ny in the object (m)")
+        side.set_ylabel("z in the object (m)")
+        cx, cy, cz = num(obj[0]["x_m"]), num(obj[0]["y_m"]), num(obj[0]["z_m"])
+        world.plot([num(q["y_m"]) for q in obj], [num(q["z_m"]) for q in obj], ":", color="red", lw=2.5)
+        world.add_patch(plt.Rectangle((cy - W / 2, cz - Hh / 2), W, Hh, fill=False, color="#1d3557", lw=1.5))
+        world.set_aspect("equal")
+        world.set_xlabel("world y (m)")
+        world.set_ylabel("world z (m)")
+        if r_i == 0:
+            top.set_title("grasp positions, from above")
+            side.set_title("from the side, with the approach axis")
+            world.set_title("post-grasp path of the object centre")
+    for ax in axes[-1, :2]:
+        ax.set_xlabel("x along the box, object frame (m)")
+    handles = [plt.Line2D([], [], color=COLOURS[c], marker="o", ls="", label=f"{c}") for c in ("unguided", "guided")]
+    handles.append(plt.Line2D([], [], color="0.3", marker="x", ls="", label="infeasible for the robot"))
+    fig.legend(handles=handles, loc="upper right")
+    fig.suptitle("Experiment 2: the grasps chosen without and with cues")
+    save(fig, out, "fig6_grasps")
+
+
+def paired(tr, key, need):
+    by = {}
+    for p in tr:
+        if all(p[k] == "1" for k in need):
+            by.setdefault(int(p["trial"]), {})[p["condition"]] = num(p[key])
+    pairs = [(v["unguided"], v["guided"]) for v in by.values() if "unguided" in v and "guided" in v]
+    return np.array(pairs).reshape(-1, 2)
+
+
+def study_stats(out):
+    result = {}
+    for path in PATHS:
+        tr = trial_table(out, "study", path)
+        entry = {}
+        for key, need, name in [("H", ["admissible", "feasible"], "H"),
+                                ("mean_joint_speed_rad_s", ["executed"], "mean_joint_speed")]:
+            pr = paired(tr, key, need)
+            e = {"pairs": int(len(pr))}
+            if len(pr) >= 3:
+                d = pr[:, 0] - pr[:, 1]
+                e["mean_difference"] = float(np.mean(d))
+                e["paired_t_p"] = float(sstats.ttest_rel(pr[:, 0], pr[:, 1]).pvalue)
+                e["wilcoxon_p"] = float(sstats.wilcoxon(pr[:, 0], pr[:, 1]).pvalue) if np.any(d != 0) else 1.0
+            entry[name] = e
+        n_cond = {c: len([p for p in tr if p["condition"] == c]) for c in ("unguided", "guided")}
+        feas = {c: len([p for p in tr if p["condition"] == c and p["feasible"] == "1" and p["admissible"] == "1"])
+                for c in ("unguided", "guided")}
+        entry["trials"] = n_cond
+        entry["feasible"] = feas
+        # Feasibility: exact (Fisher) test of guided against unguided.
+        table = [[feas["guided"], n_cond["guided"] - feas["guided"]], [feas["unguided"], n_cond["unguided"] - feas["unguided"]]]
+        entry["feasibility_fisher_p"] = float(sstats.fisher_exact(table)[1])
+        result[path] = entry
+    return result
+
+
+def fmt(v, digits=1):
+    return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
+
+
+def report(out, summary, st, fig3):
+    s = summary
+    L = []
+    L.append("# tovsim reproduce: Ghalamzan et al., IROS 2017\n")
+    L.append(f"Settings: {s['settings']['trials']} trials per path and condition for experiment 2 (the paper's six), "
+             f"{s['settings']['study_trials']} virtual operators per path and condition for the larger study, seed "
+             f"{s['settings']['seed']}. Every number below is in `summary.json`, `stats.json` and the CSV files.\n")
+    L.append("## Experiment 2: guided against unguided grasping\n")
+    L.append("| path | H reduction % | mean joint speed reduction % | paper's numbers (H / joint speed) | feasible grasps (unguided / guided) |")
+    L.append("|---|---|---|---|---|")
+    for path in PATHS:
+        e = s["exp2"][path]
+        c = e["conditions"]
+        paper = "about 0" if path == "T3" else f"{PAPER[path][0]} / {PAPER[path][1]}"
+        L.append(f"| {path} | {fmt(e.get('H_reduction_pct'))} | {fmt(e.get('jointvel_reduction_pct'))} | {paper} | "
+                 f"{c['unguided']['feasible']}/{c['unguided']['trials']} / {c['guided']['feasible']}/{c['guided']['trials']} |")
+    L.append("\nH is the chosen grasp's TOV over the whole path (hard joint limits, 100 samples), averaged over the "
+             "admissible, feasible grasps; the joint speed is measured in MuJoCo while the robot executes the path "
+             "with that grasp. A grasp the robot cannot execute (its path leaves a joint's range) has no H: on T2 "
+             "most unguided grasps are of that kind, so the unguided mean covers the few that are executable.\n")
+    L.append("![Fig. 5](figures/fig5_exp2.png)\n")
+    L.append("![Fig. 6](figures/fig6_grasps.png)\n")
+    L.append(f"## The larger study: {s['settings']['study_trials']} virtual operators per path and condition\n")
+    L.append("| path | H unguided (mean +- 95% CI, n) | H guided | paired t p | Wilcoxon p | joint speed unguided (rad/s) | guided | paired t p | feasible unguided / guided | Fisher p |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|")
+    for path in PATHS:
+        c = s["study"][path]["conditions"]
+        h_u, h_g = c["unguided"]["H"], c["guided"]["H"]
+        v_u, v_g = c["unguided"]["mean_joint_speed"], c["guided"]["mean_joint_speed"]
+        t = st[path]
+
+        def ci(x, d=3):
+            return "n/a" if x["n"] == 0 else f"{x['mean']:.{d}f} +- {x['ci95'] if x['ci95'] is not None else 0:.{d}f} ({x['n']})"
+
+        def p(e, k):
+            return f"{e[k]:.2g}" if k in e else "n/a"
+        L.append(f"| {path} | {ci(h_u)} | {ci(h_g)} | {p(t['H'], 'paired_t_p')} | {p(t['H'], 'wilcoxon_p')} | "
+                 f"{ci(v_u)} | {ci(v_g)} | {p(t['mean_joint_speed'], 'paired_t_p')} | "
+                 f"{t['feasible']['unguided']}/{t['trials']['unguided']} / {t['feasible']['guided']}/{t['trials']['guided']} | "
+                 f"{t['feasibility_fisher_p']:.2g} |")
+    L.append("\nPairs: both conditions of one trial index are the same virtual person (intended grasp, noise), so "
+             "the tests are paired, over the trials where both grasps are admissible and feasible (H) or executed "
+             "(joint speed).\n")
+    e1 = s["exp1"]
+    L.append("## Experiment 1: passively following the cues\n")
+    L.append(f"From a poor start near the object (T1), H falls from {e1['H_start']:.3f} to {e1['H_end']:.3f} and the "
+             f"joint-velocity integral from {e1['joint_velocity_integral_start']:.3f} to "
+             f"{e1['joint_velocity_integral_end']:.3f} rad in {e1['duration_s']:.1f} s.\n")
+    L.append("![Fig. 4](figures/fig4_exp1.png)\n")
+    ab = e1["ablation"]
+    L.append("## Beyond the paper: the exact gradient against eq. (16)\n")
+    L.append(f"Along the experiment-1 run the two gradients differ by {ab['angle_deg_mean']:.1f} deg on average "
+             f"(at most {ab['angle_deg_max']:.1f} deg). Following each cue for the same time ends at H = "
+             f"{ab['H_end_exact']:.4f} (exact) and {ab['H_end_paper']:.4f} (eq. 16).\n")
+    L.append("![ablation](figures/ablation_gradient.png)\n")
+    L.append("## Figs. 2 and 3: the 2-link arm\n")
+    L.append("![Fig. 2](figures/fig2_planar_line.png)\n")
+    L.append(f"On the half circle the best mean TOV radius is at x = {fig3['argmax_mean_radius_x']:.3f} m along the "
+             f"top edge and the smallest joint-velocity integral at x = {fig3['argmin_joint_velocity_integral_x']:.3f} m.\n")
+    L.append("![Fig. 3](figures/fig3_planar_arc.png)\n")
+    L.append("## The intuitive grasp, executed by the robot alone\n")
+    L.append("| path | TOV feasible | H | joint-velocity integral (rad) | executed: arrived | measured mean joint speed (rad/s) | core's prediction |")
+    L.append("|---|---|---|---|---|---|---|")
+    for path in PATHS:
+        i, x = s["intuitive"][path], s["execution"][path]
+        L.append(f"| {path} | {i['feasible'] and 'yes' or i['reason']} | {fmt(i['H'], 3) if i['H'] is not None else 'n/a'} | "
+                 f"{fmt(i['joint_velocity_integral'], 3) if i['joint_velocity_integral'] is not None else 'n/a'} | "
+                 f"{'yes' if x['arrived'] else x['reason']} | {x['mean_joint_speed']:.4f} | {x['predicted_mean_joint_speed']:.4f} |")
+    L.append("")
+    with open(os.path.join(out, "report.md.tmp"), "w") as f:
+        f.write("\n".join(L) + "\n")
+    os.replace(os.path.join(out, "report.md.tmp"), os.path.join(out, "report.md"))
+
+
+def main():
+    if len(sys.argv) != 2:
+        print("usage: plot_figures.py DIR", file=sys.stderr)
+        return 2
+    out = sys.argv[1]
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    figure2(out)
+    fig3 = figure3(out)
+    figure4(out)
+    ablation(out)
+    figure5(out)
+    figure6(out, summary)
+    st = study_stats(out)
+    st["fig3"] = fig3
+    with open(os.path.join(out, "stats.json.tmp"), "w") as f:
+        json.dump(st, f, indent=2, sort_keys=True)
+    os.replace(os.path.join(out, "stats.json.tmp"), os.path.join(out, "stats.json"))
+    report(out, summary, st, fig3)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
