@@ -1,5 +1,7 @@
 #include "sim/haptic_results.hpp"
 
+#include "sim/csv.hpp"
+
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -8,12 +10,6 @@
 namespace tov {
 
 namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 void poseColumns(std::ostream& out, const char* prefix) {
   for (const char* c : {"x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"}) out << "," << prefix << "_" << c;
@@ -87,7 +83,7 @@ TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& r, bool ex
   out.precision(10);
   out << job.trial << "," << conditionName(job.condition) << "," << rec.status << "," << r.operator_closed << ","
       << r.approach_time << "," << rec.admissible << "," << graspFaultName(r.admissibility.fault) << "," << r.feasible
-      << "," << r.executed << "," << e.grasped << "," << e.arrived << "," << quoted(r.reason) << ",";
+      << "," << r.executed << "," << e.grasped << "," << e.arrived << "," << csvQuote(r.reason) << ",";
   if (r.feasible) out << r.H << "," << r.joint_velocity_integral << "," << r.min_singular_value;
   else out << ",,";
   out << "," << (r.cue_ticks > 0 ? static_cast<double>(r.saturated_ticks) / r.cue_ticks : 0.0) << ",";

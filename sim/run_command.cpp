@@ -10,6 +10,7 @@
 
 #include "sim/atomic_file.hpp"
 #include "sim/command_support.hpp"
+#include "sim/csv.hpp"
 #include "sim/execution.hpp"
 #include "sim/execution_setup.hpp"
 #include "sim/haptic_study.hpp"
@@ -21,12 +22,6 @@
 namespace tov {
 
 namespace {
-
-std::string csvQuote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 const char* kTrialsHeader =
     "trial,refused,grasped,arrived,reason,predicted_H,predicted_mean_joint_speed_rad_s,"
