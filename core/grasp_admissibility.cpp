@@ -79,6 +79,7 @@ GraspAdmissibility makeGraspAdmissibility(const Vec3& size, const Pose& T_ro, do
 
 const char* graspFaultName(GraspFault fault) {
   switch (fault) {
+    case GraspFault::kNotChecked: return "not_checked";
     case GraspFault::kNone: return "ok";
     case GraspFault::kNoGraspableFaces: return "no_graspable_faces";
     case GraspFault::kOpening: return "opening";
@@ -91,6 +92,7 @@ const char* graspFaultName(GraspFault fault) {
 
 GraspCheck checkGrasp(const GraspAdmissibility& p, const Pose& T_og) {
   GraspCheck check;
+  check.fault = GraspFault::kNone;
   const Mat3& R = T_og.linear();
   double cosine = 0.0;
   const int a = nearestGraspableAxis(p, R.col(1), &cosine);
@@ -122,8 +124,9 @@ Pose projectGrasp(const GraspAdmissibility& p, const Pose& T_og) {
   if (a < 0) return T_og;
   const Vec3 down = -p.up_o;
 
-  // Orientation: alternate the two cone projections (closing axis, approach); both cones are
-  // convex and intersect (a top-down grasp lies in both), so this converges.
+  // Orientation: alternate the two cone projections (closing axis, approach), each the smallest
+  // rotation into its cone; a top-down grasp lies in both, and in practice a few rounds reach
+  // both (the result is checked below, with a fallback).
   Mat3 R = T_og.linear();
   const Vec3 face = Vec3::Unit(a) * (R.col(1)[a] >= 0.0 ? 1.0 : -1.0);
   for (int it = 0; it < 20; ++it) {
@@ -174,11 +177,13 @@ Pose projectGrasp(const GraspAdmissibility& p, const Pose& T_og) {
   }
   if (checkGrasp(p, out).admissible()) return out;
   // Fallback: straight down, fingers across the face pair, the TCP as high as its range allows.
+  const Vec3 approach = down - down.dot(face) * face;
+  if (approach.norm() < 1e-9) return out;  // a vertical face pair: no top-down grasp exists
   Mat3 R_down;
   R_down.col(1) = face;
-  R_down.col(2) = (down - down.dot(face) * face).normalized();
+  R_down.col(2) = approach.normalized();
   R_down.col(0) = R_down.col(1).cross(R_down.col(2));
-  Vec3 t = out.translation() + range.cwiseProduct(p.up_o.cwiseAbs()) * 2.0;
+  const Vec3 t = out.translation() + 2.0 * range.cwiseProduct(p.up_o);  // up, to the top of its range
   return makePose(t.cwiseMax(-range).cwiseMin(range), R_down);
 }
 

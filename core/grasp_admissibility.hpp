@@ -5,8 +5,8 @@
 //   - the open fingers clear the object: the TCP's offset along that axis leaves both pads
 //     outside the faces;
 //   - the TCP lies within the object's extent along the two other axes (the pads land on the
-//     faces, `contact_margin` inside their edges), and no further than `max_centre_offset` from
-//     the centre (the grip holds the load's gravity torque);
+//     faces, `contact_margin` inside their edges), and along each of them no further than
+//     `max_centre_offset` from the centre (the grip holds the load's gravity torque);
 //   - the gripper approaches from above: y_g's companion approach axis z_g is within
 //     `max_approach_tilt` of straight down;
 //   - no fingertip corner of the open gripper comes closer than `clearance` to the table.
@@ -30,7 +30,7 @@ struct AdmissibilityLimits {
   double contact_margin = 0.005;          ///< m: TCP inside the face edges
   double closing_axis_tolerance = 0.2618; ///< rad (15 deg) between y_g and the face normal
   double max_approach_tilt = 1.0472;      ///< rad (60 deg) between z_g and straight down
-  /// m: largest TCP offset from the object's centre across the closing axis. The grip must hold
+  /// m: largest TCP offset from the object's centre along each axis other than the closing one. The grip must hold
   /// the load's gravity torque: in MuJoCo the 0.3 kg box held at 20 N per pad turns by 3 deg in
   /// the grip along T1 when held 5.5 cm off centre and by 10 deg at 8.3 cm.
   double max_centre_offset = 0.05;
@@ -52,6 +52,7 @@ GraspAdmissibility makeGraspAdmissibility(const Vec3& size, const Pose& T_ro, do
                                           const AdmissibilityLimits& limits = {});
 
 enum class GraspFault {
+  kNotChecked,        ///< no grasp was chosen (the trial did not get that far)
   kNone,
   kNoGraspableFaces,  ///< the closing axis is near no box axis whose width fits the gripper
   kOpening,           ///< the open fingers would not clear the object
@@ -64,7 +65,7 @@ enum class GraspFault {
 const char* graspFaultName(GraspFault fault);
 
 struct GraspCheck {
-  GraspFault fault = GraspFault::kNone;
+  GraspFault fault = GraspFault::kNotChecked;
   int face_axis = -1;  ///< the box axis the fingers close across (0 x, 1 y, 2 z), -1 if none
   double table_height = 0.0;  ///< m, lowest fingertip corner above the table
   bool admissible() const { return fault == GraspFault::kNone; }
@@ -75,7 +76,8 @@ GraspCheck checkGrasp(const GraspAdmissibility& problem, const Pose& T_og);
 /// A nearby admissible grasp: the closing axis and the approach rotated the least into their
 /// cones, the TCP clamped into its box, raised off the table (and the tilt reduced if that is not
 /// enough). Admissible grasps are returned unchanged. If no face pair fits the gripper, T_og is
-/// returned as it is (checkGrasp says why). Allocates nothing.
+/// returned as it is (checkGrasp says why); so is the rare result that is still inadmissible after
+/// the fallback (checkGrasp on the result tells). Allocates nothing.
 Pose projectGrasp(const GraspAdmissibility& problem, const Pose& T_og);
 
 }  // namespace tov

@@ -1,5 +1,7 @@
-// A small deterministic random source for virtual operators: the same seed gives the same stream
-// on every platform and standard library (std::normal_distribution is implementation-defined).
+// A small deterministic random source for virtual operators: the same seed gives the same integer
+// and uniform streams on every platform and standard library (std::normal_distribution is
+// implementation-defined); normals go through libm's log, sin and cos, so they are bit-identical
+// wherever libm is (same machine and distribution), which is what trial reproducibility needs.
 // xoshiro256** seeded through SplitMix64 (Vigna, https://prng.di.unimi.it/), normals by Box-Muller.
 #pragma once
 

@@ -86,6 +86,8 @@ def figure2(out):
 
 def figure3(out):
     r = [p for p in rows(os.path.join(out, "fig3", "fig3.csv")) if p["feasible"] == "1"]
+    if not r:
+        raise SystemExit("fig3: no feasible grasp position on the half circle")
     x = np.array([num(p["grasp_x_m"]) for p in r])
     a = np.array([num(p["avg_radius"]) for p in r])
     j = np.array([num(p["joint_velocity_integral_rad"]) for p in r])
@@ -166,7 +168,6 @@ def figure5(out):
                 ns.append(len(v))
             pos = np.arange(len(PATHS)) + (c - 0.5) * width
             ax.bar(pos, means, width, yerr=stds, capsize=4, color=COLOURS[cond], label=f"{cond}")
-            total = len([p for p in trial_table(out, "exp2", PATHS[0]) if p["condition"] == cond])
             for x, m, n in zip(pos, means, ns):
                 ax.text(x, m, f"n={n}", ha="center", va="bottom", fontsize=7)
         ax.set_xticks(np.arange(len(PATHS)))
@@ -179,7 +180,7 @@ def figure5(out):
     save(fig, out, "fig5_exp2")
 
 
-def figure6(out, summary):
+def figure6(out):
     """Per path: the chosen grasps over the box seen from above (object frame x-y) and from the
     side (x-z, with the approach axis of each grasp), and the post-grasp path (world y-z)."""
     fig, axes = plt.subplots(3, 3, figsize=(13, 10), gridspec_kw={"width_ratios": [1.3, 1.3, 1]})
@@ -228,6 +229,11 @@ def figure6(out, summary):
     save(fig, out, "fig6_grasps")
 
 
+def finite(x):
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
 def paired(tr, key, need):
     by = {}
     for p in tr:
@@ -249,8 +255,9 @@ def study_stats(out):
             if len(pr) >= 3:
                 d = pr[:, 0] - pr[:, 1]
                 e["mean_difference"] = float(np.mean(d))
-                e["paired_t_p"] = float(sstats.ttest_rel(pr[:, 0], pr[:, 1]).pvalue)
-                e["wilcoxon_p"] = float(sstats.wilcoxon(pr[:, 0], pr[:, 1]).pvalue) if np.any(d != 0) else 1.0
+                # None (null in JSON) where a test is undefined, e.g. differences without variance.
+                e["paired_t_p"] = finite(sstats.ttest_rel(pr[:, 0], pr[:, 1]).pvalue)
+                e["wilcoxon_p"] = finite(sstats.wilcoxon(pr[:, 0], pr[:, 1]).pvalue) if np.any(d != 0) else 1.0
             entry[name] = e
         n_cond = {c: len([p for p in tr if p["condition"] == c]) for c in ("unguided", "guided")}
         feas = {c: len([p for p in tr if p["condition"] == c and p["feasible"] == "1" and p["admissible"] == "1"])
@@ -303,7 +310,7 @@ def report(out, summary, st, fig3):
             return "n/a" if x["n"] == 0 else f"{x['mean']:.{d}f} +- {x['ci95'] if x['ci95'] is not None else 0:.{d}f} ({x['n']})"
 
         def p(e, k):
-            return f"{e[k]:.2g}" if k in e else "n/a"
+            return f"{e[k]:.2g}" if e.get(k) is not None else "n/a"
         L.append(f"| {path} | {ci(h_u)} | {ci(h_g)} | {p(t['H'], 'paired_t_p')} | {p(t['H'], 'wilcoxon_p')} | "
                  f"{ci(v_u)} | {ci(v_g)} | {p(t['mean_joint_speed'], 'paired_t_p')} | "
                  f"{t['feasible']['unguided']}/{t['trials']['unguided']} / {t['feasible']['guided']}/{t['trials']['guided']} | "
@@ -354,7 +361,7 @@ def main():
     figure4(out)
     ablation(out)
     figure5(out)
-    figure6(out, summary)
+    figure6(out)
     st = study_stats(out)
     st["fig3"] = fig3
     with open(os.path.join(out, "stats.json.tmp"), "w") as f:

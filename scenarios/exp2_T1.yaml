@@ -55,7 +55,7 @@ execution:
 # intended grasp and noise seed), then the robot executes the path with the chosen grasp.
 haptic:
   rate_hz: 1000
-  max_approach_time: 12.0  # s
+  max_approach_time: 12.5  # s: past the person's own 12 s limit (operators/noise_human.yaml)
   operator: human
   human: operators/noise_human.yaml
   device: devices/virtuose_6d.yaml

@@ -40,25 +40,38 @@ std::vector<HapticTrialResult> runHapticBatch(const ExecutionSetup& ex, const st
   const TovModel cue_model = makeTovModel(*ex.path, ex.scenario().haptic.cue_tov);
   std::atomic<size_t> next{0};
   std::mutex done_mutex;
+  // A failure outside a trial (no memory for an mjData, a result file that cannot be written)
+  // stops the batch: the first one is kept, the other workers stop taking jobs, and it is
+  // rethrown on the calling thread once every worker has joined.
+  std::exception_ptr failure;
+  std::atomic<bool> stop{false};
+  // One job; a throwing trial is recorded as failed, not propagated.
+  auto runJob = [&](size_t j, mjData* data) {
+    const auto start = std::chrono::steady_clock::now();
+    HapticTrialResult r;
+    try {
+      std::unique_ptr<Operator> op = makeOperator(ex, jobs[j], seed);
+      r = runHapticTrial(ex, data, cue_model, *op, jobs[j].condition);
+    } catch (const std::exception& e) {
+      r = HapticTrialResult{};
+      r.condition = jobs[j].condition;
+      r.reason = std::string("error: ") + e.what();
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    results[j] = std::move(r);
+    if (done) {
+      std::lock_guard<std::mutex> lock(done_mutex);
+      done(j, results[j], wall);
+    }
+  };
   auto worker = [&] {
-    MjDataPtr data = makeData(ex.scene.model.get());
-    for (size_t j = next++; j < jobs.size(); j = next++) {
-      const auto start = std::chrono::steady_clock::now();
-      HapticTrialResult r;
-      try {
-        std::unique_ptr<Operator> op = makeOperator(ex, jobs[j], seed);
-        r = runHapticTrial(ex, data.get(), cue_model, *op, jobs[j].condition);
-      } catch (const std::exception& e) {
-        r = HapticTrialResult{};
-        r.condition = jobs[j].condition;
-        r.reason = std::string("error: ") + e.what();
-      }
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      results[j] = std::move(r);
-      if (done) {
-        std::lock_guard<std::mutex> lock(done_mutex);
-        done(j, results[j], wall);
-      }
+    try {
+      MjDataPtr data = makeData(ex.scene.model.get());
+      for (size_t j = next++; j < jobs.size() && !stop; j = next++) runJob(j, data.get());
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(done_mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
     }
   };
   const int n = resolveThreads(threads, jobs.size());
@@ -66,6 +79,7 @@ std::vector<HapticTrialResult> runHapticBatch(const ExecutionSetup& ex, const st
   for (int t = 1; t < n; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
   return results;
 }
 

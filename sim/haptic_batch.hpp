@@ -25,11 +25,13 @@ std::vector<HapticJob> hapticJobs(const Scenario& scenario, int trials);
 /// The operator of a job (the scenario's kind; a human yields to the cue only when guided).
 std::unique_ptr<Operator> makeOperator(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed);
 
-/// Called once per finished job (from the worker thread, serialised by the batch).
-using JobDone = std::function<void(size_t job, const HapticTrialResult& result, double wall_seconds)>;
+/// Called once per finished job (from the worker thread, serialised by the batch). It may take
+/// what it needs out of `result` (e.g. write and drop the traces of a large batch).
+using JobDone = std::function<void(size_t job, HapticTrialResult& result, double wall_seconds)>;
 
 /// Runs the jobs on `threads` threads (0: all cores). A job that throws is recorded as failed
-/// (reason "error: ...") and the batch goes on. Results are in job order.
+/// (reason "error: ...") and the batch goes on; a failure outside the jobs (or thrown by `done`)
+/// stops the batch and is rethrown here. Results are in job order.
 std::vector<HapticTrialResult> runHapticBatch(const ExecutionSetup& ex, const std::vector<HapticJob>& jobs,
                                               std::uint64_t seed, int threads, const JobDone& done = nullptr);
 

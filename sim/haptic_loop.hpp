@@ -60,7 +60,6 @@ class HapticLoop {
   const MasterDeviceState& master() const { return master_; }
   const TovData& tov() const { return tov_; }
   const Cue& cue() const { return cue_; }
-  const Operator& op() const { return op_; }
   /// Cue ticks so far, and those with the force or torque saturated.
   long cueTicks() const { return cue_ticks_; }
   long saturatedTicks() const { return saturated_ticks_; }

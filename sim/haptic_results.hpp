@@ -40,7 +40,8 @@ TrialRecord recordFromJson(const nlohmann::json& j);
 std::string trialsCsv(const std::vector<TrialRecord>& records);
 std::string hapticTraceCsv(const std::vector<HapticTraceRow>& rows);
 
-/// Per condition: counts (closed, admissible, feasible, executed, arrived, failed, errors) and
+/// Per condition: counts (closed, admissible, feasible = admissible and TOV-feasible, executed,
+/// arrived, failed, errors) and
 /// mean / std / n / 95% confidence half-width of H (admissible and feasible grasps), the
 /// joint-velocity integral and the measured mean joint speed; with both conditions, the
 /// reductions guided vs unguided (percent of the unguided mean).

@@ -31,10 +31,26 @@ std::string readText(const fs::path& p) {
   return s.str();
 }
 
+/// FNV-1a 64 of the bytes of the files a batch reads (scenario, device, operator), as hex: an edit
+/// of any of them makes a different batch.
+std::string contentHash(const Scenario& sc) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const std::string& f : {sc.file, sc.haptic.device_file, sc.haptic.human_file}) {
+    if (f.empty()) continue;
+    for (unsigned char c : readText(f)) h = (h ^ c) * 0x100000001b3ull;
+    h = (h ^ 0xff) * 0x100000001b3ull;  // file separator
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 nlohmann::json batchJson(const Scenario& sc, const StudyArgs& args) {
   nlohmann::json conditions = nlohmann::json::array();
   for (CueCondition c : sc.haptic.conditions) conditions.push_back(conditionName(c));
   return {{"scenario", fs::absolute(args.scenario).lexically_normal().string()},
+          {"content_hash", contentHash(sc)},
+          {"traces", args.traces},
           {"name", sc.name},
           {"seed", args.seed},
           {"trials", args.trials},
@@ -149,13 +165,16 @@ StudyOutcome runStudy(const StudyArgs& args) {
 
   const bool executes = sc.haptic.execute;
   size_t finished = 0;
-  auto finish = [&](size_t t, const HapticTrialResult& r, double seconds) {
+  auto finish = [&](size_t t, HapticTrialResult& r, double seconds) {
     const HapticJob& job = todo[t];
     const std::string stem = jobStem(job);
     if (args.traces) writeFileAtomic((out / ("trace_" + stem + ".csv")).string(), hapticTraceCsv(r.trace));
     if (args.traces && !r.execution_trace.empty())
       writeFileAtomic((out / ("execution_" + stem + ".csv")).string(), traceCsv(r.execution_trace));
     TrialRecord rec = makeRecord(job, r, executes);
+    // The traces are on disk: do not keep them in memory for the rest of a large batch.
+    std::vector<HapticTraceRow>().swap(r.trace);
+    std::vector<TraceRow>().swap(r.execution_trace);
     writeFileAtomic((jobs_dir / (stem + ".json")).string(), recordJson(rec).dump() + "\n");
     records[todo_slot[t]] = std::move(rec);
     done[todo_slot[t]] = true;
@@ -191,7 +210,7 @@ StudyOutcome runStudy(const StudyArgs& args) {
     }
   } else {
     runHapticBatch(ex, todo, args.seed, args.threads,
-                   [&](size_t t, const HapticTrialResult& r, double seconds) { finish(t, r, seconds); });
+                   [&](size_t t, HapticTrialResult& r, double seconds) { finish(t, r, seconds); });
   }
   outcome.ran = static_cast<int>(todo.size());
   outcome.records = records;
@@ -215,6 +234,8 @@ StudyOutcome runStudy(const StudyArgs& args) {
 
 void mergeStudies(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
   if (shard_dirs.empty()) throw ConfigError("merge: no shard folders given");
+  if (fs::exists(fs::path(out_dir) / "batch.json"))
+    throw ConfigError(out_dir + " already holds a batch; merge into a new folder");
   fs::create_directories(out_dir);
   nlohmann::json common;
   int count = -1;
@@ -224,22 +245,36 @@ void mergeStudies(const std::string& out_dir, const std::vector<std::string>& sh
   for (const std::string& dir : shard_dirs) {
     const fs::path batch_file = fs::path(dir) / "batch.json";
     if (!fs::exists(batch_file)) throw ConfigError(dir + ": no batch.json: not a batch folder");
+    if (fs::exists(out) && fs::equivalent(out, dir)) throw ConfigError(dir + ": merge into a new folder, not a shard's");
     nlohmann::json b;
+    int k = 0, n = 0;
     try {
       b = nlohmann::json::parse(readText(batch_file));
+      k = b.at("shard").at(0).get<int>();
+      n = b.at("shard").at(1).get<int>();
+      b.at("trials").get<int>();
+      b.at("conditions").size();
     } catch (const std::exception&) {
-      throw ConfigError(batch_file.string() + ": unreadable");
+      throw ConfigError(batch_file.string() + ": unreadable or not a batch description");
     }
     if (common.is_null()) common = withoutShard(b);
     else if (withoutShard(b) != common) throw ConfigError(dir + ": a shard of another batch");
-    const int k = b["shard"][0].get<int>(), n = b["shard"][1].get<int>();
     if (count >= 0 && n != count) throw ConfigError(dir + ": shard count " + std::to_string(n) + " differs");
     count = n;
     if (!shards.insert(k).second) throw ConfigError(dir + ": shard " + std::to_string(k) + " given twice");
     if (fs::exists(fs::path(dir) / "jobs"))
       for (const auto& entry : fs::directory_iterator(fs::path(dir) / "jobs")) {
         if (entry.path().extension() != ".json") continue;
-        records.push_back(recordFromJson(nlohmann::json::parse(readText(entry.path()))));
+        TrialRecord rec;
+        try {
+          rec = recordFromJson(nlohmann::json::parse(readText(entry.path())));
+        } catch (const std::exception& e) {
+          throw ConfigError(entry.path().string() + ": " + e.what());
+        }
+        if (rec.trial < 0 || rec.trial >= common["trials"].get<int>() || rec.trial % n != k)
+          throw ConfigError(entry.path().string() + ": trial " + std::to_string(rec.trial) + " does not belong to shard " +
+                            std::to_string(k) + "/" + std::to_string(n));
+        records.push_back(rec);
         fs::create_directories(out / "jobs");
         fs::copy_file(entry.path(), out / "jobs" / entry.path().filename(), fs::copy_options::overwrite_existing);
       }
@@ -257,6 +292,10 @@ void mergeStudies(const std::string& out_dir, const std::vector<std::string>& sh
     throw ConfigError("merge: " + std::to_string(records.size()) + " of " + std::to_string(expected) +
                       " trials finished; rerun the unfinished shards (they resume)");
   sortRecords(records, common["conditions"]);
+  for (size_t i = 1; i < records.size(); ++i)
+    if (records[i].trial == records[i - 1].trial && records[i].condition == records[i - 1].condition)
+      throw ConfigError("merge: trial " + std::to_string(records[i].trial) + " " + conditionName(records[i].condition) +
+                        " appears twice");
   nlohmann::json batch = common;
   batch["shard"] = {0, 1};
   writeFileAtomic((out / "batch.json").string(), batch.dump(2) + "\n");

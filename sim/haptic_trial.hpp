@@ -23,6 +23,8 @@ const char* conditionName(CueCondition c);
 /// The `haptic:` section of a scenario.
 struct HapticScenario {
   bool present = false;
+  /// The device and operator files read (absolute; empty if none), part of a batch's identity.
+  std::string device_file, human_file;
   /// Haptic rate, coupling, cue gains, device; loop.duration is the longest approach (s).
   HapticLoopConfig loop;
   OperatorKind op = OperatorKind::kHuman;

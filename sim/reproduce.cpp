@@ -49,13 +49,6 @@ nlohmann::json paperNumbers(const std::string& path) {
   return {{"H_reduction_pct", 0}, {"jointvel_reduction_pct", 0}, {"note", "about 0"}};
 }
 
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(10);
-  o << v;
-  return o.str();
-}
-
 /// The TOV of the intuitive grasp on T1-T3, and that grasp executed in MuJoCo by the slave alone.
 nlohmann::json intuitiveGrasps(const std::string& dir, const std::string& out) {
   nlohmann::json j;

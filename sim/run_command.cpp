@@ -113,51 +113,49 @@ void shardFromArgs(const RunArgs& args, int& index, int& count) {
 }  // namespace
 
 std::vector<ExecutionResult> executeTrials(const RunArgs& args) {
-  {
-    std::vector<ExecutionResult> results;
-    if (args.trials < 1) throw ConfigError("--trials must be at least 1");
-    const ExecutionSetup ex = makeExecutionSetup(loadScenario(args.scenario));
-    const TovSetup& setup = ex.tov;
-    const Scenario& sc = ex.scenario();
-    const Scene& scene = ex.scene;
-    const ObjectPath& path = *ex.path;
-    mjData* data = ex.data.get();
-    const Pose T_og = poseFromArray(args.grasp ? parsePose(*args.grasp, "--grasp") : sc.grasp);
-    TovData plan(setup.chain, setup.model);  // the planned joint path, for the render overlays
-    evaluateTov(setup.chain, setup.model, plan, T_og, setup.seed_q);
+  std::vector<ExecutionResult> results;
+  if (args.trials < 1) throw ConfigError("--trials must be at least 1");
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(args.scenario));
+  const TovSetup& setup = ex.tov;
+  const Scenario& sc = ex.scenario();
+  const Scene& scene = ex.scene;
+  const ObjectPath& path = *ex.path;
+  mjData* data = ex.data.get();
+  const Pose T_og = poseFromArray(args.grasp ? parsePose(*args.grasp, "--grasp") : sc.grasp);
+  TovData plan(setup.chain, setup.model);  // the planned joint path, for the render overlays
+  evaluateTov(setup.chain, setup.model, plan, T_og, setup.seed_q);
 
-    std::string trials_csv = kTrialsHeader;
-    nlohmann::json summary;
-    summary["scenario"] = sc.name;
-    summary["grasp"] = poseJson(T_og);
-    summary["trials"] = nlohmann::json::array();
-    for (int k = 0; k < args.trials; ++k) {
-      std::vector<TraceRow> trace;
-      std::unique_ptr<TrialRenderer> renderer;
-      if (args.render && plan.feasible)
-        renderer = std::make_unique<TrialRenderer>(scene, path, T_og, plan, args.out_dir, k);
-      const auto start = std::chrono::steady_clock::now();
-      const ExecutionResult r =
-          runExecution(scene, data, path, setup.model, T_og, setup.seed_q, sc.execution.config,
-                       sc.execution.controller, &trace,
-                       renderer ? StepObserver([&](const mjData* d, double t) { renderer->observe(d, t); })
-                                : StepObserver());
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (renderer) renderer->finish(data);
-      trials_csv += trialRow(k, r);
-      results.push_back(r);
-      nlohmann::json j = resultJson(r);
-      j["trial"] = k;
-      j["wall_time"] = wall;
-      summary["trials"].push_back(j);
-      writeFileAtomic(args.out_dir + "/trace_" + std::to_string(k) + ".csv", traceCsv(trace));
-      std::cerr << "trial " << k + 1 << "/" << args.trials << ": " << r.reason << " (" << wall << " s)\n";
-    }
-    writeFileAtomic(args.out_dir + "/trials.csv", trials_csv);
-    writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
-    std::cerr << "wrote " << args.out_dir << "/{trials.csv,summary.json,trace_*.csv}\n";
-    return results;
+  std::string trials_csv = kTrialsHeader;
+  nlohmann::json summary;
+  summary["scenario"] = sc.name;
+  summary["grasp"] = poseJson(T_og);
+  summary["trials"] = nlohmann::json::array();
+  for (int k = 0; k < args.trials; ++k) {
+    std::vector<TraceRow> trace;
+    std::unique_ptr<TrialRenderer> renderer;
+    if (args.render && plan.feasible)
+      renderer = std::make_unique<TrialRenderer>(scene, path, T_og, plan, args.out_dir, k);
+    const auto start = std::chrono::steady_clock::now();
+    const ExecutionResult r =
+        runExecution(scene, data, path, setup.model, T_og, setup.seed_q, sc.execution.config,
+                     sc.execution.controller, &trace,
+                     renderer ? StepObserver([&](const mjData* d, double t) { renderer->observe(d, t); })
+                              : StepObserver());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (renderer) renderer->finish(data);
+    trials_csv += trialRow(k, r);
+    results.push_back(r);
+    nlohmann::json j = resultJson(r);
+    j["trial"] = k;
+    j["wall_time"] = wall;
+    summary["trials"].push_back(j);
+    writeFileAtomic(args.out_dir + "/trace_" + std::to_string(k) + ".csv", traceCsv(trace));
+    std::cerr << "trial " << k + 1 << "/" << args.trials << ": " << r.reason << " (" << wall << " s)\n";
   }
+  writeFileAtomic(args.out_dir + "/trials.csv", trials_csv);
+  writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
+  std::cerr << "wrote " << args.out_dir << "/{trials.csv,summary.json,trace_*.csv}\n";
+  return results;
 }
 
 int runRun(const RunArgs& args) {

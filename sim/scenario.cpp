@@ -93,15 +93,21 @@ void readExecution(YamlMap map, const std::string& dir, ExecutionScenario& ex) {
 
 void readTov(YamlMap map, TovOptions& tov) {
   tov.samples = map.integer("samples", tov.samples, 2, 100000);
-  const std::string quadrature = map.choice("quadrature", {"trapezoid", "simpson"}, "trapezoid");
+  // Fallbacks are the current values, so that an override section (haptic.cue_tov) changes only
+  // what it names.
+  const std::string quadrature =
+      map.choice("quadrature", {"trapezoid", "simpson"}, tov.quadrature == Quadrature::kSimpson ? "simpson" : "trapezoid");
   tov.quadrature = quadrature == "simpson" ? Quadrature::kSimpson : Quadrature::kTrapezoid;
   if (tov.quadrature == Quadrature::kSimpson && tov.samples % 2 == 0)
     map.fail("samples", "Simpson quadrature needs an odd number of samples");
-  const std::string gradient = map.choice("gradient", {"exact", "paper", "none"}, "exact");
+  const std::string gradient = map.choice("gradient", {"exact", "paper", "none"},
+                                          tov.gradient == GradientMethod::kPaper  ? "paper"
+                                          : tov.gradient == GradientMethod::kNone ? "none"
+                                                                                  : "exact");
   tov.gradient = gradient == "paper" ? GradientMethod::kPaper
                  : gradient == "none" ? GradientMethod::kNone
                                       : GradientMethod::kExact;
-  const std::string task = map.choice("task", {"spatial", "planar_xz"}, "spatial");
+  const std::string task = map.choice("task", {"spatial", "planar_xz"}, tov.task.isSpatial() ? "spatial" : "planar_xz");
   tov.task = task == "planar_xz" ? TaskSpace::planarXZ() : TaskSpace::spatial();
   if (tov.gradient == GradientMethod::kPaper && !tov.task.isSpatial())
     map.fail("gradient", "the paper's gradient is defined for the spatial task only");
@@ -110,13 +116,14 @@ void readTov(YamlMap map, TovOptions& tov) {
       map.number("near_singular_threshold", tov.near_singular_threshold, 0.0, 1e3);
   tov.max_joint_step = map.number("max_joint_step", tov.max_joint_step, 1e-6, 10.0);
   tov.ik.tolerance = map.number("ik_tolerance", tov.ik.tolerance, 1e-15, 1e-3);
-  tov.joint_limits = map.choice("joint_limits", {"hard", "soft"}, "hard") == "hard";
+  tov.joint_limits = map.choice("joint_limits", {"hard", "soft"}, tov.joint_limits ? "hard" : "soft") == "hard";
   tov.joint_limit_margin =
       map.number("joint_limit_margin_deg", tov.joint_limit_margin * 180.0 / kPi, 0.0, 90.0) * kPi / 180.0;
   tov.joint_limit_weight = map.number("joint_limit_weight", tov.joint_limit_weight, 0.0, 1e9);
   map.finish();
 }
 
+/// A 3-vector key times `scale` (e.g. deg -> rad); `fallback` (already in the scaled unit) if absent.
 Vec3 vec3(YamlMap& map, const std::string& key, const Vec3& fallback, double scale = 1.0) {
   if (!map.has(key)) return fallback;
   const std::vector<double> v = map.numbers(key, 3);
@@ -175,7 +182,7 @@ void readHuman(YamlMap map, HumanParams& p) {
     n.force_threshold = m->number("force_threshold", n.force_threshold, 0.0, 100.0);
     n.torque_threshold = m->number("torque_threshold", n.torque_threshold, 0.0, 10.0);
     n.grasp_spread_position = vec3(*m, "grasp_spread_position", n.grasp_spread_position);
-    n.grasp_spread_angle = vec3(*m, "grasp_spread_angle_deg", n.grasp_spread_angle * 180.0 / kPi, kPi / 180.0);
+    n.grasp_spread_angle = vec3(*m, "grasp_spread_angle_deg", n.grasp_spread_angle, kPi / 180.0);
     if (n.grasp_spread_position.minCoeff() < 0.0 || n.grasp_spread_angle.minCoeff() < 0.0)
       m->fail("grasp_spread_position", "spreads are standard deviations: non-negative");
     m->finish();
@@ -201,6 +208,7 @@ void readHaptic(YamlMap map, const std::string& dir, Scenario& sc) {
   if (map.has("device")) {
     const std::string file = resolvePath(dir, map.string("device"));
     readDevice(YamlMap(loadYamlFile(file), file, ""), l.device);
+    h.device_file = file;
   }
   if (auto m = map.optionalMap("coupling")) {
     l.coupling.scale_translation = m->number("translation", l.coupling.scale_translation, 1e-3, 100.0);
@@ -217,6 +225,7 @@ void readHaptic(YamlMap map, const std::string& dir, Scenario& sc) {
   if (map.has("human")) {
     const std::string file = resolvePath(dir, map.string("human"));
     readHuman(YamlMap(loadYamlFile(file), file, ""), h.human);
+    h.human_file = file;
   }
   if (h.op == OperatorKind::kScripted) h.human = scriptedParams(h.human);
   if (auto m = map.optionalMap("passive")) {

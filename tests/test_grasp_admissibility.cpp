@@ -23,6 +23,7 @@ class GraspAdmissibilityTest : public ::testing::Test {
 };
 
 TEST_F(GraspAdmissibilityTest, HandWorkedCases) {
+  EXPECT_FALSE(GraspCheck{}.admissible());  // a grasp never checked is not admissible
   EXPECT_EQ(fault(intuitive_), GraspFault::kNone);
   EXPECT_EQ(checkGrasp(problem_, intuitive_).face_axis, 1);
   // Fingertips 2 cm past the TCP, the TCP 2.5 cm above the table: 5 mm left, exactly the clearance.

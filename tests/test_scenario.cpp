@@ -65,6 +65,24 @@ TEST_F(ScenarioFile, ValidFileLoadsWithDefaults) {
   EXPECT_NEAR(sc.robot.seed_q[1], -M_PI / 3, 1e-15);
 }
 
+TEST_F(ScenarioFile, HapticSectionOverridesOnlyWhatItNames) {
+  // cue_tov inherits the top-level tov options and changes only the keys it names; an operator
+  // file's omitted keys keep the code's defaults (angles in radians).
+  const std::string human = write("noise:\n  reaction_delay: 0.2\n");
+  const Scenario sc = loadScenario(write(std::string(kValid) +
+                                         "tov:\n  gradient: paper\n  quadrature: simpson\n  samples: 51\n"
+                                         "execution:\n  scene: MODEL\n"
+                                         "haptic:\n  human: " + human + "\n  cue_tov:\n    samples: 21\n"));
+  ASSERT_TRUE(sc.haptic.present);
+  EXPECT_EQ(sc.haptic.cue_tov.samples, 21);
+  EXPECT_EQ(sc.haptic.cue_tov.gradient, GradientMethod::kPaper);
+  EXPECT_EQ(sc.haptic.cue_tov.quadrature, Quadrature::kSimpson);
+  EXPECT_TRUE(sc.haptic.cue_tov.joint_limits);
+  EXPECT_NEAR(sc.haptic.human.noise.reaction_delay, 0.2, 1e-15);
+  EXPECT_EQ(sc.haptic.human.noise.grasp_spread_angle, HumanNoise{}.grasp_spread_angle);
+  EXPECT_EQ(sc.haptic.human_file, human);
+}
+
 TEST_F(ScenarioFile, UnknownKeyIsAnErrorWithPosition) {
   const std::string msg = errorOf(replaced(kValid, "  type: screw\n", "  type: screw\n  speling: 3\n"));
   EXPECT_EQ(msg, ":10:3: unknown key 'path.speling'");

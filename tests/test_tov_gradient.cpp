@@ -167,8 +167,7 @@ TEST_F(JointLimitPenalty, GradientMatchesCentralDifferences) {
     ++checked;
   }
   EXPECT_GE(checked, 5);
-  // Hard limits: the same grasp is infeasible, and the penalty of a feasible grasp away from the
-  // limits is zero.
+  // Hard limits: the same grasp is infeasible.
   sc.tov.joint_limits = true;
   const TovSetup hard = makeTovSetup(sc);
   TovData hard_data(hard.chain, hard.model);
