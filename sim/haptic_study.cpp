@@ -1,6 +1,8 @@
 #include "sim/haptic_study.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +11,8 @@
 #include <memory>
 #include <set>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "sim/atomic_file.hpp"
 #include "sim/execution_setup.hpp"
@@ -122,7 +126,17 @@ StudyOutcome runStudy(const StudyArgs& args) {
   // The batch this folder holds: a new one, or the same one to resume.
   const nlohmann::json batch = batchJson(sc, args);
   const fs::path out(args.out_dir), batch_file = out / "batch.json", jobs_dir = out / "jobs";
-  if (fs::exists(batch_file)) {
+  // Claimed exclusively (a temporary hard-linked into place: link() fails if the name exists), so
+  // two runs started into one folder at once cannot both take it for a new batch.
+  fs::create_directories(out);
+  const fs::path claim = out / ("batch.json." + std::to_string(::getpid()) + ".tmp");
+  writeFileAtomic(claim.string(), batch.dump(2) + "\n");
+  const bool claimed = ::link(claim.c_str(), batch_file.c_str()) == 0;
+  const int link_error = errno;
+  fs::remove(claim);
+  if (!claimed) {
+    if (link_error != EEXIST)
+      throw std::runtime_error(batch_file.string() + ": cannot create (" + std::strerror(link_error) + ")");
     nlohmann::json existing;
     try {
       existing = nlohmann::json::parse(readText(batch_file));
@@ -132,8 +146,6 @@ StudyOutcome runStudy(const StudyArgs& args) {
     if (existing != batch)
       throw ConfigError(args.out_dir + " holds another batch (" + existing.dump() +
                         "); choose another --out or remove it");
-  } else {
-    writeFileAtomic(batch_file.string(), batch.dump(2) + "\n");
   }
 
   std::vector<HapticJob> mine;
