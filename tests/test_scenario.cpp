@@ -2,6 +2,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "sim/scenario.hpp"
@@ -30,8 +32,10 @@ class ScenarioFile : public ::testing::Test {
     const std::string model = test::sourcePath("models/viper_s850.xml");
     const auto pos = text.find("MODEL");
     if (pos != std::string::npos) text.replace(pos, 5, model);
+    // One name per process and file: ctest runs the tests of this binary in parallel processes.
     const std::string file = (std::filesystem::temp_directory_path() /
-                              ("tov_scenario_" + std::to_string(counter_++) + ".yaml")).string();
+                              ("tov_scenario_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++) +
+                               ".yaml")).string();
     std::ofstream(file) << text;
     return file;
   }
