@@ -30,12 +30,6 @@ void setObjectPose(const Scene& scene, mjData* d, const Pose& T) {
   for (int i = 0; i < 6; ++i) d->qvel[scene.object_dof + i] = 0.0;
 }
 
-VecQ armQ(const Scene& scene, const mjData* d) {
-  VecQ q(scene.chain.dof());
-  for (int i = 0; i < scene.chain.dof(); ++i) q[i] = d->qpos[scene.arm_qpos[i]];
-  return q;
-}
-
 VecQ armQd(const Scene& scene, const mjData* d) {
   VecQ qd(scene.chain.dof());
   for (int i = 0; i < scene.chain.dof(); ++i) qd[i] = d->qvel[scene.arm_dof[i]];

@@ -29,6 +29,23 @@ std::unique_ptr<Operator> makeOperator(const ExecutionSetup& ex, const HapticJob
                                          1.0 / h.loop.rate, streamSeed(seed, static_cast<std::uint64_t>(job.trial)));
 }
 
+HapticTrialResult failedTrial(CueCondition condition, const std::string& what) {
+  HapticTrialResult r;
+  r.condition = condition;
+  r.reason = "error: " + what;
+  return r;
+}
+
+HapticTrialResult runHapticJob(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, const HapticJob& job,
+                               std::uint64_t seed, const HapticObserver& observer) {
+  try {
+    std::unique_ptr<Operator> op = makeOperator(ex, job, seed);
+    return runHapticTrial(ex, d, cue_model, *op, job.condition, observer);
+  } catch (const std::exception& e) {
+    return failedTrial(job.condition, e.what());
+  }
+}
+
 int resolveThreads(int requested, size_t jobs) {
   int n = requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return static_cast<int>(std::max<size_t>(1, std::min<size_t>(static_cast<size_t>(n), jobs)));
@@ -45,20 +62,10 @@ std::vector<HapticTrialResult> runHapticBatch(const ExecutionSetup& ex, const st
   // rethrown on the calling thread once every worker has joined.
   std::exception_ptr failure;
   std::atomic<bool> stop{false};
-  // One job; a throwing trial is recorded as failed, not propagated.
   auto runJob = [&](size_t j, mjData* data) {
     const auto start = std::chrono::steady_clock::now();
-    HapticTrialResult r;
-    try {
-      std::unique_ptr<Operator> op = makeOperator(ex, jobs[j], seed);
-      r = runHapticTrial(ex, data, cue_model, *op, jobs[j].condition);
-    } catch (const std::exception& e) {
-      r = HapticTrialResult{};
-      r.condition = jobs[j].condition;
-      r.reason = std::string("error: ") + e.what();
-    }
+    results[j] = runHapticJob(ex, data, cue_model, jobs[j], seed);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    results[j] = std::move(r);
     if (done) {
       std::lock_guard<std::mutex> lock(done_mutex);
       done(j, results[j], wall);

@@ -25,6 +25,13 @@ std::vector<HapticJob> hapticJobs(const Scenario& scenario, int trials);
 /// The operator of a job (the scenario's kind; a human yields to the cue only when guided).
 std::unique_ptr<Operator> makeOperator(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed);
 
+/// A trial that could not run: reason "error: <what>".
+HapticTrialResult failedTrial(CueCondition condition, const std::string& what);
+
+/// One job with its own operator; a trial that throws becomes failedTrial (the batch goes on).
+HapticTrialResult runHapticJob(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, const HapticJob& job,
+                               std::uint64_t seed, const HapticObserver& observer = nullptr);
+
 /// Called once per finished job (from the worker thread, serialised by the batch). It may take
 /// what it needs out of `result` (e.g. write and drop the traces of a large batch).
 using JobDone = std::function<void(size_t job, HapticTrialResult& result, double wall_seconds)>;

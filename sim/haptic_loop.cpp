@@ -26,7 +26,7 @@ HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, co
 void HapticLoop::tick() {
   const Chain& chain = scene_.chain;
   // The slave's current configuration and the grasp it implies.
-  for (int i = 0; i < chain.dof(); ++i) q_[i] = d_->qpos[scene_.arm_qpos[i]];
+  q_ = armQ(scene_, d_);
   forwardKinematics(chain, cd_, q_);
   T_og_ = T_ro0_.inverse() * cd_.T_w_tcp;
   evaluateTov(chain, tov_model_, tov_, T_og_, q_, k_ > 0 ? Seeding::kWarm : Seeding::kContinuation);
@@ -92,8 +92,7 @@ HapticLoopResult runHapticLoop(const Scene& scene, mjData* d, const ObjectPath& 
     if (cfg.trace_every > 0 && k % cfg.trace_every == 0) result.trace.push_back(loop.traceRow());
   }
   mj_forward(scene.model.get(), d);
-  VecQ q(scene.chain.dof());
-  for (int i = 0; i < scene.chain.dof(); ++i) q[i] = d->qpos[scene.arm_qpos[i]];
+  const VecQ q = armQ(scene, d);
   ChainData cd(scene.chain);
   forwardKinematics(scene.chain, cd, q);
   result.T_og_final = path.sample(0.0).T_ro.inverse() * cd.T_w_tcp;

@@ -207,16 +207,13 @@ StudyOutcome runStudy(const StudyArgs& args) {
     for (size_t t = 0; t < todo.size(); ++t) {
       const auto t0 = std::chrono::steady_clock::now();
       HapticTrialResult r;
-      try {
+      try {  // the video (ffmpeg, the GL context) can fail too
         HapticTrialRenderer renderer(ex.scene, *ex.path, args.out_dir, "trial_" + jobStem(todo[t]));
-        std::unique_ptr<Operator> op = makeOperator(ex, todo[t], args.seed);
-        r = runHapticTrial(ex, data.get(), cue_model, *op, todo[t].condition,
-                           [&](const mjData* d, double time, const Cue& cue) { renderer.observe(d, time, cue); });
+        r = runHapticJob(ex, data.get(), cue_model, todo[t], args.seed,
+                         [&](const mjData* d, double time, const Cue& cue) { renderer.observe(d, time, cue); });
         renderer.finish(data.get());
       } catch (const std::exception& e) {
-        r = HapticTrialResult{};
-        r.condition = todo[t].condition;
-        r.reason = std::string("error: ") + e.what();
+        r = failedTrial(todo[t].condition, e.what());
       }
       finish(t, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }

@@ -59,8 +59,7 @@ HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovM
 
   // The chosen grasp, as the arm really holds it now.
   mj_forward(m, d);
-  VecQ q(scene.chain.dof());
-  for (int i = 0; i < scene.chain.dof(); ++i) q[i] = d->qpos[scene.arm_qpos[i]];
+  const VecQ q = armQ(scene, d);
   ChainData cd(scene.chain);
   forwardKinematics(scene.chain, cd, q);
   result.T_og = T_ro0.inverse() * cd.T_w_tcp;

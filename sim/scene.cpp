@@ -48,6 +48,12 @@ bool placeArm(const Scene& scene, mjData* d, const Pose& T_w_tcp, const VecQ& se
   return true;
 }
 
+VecQ armQ(const Scene& scene, const mjData* d) {
+  VecQ q(scene.chain.dof());
+  for (int i = 0; i < scene.chain.dof(); ++i) q[i] = d->qpos[scene.arm_qpos[i]];
+  return q;
+}
+
 Pose bodyPose(const mjModel*, const mjData* d, int body) {
   const mjtNum* p = d->xpos + 3 * body;
   const mjtNum* q = d->xquat + 4 * body;

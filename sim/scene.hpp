@@ -38,6 +38,9 @@ Scene loadScene(const std::string& file, const std::string& object = "box",
 /// qpos with zero joint velocities. Returns false (and leaves `d` as it was) if the IK fails.
 bool placeArm(const Scene& scene, mjData* d, const Pose& T_w_tcp, const VecQ& seed);
 
+/// The arm's joint values in `d` (rad or m, chain order). Allocates nothing (fixed-capacity VecQ).
+VecQ armQ(const Scene& scene, const mjData* d);
+
 /// World pose of a body in `d` (after kinematics).
 Pose bodyPose(const mjModel* m, const mjData* d, int body);
 /// World pose of a site in `d` (after kinematics).
