@@ -23,7 +23,6 @@ find_package(CLI11 REQUIRED)
 
 # Paths baked into the binaries so that tests find the models and references from any directory.
 set(TOV_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-set(TOV_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ folder (reference data)")
 
 # ---- core: SE(3), chain kinematics, IK, paths, TOV + gradient. Eigen only. ----
 add_library(tov_core STATIC

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(TOV_TEST_DEFS TOV_SOURCE_DIR="${TOV_SOURCE_DIR}" TOV_SHARED_DIR="${TOV_SHARED_DIR}")
+set(TOV_TEST_DEFS TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
 
 # Unit and integration tests of the core and the MuJoCo adapter.
 add_executable(tov_tests

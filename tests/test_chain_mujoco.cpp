@@ -116,10 +116,11 @@ TEST_F(ChainFromMjcf, ViperJointLimitsAreTheMakersData) {
   EXPECT_TRUE(matricesNear(chain.T_flange_tcp.matrix(), makePose(Vec3(0, 0, 0.14), Mat3::Identity()).matrix(), 1e-12));
 }
 
-/// Reads the reference CSV: rows of q1..q6, x y z qw qx qy qz.
+/// Reads the reference CSV: rows of q1..q6, x y z qw qx qy qz. A missing file gives no rows.
 std::vector<std::array<double, 13>> readReference(const std::string& file) {
   std::ifstream in(file);
   std::vector<std::array<double, 13>> rows;
+  if (!in) ADD_FAILURE() << "cannot open " << file;
   std::string line;
   bool header = true;
   while (std::getline(in, line)) {
@@ -137,8 +138,9 @@ TEST_F(ChainFromMjcf, ViperFlangeMatchesTheIndependentReference) {
   MjModelPtr m = loadModel(test::sourcePath("models/viper_s850.xml"));
   const Chain chain = chainFromMjcf(m.get(), "tcp", "flange");
   ChainData data(chain);
-  const auto rows = readReference(test::sharedPath("reference/viper_s850_fk.csv"));
-  ASSERT_EQ(rows.size(), 24u);
+  // tests/data/viper_s850_fk.csv: 24 joint vectors and their flange poses (tests/data/README.md).
+  const auto rows = readReference(test::sourcePath("tests/data/viper_s850_fk.csv"));
+  ASSERT_GE(rows.size(), 24u) << "the reference must hold at least 24 poses";
   for (const auto& r : rows) {
     const VecQ q = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(r.data());
     forwardKinematics(chain, data, q);

@@ -22,9 +22,6 @@ namespace tov::test {
 inline std::string sourcePath(const std::string& relative) {
   return std::string(TOV_SOURCE_DIR) + "/" + relative;
 }
-inline std::string sharedPath(const std::string& relative) {
-  return std::string(TOV_SHARED_DIR) + "/" + relative;
-}
 
 /// Every MuJoCo warning becomes a test failure (in the style of MuJoCo's own test fixtures).
 class MujocoTest : public ::testing::Test {
