@@ -6,13 +6,16 @@
   The box sits 15 cm nearer the robot than DESIGN.md's "near (0.60, -0.10)": from there the
   intuitive grasp can follow the paper's T2 within the wrist's range (scenarios/exp2_T2.yaml).
   Scenarios place the object where they need it (execute_T*.yaml keep 0.60).
-  qpos = q1..q6, finger_left, finger_right, box (7: x y z qw qx qy qz), cylinder (7).
+  qpos = q1..q6, finger_left, finger_right, box (7: x y z qw qx qy qz); the cylinder is fixed.
 -->
 <mujoco model="scene_tabletop">
   <include file="viper_s850_robot.xml"/>
 
-  <!-- Physics and slave control at 500 Hz (the haptic loop runs at its own rate, DESIGN.md 4). -->
-  <option timestep="0.002" gravity="0 0 -9.81" cone="elliptic" impratio="10"/>
+  <!-- Physics and slave control at 250 Hz (the haptic loop runs at 1 kHz, docs/design.md 4).
+       4 ms keeps the stiffest contacts (the finger pads, solref 0.01 s) at 2.5 steps per time
+       constant, above MuJoCo's floor of 2; at 2 ms a trial cost twice the physics with the same
+       grasps, arrivals and joint speeds (README, performance). -->
+  <option timestep="0.004" gravity="0 0 -9.81" cone="elliptic" impratio="10"/>
   <visual>
     <global offwidth="1280" offheight="960"/>
     <quality shadowsize="1024" numslices="20" numstacks="10"/>
@@ -51,9 +54,10 @@
       <site name="box" pos="0 0 0" size="0.005" rgba="1 1 1 0.5" group="3"/>
     </body>
 
-    <!-- A second object of another shape: a cylinder standing upright, out of the box's paths. -->
+    <!-- A second object of another shape: a cylinder standing upright, out of the box's paths.
+         It is scenery, fixed to the table: as a free body resting on the table it cost 6 degrees
+         of freedom and its contacts at every step, and nothing in the experiments touches it. -->
     <body name="cylinder" pos="0.45 -0.42 0.04">
-      <freejoint name="cylinder"/>
       <geom name="cylinder" type="cylinder" size="0.025 0.04" mass="0.2" material="cylinder_object"
             contype="1" conaffinity="3" condim="4" friction="0.9 0.02 0.0001"/>
       <site name="cylinder" pos="0 0 0" size="0.005" rgba="1 1 1 0.5" group="3"/>
@@ -69,6 +73,6 @@
   <keyframe>
     <!-- Arm at home (gripper 0.25 m above the box, pointing down), fingers open, objects at rest. -->
     <key name="home" qpos="-0.21866894587394201 -1.5027845860573248 3.806733524536539 0 0.83764371511057856 -0.21866894587394206 0 0
-                           0.45 -0.1 0.025 1 0 0 0  0.45 -0.42 0.04 1 0 0 0"/>
+                           0.45 -0.1 0.025 1 0 0 0"/>
   </keyframe>
 </mujoco>

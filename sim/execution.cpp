@@ -1,6 +1,7 @@
 #include "sim/execution.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "core/ik.hpp"
 #include "core/timing_law.hpp"
@@ -43,7 +44,7 @@ double angleDeg(const Mat3& R) { return so3Log(R).norm() * kRadToDeg; }
 ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
                              const Pose& T_og, const VecQ& seed_q, const ExecutionConfig& cfg,
                              const SlaveControllerConfig& controller_config, std::vector<TraceRow>* trace,
-                             const StepObserver& observer) {
+                             const StepObserver& observer, const TovData* evaluated, TrialProfile* profile) {
   const mjModel* m = scene.model.get();
   const Chain& chain = scene.chain;
   const int n = chain.dof();
@@ -51,8 +52,12 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
   ExecutionResult result;
 
   // Refuse before any motion if the core finds the grasp's path infeasible.
-  TovData tov(chain, tov_model);
-  evaluateTov(chain, tov_model, tov, T_og, seed_q);
+  std::optional<TovData> own;
+  if (!evaluated) {
+    own.emplace(chain, tov_model);
+    evaluateTov(chain, tov_model, *own, T_og, seed_q);
+  }
+  const TovData& tov = evaluated ? *evaluated : *own;
   if (!tov.feasible) {
     result.refused = true;
     result.reason = std::string(infeasibilityName(tov.reason)) + " at s = " + std::to_string(tov.failed_s);
@@ -102,13 +107,17 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
 
   for (int k = 0; k < total; ++k) {
     const double t = k * dt;
-    mj_step1(m, d);
+    {
+      PhaseTimer timer(profile, TrialPhase::kPhysics);
+      mj_step1(m, d);
+    }
     const int phase = k < approach_ticks ? 0 : k < approach_ticks + settle_ticks + close_ticks ? 1
                       : k < total - hold_ticks                                   ? 2
                                                                                  : 3;
     const int k_path = k - (approach_ticks + settle_ticks + close_ticks);
     TimingSample timing;
     Pose T_target = T_grasp;
+    PhaseTimer ik_timer(profile, phase >= 2 ? TrialPhase::kExecutionIk : TrialPhase::kController);
 
     if (phase == 0) {
       controller.commandTwist(approach_twist, dt);
@@ -143,6 +152,7 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
       qd_prev = qd_path;
       controller.commandJoints(q_path, qd_path, qdd_path);
     }
+    ik_timer.stop();
 
     // Measurements at time t (kinematics and contacts of mj_step1).
     const Pose T_tcp = sitePose(m, d, scene.tcp_site);
@@ -175,6 +185,7 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
       result.peak_joint_speed = std::max(result.peak_joint_speed, qd_now.cwiseAbs().maxCoeff());
     }
     if (trace && cfg.trace_every > 0 && k % cfg.trace_every == 0) {
+      PhaseTimer timer(profile, TrialPhase::kTrace);
       TraceRow row;
       row.t = t;
       row.phase = phase;
@@ -192,8 +203,15 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
     }
 
     if (observer) observer(d, t);
-    controller.applyControl(m, d);
-    mj_step2(m, d);
+    {
+      PhaseTimer timer(profile, TrialPhase::kController);
+      controller.applyControl(m, d);
+    }
+    {
+      PhaseTimer timer(profile, TrialPhase::kPhysics);
+      mj_step2(m, d);
+    }
+    if (profile) ++profile->physics_steps;
   }
   mj_forward(m, d);
   result.sim_time = total * dt;

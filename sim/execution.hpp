@@ -12,6 +12,7 @@
 #include "core/tov.hpp"
 #include "sim/scene.hpp"
 #include "sim/slave_controller.hpp"
+#include "sim/trial_profile.hpp"
 
 namespace tov {
 
@@ -72,10 +73,12 @@ using StepObserver = std::function<void(const mjData* d, double t)>;
 /// Runs one trial. `seed_q` seeds the IK at s = 0 (selects the branch); `tov_model` is the core's
 /// model of the same path (used to refuse an infeasible grasp before motion and to predict the
 /// joint speed). The scene's object is first placed at T_ro(0). Trace rows are appended to
-/// `trace` if given.
+/// `trace` if given. `evaluated`, if given, is the caller's evaluation of T_og with `tov_model`
+/// from `seed_q` (not computed again). `profile`, if given, receives the per-phase wall times.
 ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
                              const Pose& T_og, const VecQ& seed_q, const ExecutionConfig& config,
                              const SlaveControllerConfig& controller_config, std::vector<TraceRow>* trace,
-                             const StepObserver& observer = nullptr);
+                             const StepObserver& observer = nullptr, const TovData* evaluated = nullptr,
+                             TrialProfile* profile = nullptr);
 
 }  // namespace tov

@@ -18,24 +18,40 @@ HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, co
       T_ro0_(path.sample(0.0).T_ro),
       q_(scene.chain.dof()),
       dt_(1.0 / config.rate),
-      ticks_per_step_(std::max(1, static_cast<int>(std::lround(scene.model->opt.timestep * config.rate)))) {
+      ticks_per_step_(std::max(1, static_cast<int>(std::lround(scene.model->opt.timestep * config.rate)))),
+      cue_every_(config.cue_rate > 0.0 ? std::max(1L, std::lround(config.rate / config.cue_rate)) : 1) {
   mj_forward(scene.model.get(), d);
   controller_.reset(d);
 }
 
-void HapticLoop::tick() {
-  const Chain& chain = scene_.chain;
-  // The slave's current configuration and the grasp it implies.
+void HapticLoop::readSlave() {
   q_ = armQ(scene_, d_);
-  forwardKinematics(chain, cd_, q_);
+  forwardKinematics(scene_.chain, cd_, q_);
   T_og_ = T_ro0_.inverse() * cd_.T_w_tcp;
-  evaluateTov(chain, tov_model_, tov_, T_og_, q_, k_ > 0 ? Seeding::kWarm : Seeding::kContinuation);
+  slave_moved_ = false;
+  tov_current_ = false;
+}
+
+void HapticLoop::evaluateCueTov() {
+  evaluateTov(scene_.chain, tov_model_, tov_, T_og_, q_, evaluated_once_ ? Seeding::kWarm : Seeding::kContinuation);
+  tov_current_ = evaluated_once_ = true;
+  last_evaluation_ = k_;
+  if (profile_) ++profile_->cue_evaluations;
+  // The master frame is parallel to the world frame: R_mo = R_ro(0). The cue follows H plus the
+  // (optional) joint-limit penalty; it is held until the next evaluation.
   cue_ = Cue();
-  // The master frame is parallel to the world frame: R_mo = R_ro(0).
-  // The cue follows H plus the (optional) joint-limit penalty.
+  if (cfg_.cues && tov_.feasible)
+    cue_ = tovCue(tov_.grad + tov_model_.options.joint_limit_weight * tov_.limit_grad, T_ro0_.linear(), cfg_.gains,
+                  cfg_.device);
+}
+
+void HapticLoop::tick() {
+  if (slave_moved_) readSlave();
+  if (cfg_.cues && !tov_current_ && (!evaluated_once_ || k_ - last_evaluation_ >= cue_every_)) {
+    PhaseTimer timer(profile_, TrialPhase::kCueTov);
+    evaluateCueTov();
+  }
   if (cfg_.cues && tov_.feasible) {
-    const Vec6 grad = tov_.grad + tov_model_.options.joint_limit_weight * tov_.limit_grad;
-    cue_ = tovCue(grad, T_ro0_.linear(), cfg_.gains, cfg_.device);
     ++cue_ticks_;
     if (cue_.force_saturated || cue_.torque_saturated) ++saturated_ticks_;
   }
@@ -47,20 +63,40 @@ void HapticLoop::tick() {
   in.cue = &cue_;
   in.T_og = T_og_;
   in.R_mo = T_ro0_.linear();
-  const Vec6 hand = op_.handWrench(in);
-  stepMasterDevice(cfg_.device, dt_, cue_.wrench + hand, master_);
-  controller_.commandTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
+  Vec6 hand;
+  {
+    PhaseTimer timer(profile_, TrialPhase::kOperator);
+    hand = op_.handWrench(in);
+  }
+  {
+    PhaseTimer timer(profile_, TrialPhase::kController);
+    stepMasterDevice(cfg_.device, dt_, cue_.wrench + hand, master_);
+    controller_.commandTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
+  }
 
   ++k_;
   if (k_ % ticks_per_step_ == 0) {
     const mjModel* m = scene_.model.get();
-    mj_step1(m, d_);
-    controller_.applyControl(m, d_);
-    mj_step2(m, d_);
+    {
+      PhaseTimer timer(profile_, TrialPhase::kPhysics);
+      mj_step1(m, d_);
+    }
+    {
+      PhaseTimer timer(profile_, TrialPhase::kController);
+      controller_.applyControl(m, d_);
+    }
+    {
+      PhaseTimer timer(profile_, TrialPhase::kPhysics);
+      mj_step2(m, d_);
+    }
+    if (profile_) ++profile_->physics_steps;
+    slave_moved_ = true;
   }
 }
 
-HapticTraceRow HapticLoop::traceRow() const {
+HapticTraceRow HapticLoop::traceRow() {
+  PhaseTimer timer(profile_, TrialPhase::kTrace);
+  if (!tov_current_) evaluateCueTov();
   HapticTraceRow row;
   row.t = time();
   row.master = poseToArray(master_.T_mh);

@@ -13,6 +13,7 @@
 #include "operators/operator.hpp"
 #include "sim/scene.hpp"
 #include "sim/slave_controller.hpp"
+#include "sim/trial_profile.hpp"
 
 namespace tov {
 
@@ -24,6 +25,10 @@ struct HapticLoopConfig {
   CueGains gains;
   MasterDeviceParams device;
   int trace_every = 20;     ///< haptic ticks between trace rows
+  /// Cue evaluations per second (Hz). 0: at every change of the slave's state (every MuJoCo
+  /// step), the paper's law. Lower rates evaluate the TOV at the first slave step at or after
+  /// each 1 / cue_rate and hold the cue's gradient between evaluations (beyond the paper).
+  double cue_rate = 0.0;
 };
 
 /// One row of the haptic trace (master frame m parallel to the world; grasps in the object frame).
@@ -53,11 +58,17 @@ class HapticLoop {
   HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model, Operator& op,
              const HapticLoopConfig& config, const SlaveControllerConfig& controller_config);
 
-  /// One haptic tick (1 / config.rate seconds); MuJoCo steps whenever its time step is due.
+  /// One haptic tick (1 / config.rate seconds); MuJoCo steps whenever its time step is due. The
+  /// cue's TOV is evaluated only when the slave has moved since the last evaluation (and, with
+  /// config.cue_rate, when an evaluation is due); without cues, never (see traceRow).
   void tick();
+
+  /// Records per-phase wall times into `profile` (null: off).
+  void setProfile(TrialProfile* profile) { profile_ = profile; }
 
   double time() const { return k_ * dt_; }
   const MasterDeviceState& master() const { return master_; }
+  /// The cue's TOV at the slave's pose of the last evaluation (tick() or traceRow()).
   const TovData& tov() const { return tov_; }
   const Cue& cue() const { return cue_; }
   /// Cue ticks so far, and those with the force or torque saturated.
@@ -65,8 +76,9 @@ class HapticLoop {
   long saturatedTicks() const { return saturated_ticks_; }
   /// The current grasp: the TCP pose relative to T_ro(0).
   const Pose& grasp() const { return T_og_; }
-  /// Fills a trace row with the state of the last tick.
-  HapticTraceRow traceRow() const;
+  /// Fills a trace row with the state of the last tick; evaluates the TOV there first if no
+  /// evaluation has seen that state (unguided trials evaluate it only here).
+  HapticTraceRow traceRow();
 
  private:
   const Scene& scene_;
@@ -85,6 +97,15 @@ class HapticLoop {
   int ticks_per_step_;
   long k_ = 0;
   long cue_ticks_ = 0, saturated_ticks_ = 0;
+  long cue_every_ = 1;          // ticks between due cue evaluations (1: every slave change)
+  long last_evaluation_ = 0;    // tick of the last cue evaluation
+  bool slave_moved_ = true;     // d_ changed since q_, T_og_ were read
+  bool tov_current_ = false;    // tov_ is the evaluation at T_og_
+  bool evaluated_once_ = false; // tov_ holds a solution to warm-start from
+  TrialProfile* profile_ = nullptr;
+
+  void readSlave();
+  void evaluateCueTov();
 };
 
 /// Runs the loop from the arm's current state in `d` (the gripper near the object, its pose

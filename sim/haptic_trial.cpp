@@ -16,7 +16,7 @@ GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex) {
 }
 
 HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, Operator& op,
-                                 CueCondition condition, const HapticObserver& observer) {
+                                 CueCondition condition, const HapticObserver& observer, TrialProfile* profile) {
   const Scenario& sc = ex.scenario();
   const HapticScenario& h = sc.haptic;
   const Scene& scene = ex.scene;
@@ -39,6 +39,7 @@ HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovM
   HapticLoopConfig loop_cfg = h.loop;
   loop_cfg.cues = condition == CueCondition::kGuided;
   HapticLoop loop(scene, d, *ex.path, cue_model, op, loop_cfg, sc.execution.controller);
+  loop.setProfile(profile);
   const long max_ticks = std::lround(loop_cfg.duration * loop_cfg.rate);
   const long ticks_per_step = std::max(1L, std::lround(m->opt.timestep * loop_cfg.rate));
   long k = 0;
@@ -85,7 +86,8 @@ HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovM
   const Cue no_cue;
   result.execution = runExecution(
       scene, d, *ex.path, ex.tov.model, result.T_og, q, exec_cfg, sc.execution.controller, &result.execution_trace,
-      observer ? StepObserver([&](const mjData* dd, double t) { observer(dd, t0 + t, no_cue); }) : StepObserver());
+      observer ? StepObserver([&](const mjData* dd, double t) { observer(dd, t0 + t, no_cue); }) : StepObserver(),
+      &tov, profile);
   result.executed = !result.execution.refused;
   if (result.executed) result.reason = result.execution.reason;
   return result;

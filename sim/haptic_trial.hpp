@@ -69,8 +69,10 @@ struct ExecutionSetup;
 
 /// Runs one trial in `d` (a data of ex.scene.model) with `op`. `cue_model` is the TOV model of
 /// the cue (the scenario's haptic cue_tov); the chosen grasp is scored with ex.tov.model.
+/// `profile`, if given, receives the per-phase wall times.
 HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, Operator& op,
-                                 CueCondition condition, const HapticObserver& observer = nullptr);
+                                 CueCondition condition, const HapticObserver& observer = nullptr,
+                                 TrialProfile* profile = nullptr);
 
 /// The admissibility problem of the scenario's object on its table.
 GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex);

@@ -205,6 +205,7 @@ void readHaptic(YamlMap map, const std::string& dir, Scenario& sc) {
   l.rate = map.number("rate_hz", l.rate, 100.0, 10000.0);
   l.duration = map.number("max_approach_time", 12.0, 0.01, 600.0);
   l.trace_every = map.integer("trace_every", l.trace_every, 0, 1000000);
+  l.cue_rate = map.number("cue_rate_hz", l.cue_rate, 0.0, l.rate);
   if (map.has("device")) {
     const std::string file = resolvePath(dir, map.string("device"));
     readDevice(YamlMap(loadYamlFile(file), file, ""), l.device);

@@ -5,6 +5,8 @@
 // Baseline: what a robotics user would write with Orocos KDL: a KDL chain of the same DH,
 // ChainFkSolverPos_recursive, ChainJntToJacSolver, ChainIkSolverPos_LMA warm-started along the
 // path, and a central finite-difference gradient.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -23,6 +25,7 @@
 #include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
+#include "sim/trial_profile.hpp"
 
 namespace tov {
 namespace {
@@ -251,21 +254,86 @@ void BM_HapticTickGuidedHuman(benchmark::State& state) {
 }
 BENCHMARK(BM_HapticTickGuidedHuman)->Unit(benchmark::kMicrosecond)->Iterations(6000)->Repetitions(5)->ReportAggregatesOnly(true);
 
-/// A whole guided trial of exp2_T1.yaml without rendering: the haptic approach from home until the
-/// person closes, the closing and the post-grasp execution. real_time_factor = simulated / wall.
-void BM_GuidedTrialT1(benchmark::State& state) {
-  const ExecutionSetup ex = makeExecutionSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/exp2_T1.yaml"));
+/// The guided trial of `scenario` (exp2_T*.yaml) that the trial benchmarks run: person 0 of seed 1.
+HapticTrialResult guidedTrial(const ExecutionSetup& ex, const TovModel& cue_model, TrialProfile* profile = nullptr) {
+  const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, CueCondition::kGuided}, 1);
+  return runHapticTrial(ex, ex.data.get(), cue_model, *op, CueCondition::kGuided, nullptr, profile);
+}
+
+/// A whole guided trial without rendering: the haptic approach from home until the person closes,
+/// the closing and the post-grasp execution. real_time_factor = simulated / wall. The phase
+/// counters are the per-trial wall milliseconds of a profiled run of the same trial (the timed
+/// runs are not profiled); `other_ms` is what no phase covers (state reads, checks, set-up).
+void guidedTrialBench(benchmark::State& state, const std::string& scenario) {
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/" + scenario));
   const TovModel cue_model = makeTovModel(*ex.path, ex.scenario().haptic.cue_tov);
   double sim_time = 0.0;
   for (auto _ : state) {
-    const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, CueCondition::kGuided}, 1);
-    const HapticTrialResult r = runHapticTrial(ex, ex.data.get(), cue_model, *op, CueCondition::kGuided);
+    const HapticTrialResult r = guidedTrial(ex, cue_model);
     if (!r.executed) state.SkipWithError("trial not executed");
     sim_time += r.approach_time + r.execution.sim_time;
   }
   state.counters["real_time_factor"] = benchmark::Counter(sim_time, benchmark::Counter::kIsRate);
+  TrialProfile profile;
+  const auto start = std::chrono::steady_clock::now();
+  guidedTrial(ex, cue_model, &profile);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double covered = 0.0;
+  for (int p = 0; p < static_cast<int>(TrialPhase::kCount); ++p) {
+    state.counters[std::string(trialPhaseName(static_cast<TrialPhase>(p))) + "_ms"] = 1e3 * profile.seconds[p];
+    covered += profile.seconds[p];
+  }
+  state.counters["other_ms"] = 1e3 * (total - covered);
+  state.counters["cue_evaluations"] = static_cast<double>(profile.cue_evaluations);
+  state.counters["physics_steps"] = static_cast<double>(profile.physics_steps);
 }
+
+void BM_GuidedTrialT1(benchmark::State& state) { guidedTrialBench(state, "exp2_T1.yaml"); }
 BENCHMARK(BM_GuidedTrialT1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
+void BM_GuidedTrialT2(benchmark::State& state) { guidedTrialBench(state, "exp2_T2.yaml"); }
+BENCHMARK(BM_GuidedTrialT2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
+
+/// The physics floor of a guided trial: the same scene and number of MuJoCo steps as the guided
+/// trial of `scenario` (measured once, untimed), from the home keyframe with the object at T_ro(0)
+/// and the arm held by a fixed control (gravity torques at home); no TOV, no operator, no IK.
+void physicsOnlyBench(benchmark::State& state, const std::string& scenario) {
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/" + scenario));
+  const TovModel cue_model = makeTovModel(*ex.path, ex.scenario().haptic.cue_tov);
+  TrialProfile profile;
+  guidedTrial(ex, cue_model, &profile);
+  const mjModel* m = ex.scene.model.get();
+  mjData* d = ex.data.get();
+  const Pose7 p = poseToArray(ex.path->sample(0.0).T_ro);
+  auto reset = [&] {
+    mj_resetDataKeyframe(m, d, ex.scene.home_key);
+    for (int i = 0; i < 7; ++i) d->qpos[ex.scene.object_qpos + i] = p[i];
+    mj_forward(m, d);
+  };
+  reset();
+  std::vector<double> hold(m->nu, 0.0);
+  for (int i = 0; i < ex.scene.chain.dof(); ++i) hold[ex.scene.arm_actuator[i]] = d->qfrc_bias[ex.scene.arm_dof[i]];
+  double sim_time = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    reset();
+    state.ResumeTiming();
+    for (long k = 0; k < profile.physics_steps; ++k) {
+      mj_step1(m, d);
+      std::copy(hold.begin(), hold.end(), d->ctrl);
+      mj_step2(m, d);
+    }
+    sim_time += profile.physics_steps * m->opt.timestep;
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(sim_time, benchmark::Counter::kIsRate);
+  state.counters["physics_steps"] = static_cast<double>(profile.physics_steps);
+  // Seconds per step (printed with an SI prefix: 12u = 12 us).
+  state.counters["time_per_step"] = benchmark::Counter(static_cast<double>(profile.physics_steps) * state.iterations(),
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+void BM_PhysicsOnlyT1(benchmark::State& state) { physicsOnlyBench(state, "exp2_T1.yaml"); }
+BENCHMARK(BM_PhysicsOnlyT1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
+void BM_PhysicsOnlyT2(benchmark::State& state) { physicsOnlyBench(state, "exp2_T2.yaml"); }
+BENCHMARK(BM_PhysicsOnlyT2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
 
 /// Console output as usual, and a record of each benchmark's median (or only) real time.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -289,6 +357,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ratio("BM_KdlBaselineHAndFiniteDifferenceGradient", "BM_TovExactGradientWarm");
     ratio("BM_TovExactGradientWarm", "BM_TovHOnlyWarm");
     ratio("BM_TovExactGradientCold", "BM_TovExactGradientWarm");
+    // A guided trial against the bare physics of the same steps (the floor): at most 2.
+    ratio("BM_GuidedTrialT1", "BM_PhysicsOnlyT1");
+    ratio("BM_GuidedTrialT2", "BM_PhysicsOnlyT2");
   }
 
  private:
