@@ -11,6 +11,7 @@
 
 #include "sim/execution_setup.hpp"
 #include "sim/haptic_trial.hpp"
+#include "sim/job_pool.hpp"
 
 namespace tov {
 
@@ -41,8 +42,5 @@ using JobDone = std::function<void(size_t job, HapticTrialResult& result, double
 /// stops the batch and is rethrown here. Results are in job order.
 std::vector<HapticTrialResult> runHapticBatch(const ExecutionSetup& ex, const std::vector<HapticJob>& jobs,
                                               std::uint64_t seed, int threads, const JobDone& done = nullptr);
-
-/// Threads to use for `requested` (0: all cores) and `jobs` jobs.
-int resolveThreads(int requested, size_t jobs);
 
 }  // namespace tov

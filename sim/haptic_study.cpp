@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -17,6 +18,7 @@
 #include "sim/atomic_file.hpp"
 #include "sim/execution_setup.hpp"
 #include "sim/haptic_render.hpp"
+#include "sim/job_pool.hpp"
 #include "sim/run_command.hpp"
 #include "sim/scenario.hpp"
 
@@ -111,26 +113,49 @@ void parseShard(const std::string& text, const std::string& what, int& index, in
     throw ConfigError(what + ": need 0 <= K < N, got '" + text + "'");
 }
 
-StudyOutcome runStudy(const StudyArgs& args) {
+namespace {
+
+/// One batch being run: its setup, its folder, the jobs still to run and the records so far.
+struct Batch {
+  StudyArgs args;
+  std::unique_ptr<ExecutionSetup> ex;
+  TovModel cue_model;
+  nlohmann::json batch;
+  fs::path out;
+  std::vector<HapticJob> todo;
+  std::vector<size_t> todo_slot;  ///< todo[t]'s place in `records`
+  std::vector<TrialRecord> records;
+  StudyOutcome outcome;
+  size_t finished = 0;
+  std::chrono::steady_clock::time_point start;
+};
+
+/// Loads the scenario, claims (or resumes) the folder and lists the jobs still to run.
+std::unique_ptr<Batch> prepareBatch(const StudyArgs& args) {
   if (args.trials < 1) throw ConfigError("--trials must be at least 1");
   Scenario loaded = loadScenario(args.scenario);
   if (!args.traces) {
     loaded.haptic.loop.trace_every = 0;
     loaded.execution.config.trace_every = 0;
   }
-  const ExecutionSetup ex = makeExecutionSetup(loaded);
-  const Scenario& sc = ex.scenario();
+  auto b = std::make_unique<Batch>();
+  b->args = args;
+  b->ex = std::make_unique<ExecutionSetup>(makeExecutionSetup(loaded));
+  const Scenario& sc = b->ex->scenario();
   if (!sc.haptic.present) throw ConfigError(sc.file + ": no 'haptic' section: no haptic trials to run");
-  const auto start = std::chrono::steady_clock::now();
+  b->cue_model = makeTovModel(*b->ex->path, sc.haptic.cue_tov);
+  b->start = std::chrono::steady_clock::now();
 
   // The batch this folder holds: a new one, or the same one to resume.
-  const nlohmann::json batch = batchJson(sc, args);
-  const fs::path out(args.out_dir), batch_file = out / "batch.json", jobs_dir = out / "jobs";
+  b->batch = batchJson(sc, args);
+  b->out = args.out_dir;
+  const fs::path& out = b->out;
+  const fs::path batch_file = out / "batch.json", jobs_dir = out / "jobs";
   // Claimed exclusively (a temporary hard-linked into place: link() fails if the name exists), so
   // two runs started into one folder at once cannot both take it for a new batch.
   fs::create_directories(out);
   const fs::path claim = out / ("batch.json." + std::to_string(::getpid()) + ".tmp");
-  writeFileAtomic(claim.string(), batch.dump(2) + "\n");
+  writeFileAtomic(claim.string(), b->batch.dump(2) + "\n");
   const bool claimed = ::link(claim.c_str(), batch_file.c_str()) == 0;
   const int link_error = errno;
   fs::remove(claim);
@@ -143,7 +168,7 @@ StudyOutcome runStudy(const StudyArgs& args) {
     } catch (const std::exception&) {
       throw ConfigError(batch_file.string() + ": unreadable; remove it or choose another --out");
     }
-    if (existing != batch)
+    if (existing != b->batch)
       throw ConfigError(args.out_dir + " holds another batch (" + existing.dump() +
                         "); choose another --out or remove it");
   }
@@ -151,95 +176,119 @@ StudyOutcome runStudy(const StudyArgs& args) {
   std::vector<HapticJob> mine;
   for (const HapticJob& job : hapticJobs(sc, args.trials))
     if (job.trial % args.shard_count == args.shard_index) mine.push_back(job);
-
-  StudyOutcome outcome;
-  std::vector<TrialRecord> records(mine.size());
-  std::vector<bool> done(mine.size(), false);
-  std::vector<HapticJob> todo;
-  std::vector<size_t> todo_slot;
+  b->records.resize(mine.size());
   for (size_t i = 0; i < mine.size(); ++i) {
     const fs::path f = jobs_dir / (jobStem(mine[i]) + ".json");
     if (fs::exists(f)) {
       try {
-        records[i] = recordFromJson(nlohmann::json::parse(readText(f)));
-        done[i] = true;
-        ++outcome.resumed;
+        b->records[i] = recordFromJson(nlohmann::json::parse(readText(f)));
+        ++b->outcome.resumed;
         continue;
       } catch (const std::exception&) {
         // A damaged record (cannot happen with atomic writes, but a disk can fill): redo it.
       }
     }
-    todo.push_back(mine[i]);
-    todo_slot.push_back(i);
+    b->todo.push_back(mine[i]);
+    b->todo_slot.push_back(i);
   }
-  if (outcome.resumed > 0 && !args.quiet)
-    std::cerr << "resuming: " << outcome.resumed << " of " << mine.size() << " trials already done\n";
+  if (b->outcome.resumed > 0 && !args.quiet)
+    std::cerr << "resuming: " << b->outcome.resumed << " of " << mine.size() << " trials already done\n";
+  return b;
+}
 
-  const bool executes = sc.haptic.execute;
-  size_t finished = 0;
-  auto finish = [&](size_t t, HapticTrialResult& r, double seconds) {
-    const HapticJob& job = todo[t];
-    const std::string stem = jobStem(job);
-    if (args.traces) writeFileAtomic((out / ("trace_" + stem + ".csv")).string(), hapticTraceCsv(r.trace));
-    if (args.traces && !r.execution_trace.empty())
-      writeFileAtomic((out / ("execution_" + stem + ".csv")).string(), traceCsv(r.execution_trace));
-    TrialRecord rec = makeRecord(job, r, executes);
-    // The traces are on disk: do not keep them in memory for the rest of a large batch.
-    std::vector<HapticTraceRow>().swap(r.trace);
-    std::vector<TraceRow>().swap(r.execution_trace);
-    writeFileAtomic((jobs_dir / (stem + ".json")).string(), recordJson(rec).dump() + "\n");
-    records[todo_slot[t]] = std::move(rec);
-    done[todo_slot[t]] = true;
-    ++finished;
-    if (!args.quiet) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double rate = finished / std::max(elapsed, 1e-9);
-      std::cerr << "[" << finished << "/" << todo.size() << "] trial " << job.trial << " "
-                << conditionName(job.condition) << ": " << r.reason << ", H "
-                << (r.feasible ? std::to_string(r.H) : std::string("-")) << " (" << seconds << " s) | "
-                << rate << " trials/s, ETA " << duration((todo.size() - finished) / rate) << "\n";
-    }
-  };
-
-  if (args.render) {
-    const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
-    MjDataPtr data = makeData(ex.scene.model.get());
-    for (size_t t = 0; t < todo.size(); ++t) {
-      const auto t0 = std::chrono::steady_clock::now();
-      HapticTrialResult r;
-      try {  // the video (ffmpeg, the GL context) can fail too
-        HapticTrialRenderer renderer(ex.scene, *ex.path, args.out_dir, "trial_" + jobStem(todo[t]));
-        r = runHapticJob(ex, data.get(), cue_model, todo[t], args.seed,
-                         [&](const mjData* d, double time, const Cue& cue) { renderer.observe(d, time, cue); });
-        renderer.finish(data.get());
-      } catch (const std::exception& e) {
-        r = failedTrial(todo[t].condition, e.what());
-      }
-      finish(t, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-  } else {
-    runHapticBatch(ex, todo, args.seed, args.threads,
-                   [&](size_t t, HapticTrialResult& r, double seconds) { finish(t, r, seconds); });
+/// Runs job t of the batch in `d` (with its video, for a rendered batch); never throws.
+HapticTrialResult runBatchJob(const Batch& b, mjData* d, size_t t) {
+  const HapticJob& job = b.todo[t];
+  if (!b.args.render) return runHapticJob(*b.ex, d, b.cue_model, job, b.args.seed);
+  try {  // the video (ffmpeg, the GL context) can fail too
+    HapticTrialRenderer renderer(b.ex->scene, *b.ex->path, b.args.out_dir, "trial_" + jobStem(job));
+    HapticTrialResult r = runHapticJob(*b.ex, d, b.cue_model, job, b.args.seed,
+                                       [&](const mjData* dd, double time, const Cue& cue) { renderer.observe(dd, time, cue); });
+    renderer.finish(d);
+    return r;
+  } catch (const std::exception& e) {
+    return failedTrial(job.condition, e.what());
   }
-  outcome.ran = static_cast<int>(todo.size());
-  outcome.records = records;
+}
 
-  writeFileAtomic((out / "trials.csv").string(), trialsCsv(records));
-  writeFileAtomic((out / "summary.json").string(), summaryFor(records, batch).dump(2) + "\n");
-  outcome.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+/// Writes a finished job's traces and record (serialised by the caller) and reports progress.
+void recordJob(Batch& b, size_t t, HapticTrialResult& r, double seconds) {
+  const HapticJob& job = b.todo[t];
+  const std::string stem = jobStem(job);
+  if (b.args.traces) writeFileAtomic((b.out / ("trace_" + stem + ".csv")).string(), hapticTraceCsv(r.trace));
+  if (b.args.traces && !r.execution_trace.empty())
+    writeFileAtomic((b.out / ("execution_" + stem + ".csv")).string(), traceCsv(r.execution_trace));
+  TrialRecord rec = makeRecord(job, r, b.ex->scenario().haptic.execute);
+  // The traces are on disk: do not keep them in memory for the rest of a large batch.
+  std::vector<HapticTraceRow>().swap(r.trace);
+  std::vector<TraceRow>().swap(r.execution_trace);
+  writeFileAtomic((b.out / "jobs" / (stem + ".json")).string(), recordJson(rec).dump() + "\n");
+  b.records[b.todo_slot[t]] = std::move(rec);
+  ++b.finished;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - b.start).count();
+  if (b.finished == b.todo.size()) b.outcome.wall_seconds = elapsed;
+  if (!b.args.quiet) {
+    const double rate = b.finished / std::max(elapsed, 1e-9);
+    std::cerr << "[" << b.finished << "/" << b.todo.size() << "] trial " << job.trial << " "
+              << conditionName(job.condition) << ": " << r.reason << ", H "
+              << (r.feasible ? std::to_string(r.H) : std::string("-")) << " (" << seconds << " s) | " << rate
+              << " trials/s, ETA " << duration((b.todo.size() - b.finished) / rate) << "\n";
+  }
+}
+
+/// Writes the batch's trials.csv, summary.json and timing.json from its records.
+StudyOutcome closeBatch(Batch& b, int threads) {
+  StudyOutcome& outcome = b.outcome;
+  outcome.ran = static_cast<int>(b.todo.size());
+  outcome.records = b.records;
+  writeFileAtomic((b.out / "trials.csv").string(), trialsCsv(b.records));
+  writeFileAtomic((b.out / "summary.json").string(), summaryFor(b.records, b.batch).dump(2) + "\n");
   double simulated = 0.0;
-  for (const TrialRecord& r : records) simulated += r.approach_time;
+  for (const TrialRecord& r : b.records) simulated += r.approach_time;
   const nlohmann::json timing = {{"wall_s", outcome.wall_seconds},
-                                 {"threads", args.render ? 1 : resolveThreads(args.threads, std::max<size_t>(1, todo.size()))},
+                                 {"threads", threads},
                                  {"ran", outcome.ran},
                                  {"resumed", outcome.resumed},
                                  {"approach_simulated_s", simulated}};
-  writeFileAtomic((out / "timing.json").string(), timing.dump(2) + "\n");
-  if (!args.quiet)
-    std::cerr << "wrote " << args.out_dir << "/{trials.csv,summary.json,trace_*,jobs/} (" << outcome.ran
-              << " run, " << outcome.resumed << " resumed) in " << outcome.wall_seconds << " s\n";
+  writeFileAtomic((b.out / "timing.json").string(), timing.dump(2) + "\n");
+  if (!b.args.quiet)
+    std::cerr << "wrote " << b.args.out_dir << "/{trials.csv,summary.json,trace_*,jobs/} (" << outcome.ran << " run, "
+              << outcome.resumed << " resumed) in " << outcome.wall_seconds << " s\n";
   return outcome;
 }
+
+}  // namespace
+
+std::vector<StudyOutcome> runStudies(const std::vector<StudyArgs>& studies, int threads) {
+  std::vector<std::unique_ptr<Batch>> batches;
+  for (const StudyArgs& args : studies) batches.push_back(prepareBatch(args));
+  // One list of (batch, job): rendered jobs first (the longest), then the others in order.
+  std::vector<std::pair<size_t, size_t>> jobs;
+  for (int rendered = 1; rendered >= 0; --rendered)
+    for (size_t b = 0; b < batches.size(); ++b)
+      if (batches[b]->args.render == (rendered == 1))
+        for (size_t t = 0; t < batches[b]->todo.size(); ++t) jobs.emplace_back(b, t);
+  const int n = resolveThreads(threads, jobs.size());
+  // One mjData per worker and batch (each batch has its own model), made on first use.
+  std::vector<std::vector<MjDataPtr>> data(static_cast<size_t>(n));
+  for (auto& per_worker : data) per_worker.resize(batches.size());
+  std::mutex record_mutex;
+  runJobPool(jobs.size(), n, [&](size_t j, int w) {
+    Batch& b = *batches[jobs[j].first];
+    MjDataPtr& d = data[static_cast<size_t>(w)][jobs[j].first];
+    if (!d) d = makeData(b.ex->scene.model.get());
+    const auto t0 = std::chrono::steady_clock::now();
+    HapticTrialResult r = runBatchJob(b, d.get(), jobs[j].second);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::lock_guard<std::mutex> lock(record_mutex);
+    recordJob(b, jobs[j].second, r, seconds);
+  });
+  std::vector<StudyOutcome> outcomes;
+  for (auto& b : batches) outcomes.push_back(closeBatch(*b, n));
+  return outcomes;
+}
+
+StudyOutcome runStudy(const StudyArgs& args) { return runStudies({args}, args.threads).front(); }
 
 void mergeStudies(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
   if (shard_dirs.empty()) throw ConfigError("merge: no shard folders given");

@@ -24,7 +24,7 @@ struct StudyArgs {
   int threads = 0;          ///< 0: all cores
   int shard_index = 0;      ///< K of K/N, 0-based
   int shard_count = 1;      ///< N
-  bool render = false;      ///< a video and a still per trial (runs on one thread)
+  bool render = false;      ///< a video and a still per trial
   bool quiet = false;       ///< no progress lines on stderr
   bool traces = true;       ///< write trace_*.csv and execution_*.csv (large studies skip them)
 };
@@ -39,6 +39,12 @@ struct StudyOutcome {
 /// Runs (or resumes) the batch. Throws ConfigError for bad input or an output folder holding a
 /// different batch.
 StudyOutcome runStudy(const StudyArgs& args);
+
+/// Runs (or resumes) several batches through one pool of `threads` threads (0: all cores; each
+/// StudyArgs::threads is ignored): the jobs of all batches share the workers, so no core idles at
+/// the end of one batch while another has jobs left. Rendered batches' jobs go first. Outcomes in
+/// the order of `studies`; a batch's wall_seconds is the time until its last job finished.
+std::vector<StudyOutcome> runStudies(const std::vector<StudyArgs>& studies, int threads);
 
 /// Parses "K/N" (0 <= K < N). Throws ConfigError naming `what`.
 void parseShard(const std::string& text, const std::string& what, int& index, int& count);

@@ -213,51 +213,48 @@ nlohmann::json experiment1(const std::string& dir, const std::string& out, int t
             {"angle_deg_max", angles.empty() ? 0.0 : *std::max_element(angles.begin(), angles.end())}}}};
 }
 
-/// Experiment 2 (or the larger study) on T1-T3 into out/<sub>/T*; returns per path the summary.
-nlohmann::json experiment2(const std::string& dir, const std::string& out, const std::string& sub, int trials,
-                           std::uint64_t seed, int threads, bool traces) {
-  nlohmann::json j;
+/// The batches of experiment 2 on T1-T3: out/<sub>/T*, `trials` per path and condition.
+std::vector<StudyArgs> experiment2Batches(const std::string& dir, const std::string& out, const std::string& sub,
+                                          int trials, std::uint64_t seed, bool traces, bool render = false) {
+  std::vector<StudyArgs> batches;
   for (const char* path : kPaths) {
     StudyArgs args;
     args.scenario = (fs::path(dir) / ("exp2_" + std::string(path) + ".yaml")).string();
     args.out_dir = out + "/" + sub + "/" + path;
     args.trials = trials;
     args.seed = seed;
-    args.threads = threads;
     args.quiet = true;
     args.traces = traces;
-    const StudyOutcome o = runStudy(args);
-    std::cerr << "  " << sub << " " << path << ": " << o.records.size() << " trials (" << o.ran << " run, "
-              << o.resumed << " resumed) in " << o.wall_seconds << " s\n";
+    args.render = render;
+    batches.push_back(args);
+  }
+  return batches;
+}
+
+/// Per path the summary of a finished experiment-2 batch set, and the object's path (centre,
+/// world frame) beside each batch for the figures.
+nlohmann::json experiment2Summary(const std::vector<StudyArgs>& batches, const std::vector<StudyOutcome>& outcomes,
+                                  const std::string& sub) {
+  nlohmann::json j;
+  for (size_t i = 0; i < batches.size(); ++i) {
+    const std::string path = kPaths[i];
+    const StudyOutcome& o = outcomes[i];
+    std::cerr << "  " << sub << " " << path << ": " << o.records.size() << " trials (" << o.ran << " run, " << o.resumed
+              << " resumed), done after " << o.wall_seconds << " s\n";
     nlohmann::json s = hapticSummaryJson(o.records);
     s["paper"] = paperNumbers(path);
     j[path] = s;
-    // The object's path (centre, world frame), for the figures.
-    const auto object_path = makeObjectPath(loadScenario(args.scenario));
+    const auto object_path = makeObjectPath(loadScenario(batches[i].scenario));
     std::ostringstream csv;
     csv.precision(10);
     csv << "s,x_m,y_m,z_m\n";
-    for (int i = 0; i <= 100; ++i) {
-      const Vec3 p = object_path->sample(i / 100.0).T_ro.translation();
-      csv << i / 100.0 << "," << p.x() << "," << p.y() << "," << p.z() << "\n";
+    for (int k = 0; k <= 100; ++k) {
+      const Vec3 p = object_path->sample(k / 100.0).T_ro.translation();
+      csv << k / 100.0 << "," << p.x() << "," << p.y() << "," << p.z() << "\n";
     }
-    writeFileAtomic(args.out_dir + "/path.csv", csv.str());
+    writeFileAtomic(batches[i].out_dir + "/path.csv", csv.str());
   }
   return j;
-}
-
-/// One video per path and condition: trial 0 of experiment 2, rendered.
-void videos(const std::string& dir, const std::string& out, std::uint64_t seed) {
-  for (const char* path : kPaths) {
-    StudyArgs args;
-    args.scenario = (fs::path(dir) / ("exp2_" + std::string(path) + ".yaml")).string();
-    args.out_dir = out + "/videos/" + path;
-    args.trials = 1;
-    args.seed = seed;
-    args.render = true;
-    args.quiet = true;
-    runStudy(args);
-  }
 }
 
 }  // namespace
@@ -275,13 +272,21 @@ int runReproduce(const ReproduceArgs& args) {
     std::cerr << "reproduce: figures 2 and 3 done\n";
     summary["exp1"] = experiment1(dir, out, args.threads);
     std::cerr << "reproduce: experiment 1 and the gradient ablation done\n";
-    summary["exp2"] = experiment2(dir, out, "exp2", args.trials, args.seed, args.threads, true);
-    summary["study"] = experiment2(dir, out, "study", args.study_trials, args.seed + 1000, args.threads, false);
-    std::cerr << "reproduce: experiment 2 and the larger study done\n";
+    // Experiment 2, the larger study and the videos (trial 0 of experiment 2, rendered) through
+    // one pool of workers: no core waits between paths or parts.
+    const std::vector<StudyArgs> exp2 = experiment2Batches(dir, out, "exp2", args.trials, args.seed, true);
+    const std::vector<StudyArgs> study =
+        experiment2Batches(dir, out, "study", args.study_trials, args.seed + 1000, false);
+    std::vector<StudyArgs> all = exp2;
+    all.insert(all.end(), study.begin(), study.end());
     if (args.video) {
-      videos(dir, out, args.seed);
-      std::cerr << "reproduce: videos done\n";
+      const std::vector<StudyArgs> videos = experiment2Batches(dir, out, "videos", 1, args.seed, true, true);
+      all.insert(all.end(), videos.begin(), videos.end());
     }
+    const std::vector<StudyOutcome> outcomes = runStudies(all, args.threads);
+    summary["exp2"] = experiment2Summary(exp2, {outcomes.begin(), outcomes.begin() + 3}, "exp2");
+    summary["study"] = experiment2Summary(study, {outcomes.begin() + 3, outcomes.begin() + 6}, "study");
+    std::cerr << "reproduce: experiment 2, the larger study" << (args.video ? " and the videos" : "") << " done\n";
     summary["settings"] = {{"trials", args.trials}, {"study_trials", args.study_trials}, {"seed", args.seed},
                            {"video", args.video}};
     writeFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
