@@ -13,8 +13,9 @@
 
   <!-- Physics and slave control at 250 Hz (the haptic loop runs at 1 kHz, docs/design.md 4).
        4 ms keeps the stiffest contacts (the finger pads, solref 0.01 s) at 2.5 steps per time
-       constant, above MuJoCo's floor of 2; at 2 ms a trial cost twice the physics with the same
-       grasps, arrivals and joint speeds (README, performance). -->
+       constant, above MuJoCo's floor of 2. At 2 ms a trial cost twice the physics; with the cue at
+       the same rate the 100-person study gave the same executed and arrived trials (97-100 of 100
+       per path and condition) and per-trial H within 1 % (median; README, performance). -->
   <option timestep="0.004" gravity="0 0 -9.81" cone="elliptic" impratio="10"/>
   <visual>
     <global offwidth="1280" offheight="960"/>

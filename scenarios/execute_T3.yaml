@@ -41,4 +41,4 @@ execution:
   close_time: 0.5          # s
   hold_time: 0.3           # s
   grip_force: 20           # N per finger (the object weighs 0.3 kg)
-  trace_every: 10          # control ticks (2 ms each) between trace rows
+  trace_every: 5           # control ticks (4 ms each) between trace rows: 20 ms

@@ -45,7 +45,7 @@ execution:
   close_time: 0.5          # s
   hold_time: 0.3           # s
   grip_force: 20           # N per finger (the object weighs 0.3 kg)
-  trace_every: 10          # control ticks (2 ms each) between trace rows
+  trace_every: 5           # control ticks (4 ms each) between trace rows: 20 ms
   # Arrival: within 1 cm and 10 deg of T_ro(1). Closing re-seats the box against the fingers (by
   # the person's few degrees of yaw error), and the soft pad contacts let it turn 1-4 deg more
   # along the path; 5 deg (execute_T*.yaml, scripted exact grasps) would count those as misses.
@@ -78,3 +78,5 @@ haptic:
     joint_limit_margin_deg: 10
     joint_limit_weight: 10
   trace_every: 20          # haptic ticks between trace rows
+  # No cue_rate_hz: the cue at every slave step (250 Hz). At 50 or 25 Hz the study's guided H
+  # moves by 2 % (1.879 against 1.836), outside its 95 % CI (README, performance).

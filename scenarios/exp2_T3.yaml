@@ -45,7 +45,7 @@ execution:
   close_time: 0.5          # s
   hold_time: 0.3           # s
   grip_force: 20           # N per finger (the object weighs 0.3 kg)
-  trace_every: 10          # control ticks (2 ms each) between trace rows
+  trace_every: 5           # control ticks (4 ms each) between trace rows: 20 ms
   # Arrival: within 1 cm and 10 deg of T_ro(1). Closing re-seats the box against the fingers (by
   # the person's few degrees of yaw error), and the soft pad contacts let it turn 1-4 deg more
   # along the path; 5 deg (execute_T*.yaml, scripted exact grasps) would count those as misses.
@@ -73,3 +73,7 @@ haptic:
     # (tovsim eval with samples 20 and 100 at two grasps), at 40 % of the cost per tick.
     samples: 20
   trace_every: 20          # haptic ticks between trace rows
+  # The cue's TOV 50 times a second, held in between (zero-order hold): the 100-person study
+  # agrees with the cue at every slave step (250 Hz) within its 95 % CIs (H 5.336 +- 0.017 against
+  # 5.338 +- 0.017 on T1; 0.539 +- 0.004 on T3 both ways; README, performance).
+  cue_rate_hz: 50

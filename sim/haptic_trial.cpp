@@ -56,7 +56,7 @@ HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovM
   result.approach_time = loop.time();
   result.cue_ticks = loop.cueTicks();
   result.saturated_ticks = loop.saturatedTicks();
-  result.trace.push_back(loop.traceRow());
+  if (loop_cfg.trace_every > 0) result.trace.push_back(loop.traceRow());  // the state at closing
 
   // The chosen grasp, as the arm really holds it now.
   mj_forward(m, d);

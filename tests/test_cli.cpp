@@ -320,16 +320,18 @@ TEST(CliBatch, AnInterruptedBatchResumesWithoutRedoingFinishedTrials) {
   std::filesystem::remove_all(base);
   const std::string common = scenario("exp2_T3.yaml") + " --trials 3 --seed 2 --threads 1";
   runOk(common + " --out " + (base / "whole").string());
-  // Killed (SIGKILL, no chance to tidy up) part-way through.
+  // Killed (SIGKILL, no chance to tidy up) part-way through: as soon as its first record is on
+  // disk (polled every 10 ms, for 30 s at most), whatever the machine's speed.
   const std::string cut = (base / "cut").string();
-  std::system(("timeout -s KILL 1.5 " + std::string(TOVSIM_EXE) + " run " + common + " --out " + cut +
-               " > /dev/null 2>&1").c_str());
+  std::system(("sh -c '" + std::string(TOVSIM_EXE) + " run " + common + " --out " + cut +
+               " > /dev/null 2>&1 & pid=$!; n=0; until ls " + cut + "/jobs/*.json > /dev/null 2>&1 || [ $n -ge 3000 ];"
+               " do sleep 0.01; n=$((n + 1)); done; kill -9 $pid; wait $pid' > /dev/null 2>&1").c_str());
   int finished = 0;
   if (std::filesystem::exists(base / "cut" / "jobs"))
     for (const auto& e : std::filesystem::directory_iterator(base / "cut" / "jobs"))
       finished += e.path().extension() == ".json";
-  ASSERT_GT(finished, 0) << "nothing finished before the kill: lengthen the timeout";
-  ASSERT_LT(finished, 6) << "everything finished before the kill: shorten the timeout";
+  ASSERT_GT(finished, 0) << "nothing finished in 30 s";
+  ASSERT_LT(finished, 6) << "everything finished before the kill";
   EXPECT_FALSE(std::filesystem::exists(base / "cut" / "trials.csv"));
   const CliRun r = tovsim("run " + common + " --out " + cut);
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -1,5 +1,8 @@
 // Paper experiment 1 in the closed loop: a passive follower lets the TOV cue move the master;
 // the slave follows in MuJoCo; H falls monotonically and the joint-velocity integral with it.
+#include <cmath>
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include "core/ik.hpp"
@@ -7,6 +10,7 @@
 #include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tov_setup.hpp"
+#include "sim/trial_profile.hpp"
 #include "test_support.hpp"
 
 namespace tov {
@@ -51,6 +55,95 @@ TEST_F(PassiveFollowerLoop, HFallsMonotonicallyFromFiveStartingGrasps) {
                 r.trace.back().H, r.trace.front().joint_velocity_integral, r.trace.back().joint_velocity_integral);
   }
   expectNoDataWarnings(d);
+}
+
+
+/// The guided loop of experiment 1's start (5 cm along the box, 6 cm up) for `ticks` ticks, with a
+/// profile; `cue_rate` as the scenario key (0: every slave change).
+struct ProfiledLoop {
+  TrialProfile profile;
+  HapticLoopResult result;
+};
+
+ProfiledLoop runProfiledLoop(const ExecutionSetup& ex, bool cues, double cue_rate, long ticks, int trace_every) {
+  const Scenario& sc = ex.scenario();
+  mjData* d = ex.data.get();
+  const Pose T_ro0 = ex.path->sample(0.0).T_ro;
+  const Pose T_og0 = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished());
+  mj_resetDataKeyframe(ex.scene.model.get(), d, ex.scene.home_key);
+  EXPECT_TRUE(placeArm(ex.scene, d, T_ro0 * T_og0, ex.tov.seed_q));
+  PassiveFollower follower;
+  HapticLoopConfig cfg;
+  cfg.cues = cues;
+  cfg.cue_rate = cue_rate;
+  cfg.trace_every = trace_every;
+  HapticLoop loop(ex.scene, d, *ex.path, ex.tov.model, follower, cfg, sc.execution.controller);
+  ProfiledLoop out;
+  loop.setProfile(&out.profile);
+  for (long k = 0; k < ticks; ++k) {
+    loop.tick();
+    if (trace_every > 0 && k % trace_every == 0) out.result.trace.push_back(loop.traceRow());
+  }
+  return out;
+}
+
+class CueSchedule : public test::MujocoTest {
+ protected:
+  CueSchedule() {
+    Scenario sc = loadScenario(test::sourcePath("scenarios/execute_T1.yaml"));
+    sc.tov.samples = 20;
+    sc.tov.report_min_singular_value = false;
+    ex_ = std::make_unique<ExecutionSetup>(makeExecutionSetup(sc));
+  }
+  std::unique_ptr<ExecutionSetup> ex_;
+};
+
+TEST_F(CueSchedule, TheCueIsEvaluatedOncePerChangeOfTheSlavesState) {
+  const ProfiledLoop r = runProfiledLoop(*ex_, true, 0.0, 2000, 0);
+  const long ticks_per_step = std::lround(ex_->scene.model->opt.timestep * 1000.0);
+  ASSERT_GT(ticks_per_step, 1);
+  EXPECT_EQ(r.profile.physics_steps, 2000 / ticks_per_step);
+  // The first tick, then the first tick after each step (the last step is not seen).
+  EXPECT_EQ(r.profile.cue_evaluations, r.profile.physics_steps);
+  expectNoDataWarnings(ex_->data.get());
+}
+
+TEST_F(CueSchedule, ASkippedEvaluationWouldHaveGivenTheSameCue) {
+  // Between two MuJoCo steps the slave does not move, so the loop keeps its last evaluation: a
+  // fresh one (continuation, not warm) at the grasp the loop holds gives the same gradient.
+  const Scenario& sc = ex_->scenario();
+  mjData* d = ex_->data.get();
+  const Pose T_ro0 = ex_->path->sample(0.0).T_ro;
+  mj_resetDataKeyframe(ex_->scene.model.get(), d, ex_->scene.home_key);
+  ASSERT_TRUE(placeArm(ex_->scene, d, T_ro0 * perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished()),
+                       ex_->tov.seed_q));
+  PassiveFollower follower;
+  HapticLoop loop(ex_->scene, d, *ex_->path, ex_->tov.model, follower, HapticLoopConfig{}, sc.execution.controller);
+  TovData fresh(ex_->scene.chain, ex_->tov.model);
+  for (int k = 0; k < 600; ++k) {
+    loop.tick();
+    if (k % 50 != 1) continue;
+    evaluateTov(ex_->scene.chain, ex_->tov.model, fresh, loop.grasp(), armQ(ex_->scene, d));
+    ASSERT_TRUE(fresh.feasible && loop.tov().feasible);
+    EXPECT_LT((fresh.grad - loop.tov().grad).norm(), 1e-6 * fresh.grad.norm()) << "tick " << k;
+    EXPECT_NEAR(fresh.H, loop.tov().H, 1e-9 * fresh.H) << "tick " << k;
+  }
+}
+
+TEST_F(CueSchedule, AMultiRateCueEvaluatesAtItsRate) {
+  const ProfiledLoop r = runProfiledLoop(*ex_, true, 50.0, 2000, 0);
+  EXPECT_EQ(r.profile.cue_evaluations, 2000 / 20);  // every 20 ticks (20 ms), on a slave step
+}
+
+TEST_F(CueSchedule, WithoutCuesOnlyTraceRowsEvaluateTheTov) {
+  EXPECT_EQ(runProfiledLoop(*ex_, false, 0.0, 2000, 0).profile.cue_evaluations, 0);
+  const ProfiledLoop traced = runProfiledLoop(*ex_, false, 0.0, 2000, 20);
+  EXPECT_EQ(traced.profile.cue_evaluations, 2000 / 20);
+  for (const HapticTraceRow& row : traced.result.trace) {
+    EXPECT_TRUE(row.feasible);
+    EXPECT_GT(row.H, 0.0);
+    EXPECT_TRUE(row.cue.isZero());
+  }
 }
 
 }  // namespace
