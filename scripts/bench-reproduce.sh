@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs="${1:-3}"
-bash scripts/build.sh release >/dev/null
+bash scripts/build.sh release tovsim >/dev/null
 exe=./build/release/tovsim
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
