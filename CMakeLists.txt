@@ -65,6 +65,7 @@ add_library(tov_sim STATIC
   sim/haptic_results.cpp
   sim/haptic_render.cpp
   sim/haptic_study.cpp
+  sim/interrupt.cpp
   sim/commands.cpp
   sim/reproduce.cpp
 )

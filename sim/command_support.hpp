@@ -4,6 +4,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "sim/interrupt.hpp"
 #include "sim/mujoco_model.hpp"
 #include "sim/yaml_strict.hpp"
 
@@ -14,11 +15,15 @@ inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 
 /// Runs `body`, turning every input error (bad file, key, value, model) into one line on stderr
-/// and exit code 2, and any other failure into one line and exit code 1.
+/// and exit code 2, a batch stopped by a signal into one line and 128 + the signal (130 for
+/// SIGINT, 143 for SIGTERM), and any other failure into one line and exit code 1.
 template <typename Body>
 int guardedCommand(Body&& body) {
   try {
     return body();
+  } catch (const Interrupted& e) {
+    std::cerr << "tovsim: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const ConfigError& e) {
     std::cerr << "tovsim: error: " << e.what() << "\n";
   } catch (const ModelError& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <chrono>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "sim/atomic_file.hpp"
 #include "sim/execution_setup.hpp"
 #include "sim/haptic_render.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/job_pool.hpp"
 #include "sim/run_command.hpp"
 #include "sim/scenario.hpp"
@@ -273,6 +275,7 @@ std::vector<StudyOutcome> runStudies(const std::vector<StudyArgs>& studies, int 
   std::vector<std::vector<MjDataPtr>> data(static_cast<size_t>(n));
   for (auto& per_worker : data) per_worker.resize(batches.size());
   std::mutex record_mutex;
+  const BatchSignals signals;  // SIGINT / SIGTERM: finish the trials under way, take no new one
   runJobPool(jobs.size(), n, [&](size_t j, int w) {
     Batch& b = *batches[jobs[j].first];
     MjDataPtr& d = data[static_cast<size_t>(w)][jobs[j].first];
@@ -282,7 +285,17 @@ std::vector<StudyOutcome> runStudies(const std::vector<StudyArgs>& studies, int 
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::lock_guard<std::mutex> lock(record_mutex);
     recordJob(b, jobs[j].second, r, seconds);
-  });
+  }, [] { return stopSignal() != 0; });
+  if (const int signo = stopSignal()) {
+    size_t finished = 0;
+    for (const auto& b : batches) finished += b->finished;
+    std::string folders;
+    for (const auto& b : batches) folders += (folders.empty() ? "" : ", ") + b->args.out_dir;
+    throw Interrupted(signo, std::string(signo == SIGINT ? "SIGINT" : "SIGTERM") + ": stopped after " +
+                                 std::to_string(finished) + " of " + std::to_string(jobs.size()) +
+                                 " trials, each kept in its folder's jobs/ (" + folders +
+                                 "); run the same command again to resume");
+  }
   std::vector<StudyOutcome> outcomes;
   for (auto& b : batches) outcomes.push_back(closeBatch(*b, n));
   return outcomes;

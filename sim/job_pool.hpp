@@ -1,13 +1,15 @@
 // A fixed pool of worker threads over a list of jobs, taken in order from one shared counter.
 // `run(job, worker)` must handle a job's own failures; anything it throws stops the pool: the
 // other workers take no new job, and the first exception is rethrown on the calling thread
-// once every worker has joined. The calling thread is worker 0.
+// once every worker has joined. The calling thread is worker 0. `stop_requested`, if given, is
+// asked before each job is taken: true ends the pool at the next job boundary.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -21,14 +23,14 @@ inline int resolveThreads(int requested, size_t jobs) {
 }
 
 template <typename Run>
-void runJobPool(size_t jobs, int threads, Run&& run) {
+void runJobPool(size_t jobs, int threads, Run&& run, const std::function<bool()>& stop_requested = {}) {
   std::atomic<size_t> next{0};
   std::atomic<bool> stop{false};
   std::mutex failure_mutex;
   std::exception_ptr failure;
   auto worker = [&](int w) {
     try {
-      for (size_t j = next++; j < jobs && !stop; j = next++) run(j, w);
+      for (size_t j = next++; j < jobs && !stop && !(stop_requested && stop_requested()); j = next++) run(j, w);
     } catch (...) {
       std::lock_guard<std::mutex> lock(failure_mutex);
       if (!failure) failure = std::current_exception();
