@@ -6,7 +6,24 @@
 
 namespace tov {
 
+namespace {
+
+/// MuJoCo 2.2's C code is built with unwind tables (the default on x86-64), so the exception
+/// crosses its frames back to the trial that called it.
+void throwMujocoError(const char* message) { throw MujocoError(std::string("MuJoCo error: ") + message); }
+
+void hookMujocoErrors() {
+  static const bool hooked = [] {
+    mju_user_error = throwMujocoError;
+    return true;
+  }();
+  (void)hooked;
+}
+
+}  // namespace
+
 MjModelPtr loadModel(const std::string& path) {
+  hookMujocoErrors();
   if (!std::filesystem::is_regular_file(path)) throw ModelError(path + ": model file not found");
   std::array<char, 1024> error{};
   MjModelPtr model(mj_loadXML(path.c_str(), nullptr, error.data(), error.size()));
@@ -15,6 +32,7 @@ MjModelPtr loadModel(const std::string& path) {
 }
 
 MjModelPtr loadModelFromString(const std::string& xml) {
+  hookMujocoErrors();
   // An in-memory virtual file system (2 MB struct: on the heap).
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -30,7 +48,12 @@ MjModelPtr loadModelFromString(const std::string& xml) {
   return model;
 }
 
-MjDataPtr makeData(const mjModel* model) { return MjDataPtr(mj_makeData(model)); }
+MjDataPtr makeData(const mjModel* model) {
+  hookMujocoErrors();
+  MjDataPtr data(mj_makeData(model));
+  if (!data) throw MujocoError("MuJoCo error: cannot allocate an mjData");
+  return data;
+}
 
 int requireId(const mjModel* model, mjtObj type, const std::string& name) {
   const int id = mj_name2id(model, type, name.c_str());

@@ -24,11 +24,20 @@ class ModelError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A MuJoCo error at run time (mju_error: an exhausted mjData stack, a failed allocation, ...).
+/// MuJoCo would print it and exit the process; once a model or data has been made here, its
+/// error callback throws this instead, so that the error fails the one trial it happens in.
+class MujocoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Loads an MJCF file. Throws ModelError with MuJoCo's message on failure.
 MjModelPtr loadModel(const std::string& path);
 /// Loads an MJCF model from a string (tests keep their models inline).
 MjModelPtr loadModelFromString(const std::string& xml);
-/// A fresh mjData for the model (one per thread over a shared model).
+/// A fresh mjData for the model (one per thread over a shared model). After a MujocoError the
+/// data's stack is not unwound: reset it (mj_resetData) before using it again.
 MjDataPtr makeData(const mjModel* model);
 
 /// Id of a named object; throws ModelError naming the kind and name if it does not exist.
