@@ -35,7 +35,7 @@ target_link_libraries(tov_alloc_tests PRIVATE tov_sim GTest::gtest GTest::gtest_
 gtest_discover_tests(tov_alloc_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The command line, run as a user would.
-add_executable(tov_cli_tests test_cli.cpp test_cli_signals.cpp)
+add_executable(tov_cli_tests test_cli.cpp test_cli_signals.cpp test_cli_disk_full.cpp)
 target_compile_definitions(tov_cli_tests PRIVATE ${TOV_TEST_DEFS} TOVSIM_EXE="$<TARGET_FILE:tovsim>")
 target_link_libraries(tov_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 add_dependencies(tov_cli_tests tovsim)
