@@ -8,8 +8,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOV_BUILD_BENCHMARKS "Build the tovsim_bench target" ON)
+option(TOV_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang): everything with ASan and UBSan" OFF)
 
-if(TOV_SANITIZE)
+if(TOV_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(TOV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -92,6 +96,16 @@ target_link_libraries(tov_render PUBLIC tov_core mujoco::mujoco
 
 add_executable(tovsim sim/main.cpp)
 target_link_libraries(tovsim PRIVATE tov_sim CLI11::CLI11)
+
+# ---- libFuzzer harnesses (scripts/fuzz.sh) ----
+if(TOV_FUZZ)
+  foreach(harness fuzz_scenario fuzz_pose fuzz_record)
+    add_executable(${harness} fuzz/${harness}.cpp)
+    target_compile_definitions(${harness} PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
+    target_link_libraries(${harness} PRIVATE tov_sim)
+    target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
 
 # ---- tests and benchmarks ----
 include(CTest)

@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev                              # benchmark baseline only
+  clang libclang-rt-14-dev                       # libFuzzer harnesses (scripts/fuzz.sh)
   python3 python3-matplotlib python3-numpy python3-scipy  # figures and the study statistics
 )
 
