@@ -33,6 +33,8 @@ YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string where)
   }
   std::set<std::string> seen;
   for (const auto& kv : node_) {
+    // A complex key ("? [a, b]: ...") is valid YAML but no key of ours (found by fuzzing).
+    if (!kv.first.IsScalar()) fail(kv.first, "a key must be a plain name");
     const std::string key = kv.first.as<std::string>();
     if (!seen.insert(key).second) fail(kv.first, "duplicate key '" + qualified(key) + "'");
   }
@@ -188,6 +190,8 @@ std::array<double, 3> YamlMap::direction(const std::string& key) {
 
 void YamlMap::finish() const {
   for (const auto& kv : node_) {
+    // A complex key ("? [a, b]: ...") is valid YAML but no key of ours (found by fuzzing).
+    if (!kv.first.IsScalar()) fail(kv.first, "a key must be a plain name");
     const std::string key = kv.first.as<std::string>();
     if (!used_.count(key)) fail(kv.first, "unknown key '" + qualified(key) + "'");
   }

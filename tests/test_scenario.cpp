@@ -127,6 +127,13 @@ TEST_F(ScenarioFile, DuplicateKeysAndSyntaxErrorsAreErrors) {
   EXPECT_NE(errorOf(replaced(kValid, "path:\n", "path: [\n")).find("YAML syntax error"), std::string::npos);
 }
 
+TEST_F(ScenarioFile, AComplexKeyIsAnErrorWithPosition) {
+  // Found by fuzz/fuzz_scenario: "? key" makes a key that is not a plain name; yaml-cpp's own
+  // "bad conversion" used to escape the strict loader.
+  EXPECT_NE(errorOf(std::string(kValid) + "? [a, b]\n: 1\n").find("a key must be a plain name"), std::string::npos);
+  EXPECT_NE(errorOf(replaced(kValid, "path:\n", "? path:\n")).find("a key must be a plain name"), std::string::npos);
+}
+
 TEST_F(ScenarioFile, MissingModelFileIsAModelError) {
   const std::string file = write(replaced(kValid, "model: MODEL", "model: /no/such/robot.xml"));
   EXPECT_THROW(makeTovSetup(loadScenario(file)), ModelError);
