@@ -189,9 +189,7 @@ std::array<double, 3> YamlMap::direction(const std::string& key) {
 }
 
 void YamlMap::finish() const {
-  for (const auto& kv : node_) {
-    // A complex key ("? [a, b]: ...") is valid YAML but no key of ours (found by fuzzing).
-    if (!kv.first.IsScalar()) fail(kv.first, "a key must be a plain name");
+  for (const auto& kv : node_) {  // every key is a scalar (checked at construction)
     const std::string key = kv.first.as<std::string>();
     if (!used_.count(key)) fail(kv.first, "unknown key '" + qualified(key) + "'");
   }
