@@ -35,6 +35,7 @@ add_library(tov_core STATIC
   core/master_device.cpp
   core/haptic_cue.cpp
   core/grasp_admissibility.cpp
+  core/grasp_optimizer.cpp
 )
 target_include_directories(tov_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tov_core PUBLIC Eigen3::Eigen)
@@ -68,6 +69,8 @@ add_library(tov_sim STATIC
   sim/haptic_study.cpp
   sim/commands.cpp
   sim/reproduce.cpp
+  sim/grasp_search.cpp
+  sim/search_commands.cpp
 )
 target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
 find_package(Threads REQUIRED)

@@ -7,6 +7,7 @@
 
 #include "sim/commands.hpp"
 #include "sim/haptic_study.hpp"
+#include "sim/search_commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"tovsim: haptic shared-control grasping testbed (TOV cost, MuJoCo 2.2)"};
@@ -17,6 +18,25 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("scenario", eval.scenario, "scenario YAML file")->required();
   eval_cmd->add_option("--grasp", eval.grasp, "grasp T_og as \"x y z qw qx qy qz\" (m; default: the scenario's)");
   eval_cmd->add_flag("--json", eval.json, "print the full result as JSON");
+
+  tov::OptimizeArgs optimize;
+  auto* optimize_cmd = app.add_subcommand("optimize", "admissible grasp of least H (local, from a start and a spread)");
+  optimize_cmd->add_option("scenario", optimize.scenario, "scenario YAML file")->required();
+  optimize_cmd->add_option("--grasp", optimize.grasp, "start grasp T_og \"x y z qw qx qy qz\" (m; default: the scenario's)");
+  optimize_cmd->add_flag("--json", optimize.json, "print the result as JSON");
+
+  tov::SweepArgs sweep;
+  auto* sweep_cmd = app.add_subcommand("sweep", "object placements: intuitive grasp and admissible optimum per path");
+  sweep_cmd->add_option("scenarios", sweep.scenarios, "scenario YAML files (one path each)")->required();
+  sweep_cmd->add_option("--x", sweep.x, "object x range lo:hi:n (m)")->capture_default_str();
+  sweep_cmd->add_option("--y", sweep.y, "object y range lo:hi:n (m)")->capture_default_str();
+  sweep_cmd->add_option("--yaw", sweep.yaw, "object yaw range lo:hi:n (deg about world z)")->capture_default_str();
+  sweep_cmd->add_option("--both-signs", sweep.both_signs, "paths (T2 or exp2_T2) swept with both signs of their rotation");
+  sweep_cmd->add_option("--out", sweep.out_dir, "output folder")->capture_default_str();
+  sweep_cmd->add_option("--threads", sweep.threads, "worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  bool no_optimum = false;
+  sweep_cmd->add_flag("--no-optimum", no_optimum, "intuitive grasp only");
 
   tov::RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "trials in MuJoCo: haptic approach (if the scenario has one), grasp, post-grasp path");
@@ -68,6 +88,11 @@ int main(int argc, char** argv) {
     return tov::kExitBadInput;
   }
   if (*eval_cmd) return tov::runEval(eval);
+  if (*optimize_cmd) return tov::runOptimize(optimize);
+  if (*sweep_cmd) {
+    sweep.optimum = !no_optimum;
+    return tov::runSweepCommand(sweep);
+  }
   if (*run_cmd) {
     run.traces = !no_traces;
     return tov::runRun(run);

@@ -22,6 +22,7 @@ add_executable(tov_tests
   test_scenarios_smoke.cpp
   test_haptic_loop.cpp
   test_render.cpp
+  test_grasp_optimizer.cpp
 )
 target_compile_definitions(tov_tests PRIVATE ${TOV_TEST_DEFS})
 target_link_libraries(tov_tests PRIVATE tov_sim tov_render GTest::gtest GTest::gtest_main)

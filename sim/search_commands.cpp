@@ -1,0 +1,136 @@
+#include "sim/search_commands.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/atomic_file.hpp"
+#include "sim/command_support.hpp"
+#include "sim/grasp_search.hpp"
+
+namespace tov {
+
+namespace {
+
+using nlohmann::json;
+
+json scoreJson(const GraspScore& s, const Pose& T_og) {
+  json j;
+  const Pose7 p = poseToArray(T_og);
+  j["grasp"] = std::vector<double>(p.begin(), p.end());
+  j["admissible"] = s.admissible;
+  j["admissibility"] = s.admissibility;
+  j["feasible"] = s.feasible;
+  j["reason"] = s.reason;
+  j["H"] = s.feasible ? json(s.H) : json(nullptr);
+  j["joint_velocity_integral"] = s.feasible ? json(s.joint_velocity_integral) : json(nullptr);
+  j["min_singular_value"] = s.feasible ? json(s.min_singular_value) : json(nullptr);
+  return j;
+}
+
+std::string poseText(const Pose& T) {
+  std::ostringstream o;
+  o.precision(6);
+  const Pose7 p = poseToArray(T);
+  for (int i = 0; i < 7; ++i) o << (i ? " " : "") << p[i];
+  return o.str();
+}
+
+std::string scoreText(const GraspScore& s) {
+  std::ostringstream o;
+  o.precision(5);
+  if (s.feasible)
+    o << "H " << s.H << ", joint-velocity integral " << s.joint_velocity_integral << " rad, sigma_min "
+      << s.min_singular_value;
+  else
+    o << "infeasible (" << s.reason << ")";
+  o << (s.admissible ? ", admissible" : ", inadmissible (" + s.admissibility + ")");
+  return o.str();
+}
+
+}  // namespace
+
+int runOptimize(const OptimizeArgs& args) {
+  return guardedCommand([&] {
+    const TovSetup setup = makeTovSetup(loadScenario(args.scenario));
+    const Scenario& sc = setup.scenario;
+    const Pose T_start = args.grasp ? poseFromArray(parsePose(*args.grasp, "--grasp")) : poseFromArray(sc.grasp);
+    const PlacedProblem p = makePlacedProblem(setup.chain, sc, setup.seed_q, sc);
+    if (!p.seeded) throw std::runtime_error("no IK solution for the intuitive grasp from robot.seed_q_deg");
+    GraspOptimizerData data(setup.chain, p.model);
+    const GraspScore start = scoreGrasp(setup.chain, p, data, T_start);
+    const GraspOptimum best = searchOptimum(setup.chain, p, data, T_start);
+    const GraspScore opt = optimumScore(p, best);
+    const bool reduction = best.found && start.feasible;
+    const double dH = reduction ? 100.0 * (1.0 - opt.H / start.H) : 0.0;
+    const double dJ = reduction ? 100.0 * (1.0 - opt.joint_velocity_integral / start.joint_velocity_integral) : 0.0;
+    if (args.json) {
+      json out;
+      out["scenario"] = sc.name;
+      out["start"] = scoreJson(start, T_start);
+      out["optimum"] = best.found ? scoreJson(opt, best.T_og) : json(nullptr);
+      out["optimum_from_start"] = best.found ? json(best.start) : json(nullptr);
+      out["starts"] = 1 + static_cast<int>(spreadOfStarts(p.admissibility, p.T_og_intuitive).size());
+      out["evaluations"] = best.evaluations;
+      out["reduction_H_pct"] = reduction ? json(dH) : json(nullptr);
+      out["reduction_jvi_pct"] = reduction ? json(dJ) : json(nullptr);
+      out["units"] = {{"grasp", "x y z qw qx qy qz, object frame (m)"}, {"joint_velocity_integral", "rad"}};
+      std::cout << out.dump(2) << "\n";
+    } else {
+      std::cout << "scenario: " << sc.name << "\n"
+                << "start:    " << poseText(T_start) << "\n          " << scoreText(start) << "\n";
+      if (best.found)
+        std::cout << "optimum:  " << poseText(best.T_og) << "\n          " << scoreText(opt) << "\n"
+                  << "          from start " << best.start << " of the start and its spread, "
+                  << best.evaluations << " TOV evaluations\n";
+      else
+        std::cout << "optimum:  no start reached a feasible admissible grasp\n";
+      if (reduction) std::cout << "reduction against the start: H " << dH << " %, joint-velocity integral " << dJ << " %\n";
+    }
+    return best.found ? kExitOk : kExitFailure;
+  });
+}
+
+int runSweepCommand(const SweepArgs& args) {
+  return guardedCommand([&] {
+    SweepSpec spec;
+    spec.x = parseSweepRange(args.x, "--x");
+    spec.y = parseSweepRange(args.y, "--y");
+    spec.yaw = parseSweepRange(args.yaw, "--yaw");
+    spec.optimum = args.optimum;
+    spec.threads = args.threads;
+    std::vector<bool> used(args.both_signs.size(), false);
+    for (const std::string& file : args.scenarios) {
+      const Scenario sc = loadScenario(file);
+      bool both = false;
+      for (size_t k = 0; k < args.both_signs.size(); ++k)
+        if (args.both_signs[k] == sc.name || args.both_signs[k] == pathLabel(sc, 1, false)) both = used[k] = true;
+      if (both && sc.path.rotation_deg == 0.0)
+        throw ConfigError("--both-signs " + sc.name + ": its path does not rotate");
+      for (int sign : both ? std::vector<int>{1, -1} : std::vector<int>{1})
+        spec.paths.push_back({pathLabel(sc, sign, both), sc, sign});
+    }
+    for (size_t k = 0; k < used.size(); ++k)
+      if (!used[k]) throw ConfigError("--both-signs " + args.both_signs[k] + ": no such scenario in the sweep");
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    int last_pct = -1;
+    const std::vector<SweepRow> rows = runSweep(spec, [&](int done, int total) {
+      const int pct = 100 * done / total;
+      if (pct / 5 == last_pct / 5 && done != total) return;
+      last_pct = pct;
+      const double t = elapsed();
+      std::cerr << "sweep: " << done << "/" << total << " placements (" << pct << " %), " << std::lround(t)
+                << " s, ETA " << std::lround(done ? t * (total - done) / done : 0.0) << " s\n";
+    });
+    writeFileAtomic(args.out_dir + "/sweep.csv", sweepCsv(rows));
+    std::cerr << "wrote " << args.out_dir << "/sweep.csv (" << rows.size() << " rows, " << spec.paths.size()
+              << " paths) in " << std::lround(elapsed() * 10) / 10.0 << " s\n";
+    return kExitOk;
+  });
+}
+
+}  // namespace tov
