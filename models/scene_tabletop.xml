@@ -1,11 +1,12 @@
 <!--
   Default table-top scene of DESIGN.md section 5 (paper Fig. 1): the Viper s850 with its gripper
   at the world origin on the table top (z = 0), the elongated box object (20 x 5 x 5 cm, 0.3 kg)
-  lying along x centred at (0.45, -0.10, 0.025), and a second object of another shape (a
+  lying along x centred at (0.78, -0.28, 0.025), and a second object of another shape (a
   cylinder, 0.2 kg) to the side. Cameras: front, side, top. Units: m, kg, s, rad.
-  The box sits 15 cm nearer the robot than DESIGN.md's "near (0.60, -0.10)": from there the
-  intuitive grasp can follow the paper's T2 within the wrist's range (scenarios/exp2_T2.yaml).
-  Scenarios place the object where they need it (execute_T*.yaml keep 0.60).
+  The box stands where the placement sweep identifies the paper's scene (scenarios/exp2_T*.yaml,
+  README "Identifying the paper's scene"); the home keyframe holds the gripper 0.25 m above it,
+  pointing down, on the arm's branch of exp2_T*.yaml's robot.seed_q_deg (tovsim optimize --json:
+  arm_home_q_deg). Scenarios place the object where they need it (execute_T*.yaml keep 0.60).
   qpos = q1..q6, finger_left, finger_right, box (7: x y z qw qx qy qz), cylinder (7).
 -->
 <mujoco model="scene_tabletop">
@@ -44,7 +45,7 @@
     <geom name="table_leg4" type="box" pos="0.95 0.55 -0.385" size="0.03 0.03 0.345" material="table_leg" contype="0" conaffinity="0"/>
 
     <!-- The default object: object frame at its centre of mass, x along its length. -->
-    <body name="box" pos="0.45 -0.1 0.025">
+    <body name="box" pos="0.78 -0.28 0.025">
       <freejoint name="box"/>
       <geom name="box" type="box" size="0.1 0.025 0.025" mass="0.3" material="box_object"
             contype="1" conaffinity="3" condim="4" friction="0.9 0.02 0.0001"/>
@@ -68,7 +69,7 @@
 
   <keyframe>
     <!-- Arm at home (gripper 0.25 m above the box, pointing down), fingers open, objects at rest. -->
-    <key name="home" qpos="-0.21866894587394201 -1.5027845860573248 3.806733524536539 0 0.83764371511057856 -0.21866894587394206 0 0
-                           0.45 -0.1 0.025 1 0 0 0  0.45 -0.42 0.04 1 0 0 0"/>
+    <key name="home" qpos="-0.344647315618026 -0.374514956274653 2.10012245181658 0.0 1.415985158047866 -0.344647315618026 0 0
+                           0.78 -0.28 0.025 1 0 0 0  0.45 -0.42 0.04 1 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -93,6 +93,23 @@ PlacedProblem makePlacedProblem(const Chain& chain, const Scenario& base, const 
   return p;
 }
 
+bool homeConfiguration(const Chain& chain, const PlacedProblem& p, double height, VecQ& q) {
+  const Pose T_ro0 = p.model.path.front().T_ro;
+  const Vec3 x_o = T_ro0.linear().col(0);
+  // TCP frame: z down, y along the object's y (horizontal part), x = y cross z.
+  Mat3 R;
+  R.col(2) = -Vec3::UnitZ();
+  R.col(0) = Vec3(x_o.x(), x_o.y(), 0.0).normalized() * -1.0;
+  R.col(1) = R.col(2).cross(R.col(0));
+  const Pose T_top = makePose(T_ro0.translation() + height * Vec3::UnitZ(), R);
+  ChainData cd(chain);
+  q = p.q_seed;
+  // From the intuitive grasp (TCP at the centre) up to the home pose, in the object frame.
+  return seedTowardGrasp(chain, cd, p.model.options, T_ro0, p.T_og_intuitive, T_ro0.inverse() * T_top, q,
+                         std::max(1, static_cast<int>(std::ceil(height / 0.01)))) &&
+         chain.firstLimitViolation(q) < 0;
+}
+
 GraspScore scoreGrasp(const Chain& chain, const PlacedProblem& p, GraspOptimizerData& data, const Pose& T_og) {
   GraspScore s;
   const GraspCheck check = checkGrasp(p.admissibility, T_og);
@@ -203,6 +220,7 @@ std::vector<SweepRow> runSweep(const SweepSpec& spec, const std::function<void(i
         row.yaw_deg = spec.yaw.at(iyaw);
         row.rotation_deg = placed.path.rotation_deg;
         row.seeded = problem.seeded;
+        row.q_seed = problem.q_seed;
         row.intuitive = scoreGrasp(setup.chain, problem, *data[path], problem.T_og_intuitive);
         if (spec.optimum && problem.seeded) {
           const GraspOptimum best = searchOptimum(setup.chain, problem, *data[path], problem.T_og_intuitive);
@@ -235,7 +253,7 @@ std::string sweepCsv(const std::vector<SweepRow>& rows) {
   o.precision(10);
   o << "path,rotation_deg,x,y,yaw_deg,seeded,intuitive_admissible,intuitive_feasible,intuitive_reason,intuitive_H,"
        "intuitive_jvi,intuitive_sigma_min,optimum_found,optimum_feasible,optimum_H,optimum_jvi,optimum_sigma_min,"
-       "optimum_grasp,reduction_H_pct,reduction_jvi_pct,evaluations\n";
+       "optimum_grasp,reduction_H_pct,reduction_jvi_pct,evaluations,seed_q_deg\n";
   auto metrics = [&](const GraspScore& s) {
     if (s.feasible)
       o << s.H << "," << s.joint_velocity_integral << "," << s.min_singular_value;
@@ -265,7 +283,14 @@ std::string sweepCsv(const std::vector<SweepRow>& rows) {
     } else {
       o << ",";
     }
-    o << "," << r.evaluations << "\n";
+    o << "," << r.evaluations << ",";
+    if (r.seeded) {
+      std::ostringstream qs;
+      qs.precision(8);
+      for (int i = 0; i < r.q_seed.size(); ++i) qs << (i ? " " : "") << r.q_seed[i] * 180.0 / kPi;
+      o << csvQuote(qs.str());
+    }
+    o << "\n";
   }
   return o.str();
 }

@@ -41,6 +41,11 @@ struct PlacedProblem {
 /// fails, one direct IK from the base seed is tried.
 PlacedProblem makePlacedProblem(const Chain& chain, const Scenario& base, const VecQ& base_seed, const Scenario& placed);
 
+/// The arm holding nothing with its TCP `height` m straight above the object's centre, pointing
+/// down, the fingers closing along the object's y (the scene's home keyframe): IK continuation
+/// from p.q_seed, the TCP lifted in 1 cm steps. Returns false if an IK step fails.
+bool homeConfiguration(const Chain& chain, const PlacedProblem& p, double height, VecQ& q);
+
 /// H and the companion metrics of one grasp (NaN-free: `feasible` says whether they exist).
 struct GraspScore {
   bool admissible = false;
@@ -81,6 +86,7 @@ struct SweepRow {
   std::string label;
   double x = 0.0, y = 0.0, yaw_deg = 0.0, rotation_deg = 0.0;
   bool seeded = false;
+  VecQ q_seed;  ///< the arm holding the intuitive grasp at s = 0 (rad)
   GraspScore intuitive;
   bool optimum_found = false;
   GraspScore optimum;

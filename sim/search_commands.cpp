@@ -77,6 +77,16 @@ int runOptimize(const OptimizeArgs& args) {
       out["evaluations"] = best.evaluations;
       out["reduction_H_pct"] = reduction ? json(dH) : json(nullptr);
       out["reduction_jvi_pct"] = reduction ? json(dJ) : json(nullptr);
+      auto degrees = [](const VecQ& q) {
+        std::vector<double> v;
+        for (int i = 0; i < q.size(); ++i) v.push_back(q[i] * 180.0 / 3.14159265358979323846);
+        return v;
+      };
+      // The arm holding the intuitive grasp (robot.seed_q_deg's branch) and, on that branch, the
+      // scene's home pose (models/scene_tabletop.xml: TCP 0.25 m above the object, pointing down).
+      out["arm_intuitive_q_deg"] = degrees(p.q_seed);
+      VecQ home;
+      out["arm_home_q_deg"] = homeConfiguration(setup.chain, p, 0.25, home) ? json(degrees(home)) : json(nullptr);
       out["units"] = {{"grasp", "x y z qw qx qy qz, object frame (m)"}, {"joint_velocity_integral", "rad"}};
       std::cout << out.dump(2) << "\n";
     } else {

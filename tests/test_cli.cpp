@@ -344,7 +344,7 @@ TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
   // T2 with the box where DESIGN.md puts it (x = 0.60): the unguided person's top-down grasp
   // takes q5 past its limit, so the robot cannot execute it.
   std::string extra;
-  const std::string file = scenarioCopy("exp2_T2.yaml", "tov_cli_t2_far.yaml", "");
+  const std::string file = scenarioCopy("exp2_handpicked_T2.yaml", "tov_cli_t2_far.yaml", "");
   {
     std::ifstream in(file);
     std::stringstream text;
