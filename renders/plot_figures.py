@@ -18,6 +18,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy import stats as sstats  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_sweep  # noqa: E402
+
 PATHS = ["T1", "T2", "T3"]
 COLOURS = {"unguided": "#4c72b0", "guided": "#dd8452"}
 PAPER = {"T1": (40, 25), "T2": (87, 63), "T3": (0, 0)}
@@ -229,6 +232,127 @@ def figure6(out):
     save(fig, out, "fig6_grasps")
 
 
+def box_edges(centre, R, size):
+    """The 12 edges of a box (full extents `size` along R's columns) as pairs of points."""
+    h = np.array(size) / 2
+    corners = [centre + R @ (h * np.array([sx, sy, sz])) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+    pairs = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]
+    return [(corners[a], corners[b]) for a, b in pairs]
+
+
+def mean_grasp(tr, cond):
+    """Mean TCP position (object frame) and mean orientation of a condition's admissible grasps."""
+    sel = [p for p in tr if p["condition"] == cond and p["admissible"] == "1"]
+    if not sel:
+        return None, None, 0
+    t = np.mean([[num(p["grasp_x_m"]), num(p["grasp_y_m"]), num(p["grasp_z_m"])] for p in sel], axis=0)
+    q0 = np.array([num(sel[0][k]) for k in ("grasp_qw", "grasp_qx", "grasp_qy", "grasp_qz")])
+    qs = []
+    for p in sel:
+        q = np.array([num(p[k]) for k in ("grasp_qw", "grasp_qx", "grasp_qy", "grasp_qz")])
+        qs.append(q if q @ q0 >= 0 else -q)  # one hemisphere
+    q = np.mean(qs, axis=0)
+    q /= np.linalg.norm(q)
+    return t, quat_to_R(*q), len(sel)
+
+
+def figure6_paper(out):
+    """Fig. 6 as the paper draws it: the object in the robot's workspace with its post-grasp path
+    (dotted red) and the mean grasp without (left) and with (right) guidance; one row per path."""
+    from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the 3-D projection)
+    size = (0.20, 0.05, 0.05)
+    fig = plt.figure(figsize=(11, 13))
+    for r_i, path in enumerate(PATHS):
+        tr = trial_table(out, "exp2", path)
+        obj = rows(os.path.join(out, "exp2", path, "path.csv"))
+        P = np.array([[num(q["x_m"]), num(q["y_m"]), num(q["z_m"])] for q in obj])
+        R0 = quat_to_R(*(num(obj[0][k]) for k in ("qw", "qx", "qy", "qz")))
+        R1 = quat_to_R(*(num(obj[-1][k]) for k in ("qw", "qx", "qy", "qz")))
+        for c_i, cond in enumerate(("unguided", "guided")):
+            ax = fig.add_subplot(3, 2, 2 * r_i + c_i + 1, projection="3d")
+            # Robot base (the world origin) and the table top around the scene.
+            ax.plot([0, 0], [0, 0], [0, 0.33], color="0.4", lw=6, solid_capstyle="round")
+            ax.text(0, 0, 0.36, "robot base", fontsize=7, ha="center")
+            xs, ys = np.meshgrid([-0.1, 0.9], [-0.5, 0.3])
+            ax.plot_surface(xs, ys, np.zeros_like(xs), color="#d9c7a7", alpha=0.25, linewidth=0)
+            for a, b in box_edges(P[0], R0, size):
+                ax.plot(*zip(a, b), color="#1d3557", lw=1.5)
+            for a, b in box_edges(P[-1], R1, size):
+                ax.plot(*zip(a, b), color="#1d3557", lw=0.8, alpha=0.35)
+            ax.plot(P[:, 0], P[:, 1], P[:, 2], ":", color="red", lw=2.5)
+            t, R, n = mean_grasp(tr, cond)
+            if t is not None:
+                w = P[0] + R0 @ t
+                approach = R0 @ R[:, 2]
+                closing = R0 @ R[:, 1]
+                back = w - 0.09 * approach  # the gripper body, behind the TCP
+                ax.plot(*zip(back, w), color=COLOURS[cond], lw=3)
+                for sgn in (-1, 1):
+                    tip = w + sgn * 0.045 * closing
+                    ax.plot(*zip(w - 0.02 * approach + sgn * 0.045 * closing, tip + 0.01 * approach),
+                            color=COLOURS[cond], lw=2.5)
+                ax.scatter(*w, color=COLOURS[cond], s=50, depthshade=False)
+                ax.set_title(f"{path}, {'without' if cond == 'unguided' else 'with'} guidance: mean of {n} grasps,\n"
+                             f"{100 * t[0]:+.1f} cm along the box, approach "
+                             f"{math.degrees(math.acos(max(-1, min(1, -approach[2])))):.0f} deg from vertical",
+                             fontsize=8)
+            lo = P.min(axis=0) - 0.12
+            hi = P.max(axis=0) + 0.12
+            ax.set_xlim(min(lo[0], -0.05), hi[0])
+            ax.set_ylim(lo[1], hi[1])
+            ax.set_zlim(0, 0.4)
+            ax.set_box_aspect((hi[0] - min(lo[0], -0.05), hi[1] - lo[1], 0.4))
+            ax.view_init(elev=22, azim=-60)
+            ax.set_xlabel("x (m)", fontsize=7)
+            ax.set_ylabel("y (m)", fontsize=7)
+            ax.set_zlabel("z (m)", fontsize=7)
+            ax.tick_params(labelsize=6)
+    fig.suptitle("Fig. 6 as in the paper: the object in the workspace, its post-grasp path (dotted red; faint: "
+                 "the object at the end) and the mean grasp without (left) and with (right) guidance", fontsize=10)
+    save(fig, out, "fig6_paper")
+
+
+def reduction_ci(out, sub, path, seed=1, resamples=4000):
+    """The H and mean joint speed reductions (percent, as summary.json defines them: 1 - mean guided /
+    mean unguided, H over admissible feasible grasps, speed over executed trials) with 95 % bootstrap
+    CIs, resampling the virtual people (trial indices, both conditions together)."""
+    tr = trial_table(out, sub, path)
+    people = sorted({int(p["trial"]) for p in tr})
+    by = {k: [p for p in tr if int(p["trial"]) == k] for k in people}
+
+    def red(sample, key, need):
+        v = {c: [num(p[key]) for k in sample for p in by[k] if p["condition"] == c and all(p[n] == "1" for n in need)]
+             for c in ("unguided", "guided")}
+        if not v["unguided"] or not v["guided"] or not np.mean(v["unguided"]) > 0:
+            return math.nan
+        return 100.0 * (1.0 - np.mean(v["guided"]) / np.mean(v["unguided"]))
+
+    rng = np.random.default_rng(seed)
+    result = {}
+    for name, key, need in (("H", "H", ["admissible", "feasible"]), ("speed", "mean_joint_speed_rad_s", ["executed"])):
+        point = red(people, key, need)
+        boots = [red(list(rng.choice(people, len(people))), key, need) for _ in range(resamples)]
+        boots = np.array([b for b in boots if math.isfinite(b)])
+        lo, hi = (np.percentile(boots, [2.5, 97.5]) if len(boots) > 10 else (math.nan, math.nan))
+        result[name] = {"pct": point, "ci95": [float(lo), float(hi)]}
+    un = [p for p in tr if p["condition"] == "unguided"]
+    ok = [p for p in un if p["admissible"] == "1" and p["feasible"] == "1"]
+    sig = [num(p["min_singular_value"]) for p in ok]
+    result["unguided_executable"] = {"n": len(ok), "of": len(un),
+                                     "sigma_min": [float(np.min(sig)), float(np.median(sig)), float(np.max(sig))]
+                                     if sig else None}
+    reasons = {}
+    for p in un:
+        if p not in ok:
+            reasons[p["reason"].split(" at ")[0]] = reasons.get(p["reason"].split(" at ")[0], 0) + 1
+    result["unguided_not_executable"] = reasons
+    g = [p for p in tr if p["condition"] == "guided"]
+    result["arrived"] = {c: sum(p["arrived"] == "1" for p in tr if p["condition"] == c) for c in ("unguided", "guided")}
+    result["executed"] = {c: sum(p["executed"] == "1" for p in tr if p["condition"] == c) for c in ("unguided", "guided")}
+    result["trials"] = {"unguided": len(un), "guided": len(g)}
+    return result
+
+
 def finite(x):
     x = float(x)
     return x if math.isfinite(x) else None
@@ -275,6 +399,93 @@ def fmt(v, digits=1):
     return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
 
 
+def study_against_paper(out, s):
+    """The larger study's reductions with 95 % CIs against the paper and the best achievable."""
+    L = ["### The study against the paper\n",
+         "| path | H reduction % (95 % CI) | mean joint speed reduction % (95 % CI) | paper | best achievable (H / joint speed) | unguided grasps executable | their sigma_min (min / median / max) | executions arrived (unguided / guided) |",
+         "|---|---|---|---|---|---|---|---|"]
+    cis = {}
+    for path in PATHS:
+        r = reduction_ci(out, "study", path)
+        cis[path] = r
+        o = s.get("optimum", {}).get(path)
+        best = f"{fmt(o['H_reduction_pct'])} / {fmt(o['jointvel_reduction_pct'])}" if o else "n/a"
+        paper = "about 0 / about 0" if path == "T3" else f"{PAPER[path][0]} / {PAPER[path][1]}"
+        ue = r["unguided_executable"]
+        sig = "n/a" if ue["sigma_min"] is None else " / ".join(f"{v:.3f}" for v in ue["sigma_min"])
+        L.append(f"| {path} | {fmt(r['H']['pct'])} ({fmt(r['H']['ci95'][0])} to {fmt(r['H']['ci95'][1])}) | "
+                 f"{fmt(r['speed']['pct'])} ({fmt(r['speed']['ci95'][0])} to {fmt(r['speed']['ci95'][1])}) | {paper} | "
+                 f"{best} | {ue['n']}/{ue['of']} | {sig} | {r['arrived']['unguided']}/{r['executed']['unguided']} / "
+                 f"{r['arrived']['guided']}/{r['executed']['guided']} |")
+    L.append("\nCIs: percentile bootstrap over the virtual people (4000 resamples, both conditions of a person "
+             "together). Unguided grasps not executable on T2: " +
+             (", ".join(f"{n} {k}" for k, n in sorted(cis["T2"]["unguided_not_executable"].items())) or "none") + ".\n")
+    with open(os.path.join(out, "study_reductions.json.tmp"), "w") as f:
+        json.dump(cis, f, indent=2)
+    os.replace(os.path.join(out, "study_reductions.json.tmp"), os.path.join(out, "study_reductions.json"))
+    L.extend(DIFFERENCES)
+    return L
+
+
+# Why the study's numbers differ from the paper's (written against the identified scene's results).
+DIFFERENCES = []
+
+
+def scene_section(out, s):
+    """The section 'Identifying the paper's scene' from the sweeps in DIR/sweep/."""
+    coarse, zoom = os.path.join(out, "sweep", "coarse"), os.path.join(out, "sweep", "zoom")
+    if not os.path.exists(os.path.join(zoom, "identify.json")):
+        return []
+    with open(os.path.join(coarse, "identify.json")) as f:
+        ic = json.load(f)
+    with open(os.path.join(zoom, "identify.json")) as f:
+        iz = json.load(f)
+    sw = s["sweep"]
+    ch = iz["chosen"]
+    L = ["## Identifying the paper's scene\n",
+         "The paper gives the three object paths in the robot base frame but neither where the object stands nor "
+         "the sign of T2's rotation. Both were identified by a placement sweep (`tovsim sweep`: per placement the "
+         "intuitive grasp's H, joint-velocity integral, sigma_min and feasibility, and the admissible optimum) "
+         f"over x = {sw['coarse']['x']}, y = {sw['coarse']['y']} (m, lo:hi:n, box along x), then a zoom "
+         f"x = {sw['zoom']['x']}, y = {sw['zoom']['y']} around the best placement, with T2 turning by +90 and by "
+         "-90 deg. The IK branch at every placement is the hand-picked scene's (robot.seed_q_deg) carried over by IK "
+         "continuation in 1 cm steps, the arm holding the intuitive grasp.\n",
+         "**Criterion** (renders/plot_sweep.py, `CRITERION`): " + iz["criterion_text"] + "\n",
+         f"**Chosen scene:** the box at ({ch['x']:.2f}, {ch['y']:.2f}) m, T2 turning by "
+         f"{ch['T2'][2:]} deg: score {ch['score']:.3f}; there T2's intuitive grasp passes at sigma_min "
+         f"{ch['sigma']:.3f}, and the best achievable H reductions are T1 {ch['r1']:.1f} %, T2 {ch['r2']:.1f} %, "
+         f"T3 {ch['r3']:.1f} %. The exp2 scenarios stand at ({sw['scenario_placement'][0]:.2f}, "
+         f"{sw['scenario_placement'][1]:.2f}).\n"]
+    if not iz["all_hold_somewhere"] and not ic["all_hold_somewhere"]:
+        broken = [k for k, v in ic["held_anywhere"].items() if not v]
+        L.append("**No placement satisfies all observations.** " +
+                 ("Nowhere where the intuitive grasp follows all three paths is the T3 bound met: the best achievable "
+                  f"T3 reduction is at least {ic['min_T3_reduction_executable']:.1f} % over the coarse grid "
+                  "(T3 map: no white 5 % contour). " if "T3_reduction" in broken else "") +
+                 "The observations also pull apart: T1's 30-60 % holds nearer the robot, T2's singular passage "
+                 "needs -90 deg and y below about -0.2 m or above 0, and the T3 reduction is lowest at the far "
+                 "edge of the reach, where T1's falls under 30 %. The chosen scene is the best compromise the score "
+                 "finds (score map).\n")
+    L.append("| x | y | T2 | score | T2 sigma_min | T1 best % | T2 best % | T3 best % |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    with open(os.path.join(zoom, "identify.csv")) as f:
+        top = [e for e in csv.DictReader(f) if e["score"]][:10]
+    for e in top:
+        L.append(f"| {float(e['x']):.2f} | {float(e['y']):.2f} | {e['T2']} | {float(e['score']):.3f} | "
+                 f"{float(e['sigma']):.3f} | {float(e['r1']):.1f} | {float(e['r2']):.1f} | {float(e['r3']):.1f} |")
+    L.append("\n(the ten best placements of the zoom; all in `sweep/zoom/identify.csv`)\n")
+    L.append("Maps of the coarse sweep, per path: left the best achievable H reduction, right the intuitive grasp's "
+             "sigma_min; letters where the intuitive grasp cannot follow the path; white contours the criterion's "
+             "bounds on that path (cyan: sigma_min = 0.05); the star the exp2 scenarios' placement (the chosen scene), the "
+             "square the hand-picked one.\n")
+    for path in ("T1", "T2p90", "T2m90", "T3"):
+        L.append(f"![sweep {path}](sweep/coarse/figures/sweep_{path}.png)\n")
+    L.append("The criterion's score, coarse sweep and zoom:\n")
+    L.append("![score, coarse](sweep/coarse/figures/sweep_score.png)\n")
+    L.append("![score, zoom](sweep/zoom/figures/sweep_score.png)\n")
+    return L
+
+
 def report(out, summary, st, fig3):
     s = summary
     L = []
@@ -283,20 +494,30 @@ def report(out, summary, st, fig3):
              f"{s['settings']['study_trials']} virtual operators per path and condition for the larger study, seed "
              f"{s['settings']['seed']}. Every number below is in `summary.json`, `stats.json` and the CSV files.\n")
     L.append("## Experiment 2: guided against unguided grasping\n")
-    L.append("| path | H reduction % | mean joint speed reduction % | paper's numbers (H / joint speed) | feasible grasps (unguided / guided) |")
-    L.append("|---|---|---|---|---|")
+    L.append("| path | H reduction % | mean joint speed reduction % | paper's numbers (H / joint speed) | best achievable (H / joint-velocity integral) | feasible grasps (unguided / guided) |")
+    L.append("|---|---|---|---|---|---|")
     for path in PATHS:
         e = s["exp2"][path]
         c = e["conditions"]
         paper = "about 0" if path == "T3" else f"{PAPER[path][0]} / {PAPER[path][1]}"
+        o = s.get("optimum", {}).get(path)
+        best = f"{fmt(o['H_reduction_pct'])} / {fmt(o['jointvel_reduction_pct'])}" if o else "n/a"
         L.append(f"| {path} | {fmt(e.get('H_reduction_pct'))} | {fmt(e.get('jointvel_reduction_pct'))} | {paper} | "
+                 f"{best} | "
                  f"{c['unguided']['feasible']}/{c['unguided']['trials']} / {c['guided']['feasible']}/{c['guided']['trials']} |")
+    L.append("\n*Best achievable*: the admissible optimum of `tovsim optimize` (projected gradient from the intuitive "
+             "grasp and a spread of nine starts, hard joint limits) against the intuitive grasp, i.e. what a perfect "
+             "guided operator could reach; its joint-velocity integral is the predicted joint speed times the fixed "
+             "duration, so its reduction compares with the measured mean joint speed's.")
     L.append("\nH is the chosen grasp's TOV over the whole path (hard joint limits, 100 samples), averaged over the "
              "admissible, feasible grasps; the joint speed is measured in MuJoCo while the robot executes the path "
              "with that grasp. A grasp the robot cannot execute (its path leaves a joint's range) has no H: on T2 "
              "most unguided grasps are of that kind, so the unguided mean covers the few that are executable.\n")
     L.append("![Fig. 5](figures/fig5_exp2.png)\n")
     L.append("![Fig. 6](figures/fig6_grasps.png)\n")
+    L.append("Fig. 6 as the paper draws it: the object in the workspace, its post-grasp path and the mean grasp "
+             "without and with guidance (experiment 2's trials).\n")
+    L.append("![Fig. 6, the paper's view](figures/fig6_paper.png)\n")
     L.append(f"## The larger study: {s['settings']['study_trials']} virtual operators per path and condition\n")
     L.append("| path | H unguided (mean +- 95% CI, n) | H guided | paired t p | Wilcoxon p | joint speed unguided (rad/s) | guided | paired t p | feasible unguided / guided | Fisher p |")
     L.append("|---|---|---|---|---|---|---|---|---|---|")
@@ -318,6 +539,8 @@ def report(out, summary, st, fig3):
     L.append("\nPairs: both conditions of one trial index are the same virtual person (intended grasp, noise), so "
              "the tests are paired, over the trials where both grasps are admissible and feasible (H) or executed "
              "(joint speed).\n")
+    L.extend(study_against_paper(out, s))
+    L.extend(scene_section(out, s))
     e1 = s["exp1"]
     L.append("## Experiment 1: passively following the cues\n")
     L.append(f"From a poor start near the object (T1), H falls from {e1['H_start']:.3f} to {e1['H_end']:.3f} and the "
@@ -362,6 +585,16 @@ def main():
     ablation(out)
     figure5(out)
     figure6(out)
+    figure6_paper(out)
+    sw = summary.get("sweep", {})
+    for sub in ("coarse", "zoom"):
+        d = os.path.join(out, "sweep", sub)
+        if os.path.exists(os.path.join(d, "sweep.csv")):
+            sw_rows = plot_sweep.load(d)
+            ranked = plot_sweep.identify(sw_rows)
+            plot_sweep.write_identify(d, ranked)
+            plot_sweep.heat_maps(d, sw_rows, ranked, sw.get("handpicked_placement"), sw.get("scenario_placement"),
+                                 sw.get("scenario_T2"))
     st = study_stats(out)
     st["fig3"] = fig3
     with open(os.path.join(out, "stats.json.tmp"), "w") as f:

@@ -146,12 +146,16 @@ def mark(ax, chosen, today):
         ax.plot(chosen[0], chosen[1], marker="*", ms=16, mfc="gold", mec="black", label="chosen scene")
 
 
-def heat_maps(sweep_dir, rows, ranked, today=None):
+def heat_maps(sweep_dir, rows, ranked, today=None, chosen=None, chosen_t2=None):
+    """One PNG per path and the score map; the star at `chosen` (x, y) with T2 sign `chosen_t2`
+    (default: this sweep's best), the square at `today` (the hand-picked placement)."""
     figdir = os.path.join(sweep_dir, "figures")
     os.makedirs(figdir, exist_ok=True)
     yaw = sorted({float(r["yaw_deg"]) for r in rows})[0]
     best = ranked[0] if ranked and math.isfinite(ranked[0]["score"]) else None
-    chosen = (best["x"], best["y"]) if best else None
+    if chosen is None and best:
+        chosen, chosen_t2 = (best["x"], best["y"]), best["T2"]
+    best = {"T2": chosen_t2} if chosen else None
     c = CRITERION
     written = []
     for path in sorted({r["path"] for r in rows}):

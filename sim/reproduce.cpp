@@ -12,6 +12,9 @@
 //   DIR/exp2/T*/                    experiment 2, `trials` per path and condition
 //   DIR/study/T*/                   the same with `study_trials` virtual operators
 //   DIR/videos/T*/                  one video per path and condition (unless --no-video)
+//   DIR/sweep/coarse/, sweep/zoom/  the placement sweeps of the scene identification (tovsim
+//                                   sweep: T1, T2 with both signs, T3), the zoom around the
+//                                   scenarios' placement in 2 cm steps
 //   DIR/summary.json                every number of the report
 #include <cstdlib>
 #include <filesystem>
@@ -27,6 +30,8 @@
 #include "sim/execution_setup.hpp"
 #include "sim/haptic_batch.hpp"
 #include "sim/haptic_study.hpp"
+#include "sim/grasp_search.hpp"
+#include "sim/search_commands.hpp"
 #include "sim/tov_report.hpp"
 #include "sim/tov_setup.hpp"
 
@@ -236,12 +241,74 @@ nlohmann::json experiment2(const std::string& dir, const std::string& out, const
     const auto object_path = makeObjectPath(loadScenario(args.scenario));
     std::ostringstream csv;
     csv.precision(10);
-    csv << "s,x_m,y_m,z_m\n";
+    csv << "s,x_m,y_m,z_m,qw,qx,qy,qz\n";
     for (int i = 0; i <= 100; ++i) {
-      const Vec3 p = object_path->sample(i / 100.0).T_ro.translation();
-      csv << i / 100.0 << "," << p.x() << "," << p.y() << "," << p.z() << "\n";
+      const Pose7 p = poseToArray(object_path->sample(i / 100.0).T_ro);
+      csv << i / 100.0;
+      for (double v : p) csv << "," << v;
+      csv << "\n";
     }
     writeFileAtomic(args.out_dir + "/path.csv", csv.str());
+  }
+  return j;
+}
+
+/// The scene identification's sweeps: the default grid, and a zoom of +-7 cm in x and +-8 cm in y
+/// in 2 cm steps around the exp2 scenarios' placement (which the identification chose).
+nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int threads) {
+  nlohmann::json j;
+  SweepArgs args;
+  for (const char* path : kPaths) args.scenarios.push_back((fs::path(dir) / ("exp2_" + std::string(path) + ".yaml")).string());
+  args.both_signs = {"T2"};
+  args.threads = threads;
+  args.out_dir = out + "/sweep/coarse";
+  if (runSweepCommand(args) != kExitOk) throw std::runtime_error("the coarse placement sweep failed");
+  const Pose7 p = loadScenario(args.scenarios.front()).object.pose;
+  auto range = [](double c, double half, int n) {
+    std::ostringstream o;
+    o << c - half << ":" << c + half << ":" << n;
+    return o.str();
+  };
+  args.x = range(p[0], 0.07, 8);
+  args.y = range(p[1], 0.08, 9);
+  args.out_dir = out + "/sweep/zoom";
+  if (runSweepCommand(args) != kExitOk) throw std::runtime_error("the zoomed placement sweep failed");
+  j["scenario_placement"] = {p[0], p[1]};
+  const Scenario t2 = loadScenario(args.scenarios[1]);
+  j["scenario_T2"] = pathLabel(t2, 1, true);
+  const fs::path handpicked = fs::path(dir) / "exp2_handpicked_T1.yaml";
+  if (fs::exists(handpicked)) {
+    const Pose7 h = loadScenario(handpicked.string()).object.pose;
+    j["handpicked_placement"] = {h[0], h[1]};
+  }
+  j["coarse"] = {{"x", SweepArgs{}.x}, {"y", SweepArgs{}.y}};
+  j["zoom"] = {{"x", args.x}, {"y", args.y}};
+  return j;
+}
+
+/// The admissible optimum (tovsim optimize) of each exp2 path: the best achievable reduction.
+nlohmann::json optima(const std::string& dir) {
+  nlohmann::json j;
+  for (const char* path : kPaths) {
+    const TovSetup setup = makeTovSetup(loadScenario((fs::path(dir) / ("exp2_" + std::string(path) + ".yaml")).string()));
+    const PlacedProblem p = makePlacedProblem(setup.chain, setup.scenario, setup.seed_q, setup.scenario);
+    GraspOptimizerData data(setup.chain, p.model);
+    const GraspScore start = scoreGrasp(setup.chain, p, data, p.T_og_intuitive);
+    const GraspOptimum best = searchOptimum(setup.chain, p, data, p.T_og_intuitive);
+    if (!best.found || !start.feasible) {
+      j[path] = nullptr;
+      continue;
+    }
+    const Pose7 g = poseToArray(best.T_og);
+    j[path] = {{"H", best.H},
+               {"joint_velocity_integral", best.joint_velocity_integral},
+               {"min_singular_value", best.min_singular_value},
+               {"grasp", std::vector<double>(g.begin(), g.end())},
+               {"intuitive_H", start.H},
+               {"intuitive_joint_velocity_integral", start.joint_velocity_integral},
+               {"intuitive_min_singular_value", start.min_singular_value},
+               {"H_reduction_pct", 100.0 * (1.0 - best.H / start.H)},
+               {"jointvel_reduction_pct", 100.0 * (1.0 - best.joint_velocity_integral / start.joint_velocity_integral)}};
   }
   return j;
 }
@@ -275,6 +342,9 @@ int runReproduce(const ReproduceArgs& args) {
     std::cerr << "reproduce: figures 2 and 3 done\n";
     summary["exp1"] = experiment1(dir, out, args.threads);
     std::cerr << "reproduce: experiment 1 and the gradient ablation done\n";
+    summary["sweep"] = sceneSweeps(dir, out, args.threads);
+    summary["optimum"] = optima(dir);
+    std::cerr << "reproduce: the placement sweeps and the admissible optima done\n";
     summary["exp2"] = experiment2(dir, out, "exp2", args.trials, args.seed, args.threads, true);
     summary["study"] = experiment2(dir, out, "study", args.study_trials, args.seed + 1000, args.threads, false);
     std::cerr << "reproduce: experiment 2 and the larger study done\n";

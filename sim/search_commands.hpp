@@ -17,8 +17,8 @@ int runOptimize(const OptimizeArgs& args);
 
 struct SweepArgs {
   std::vector<std::string> scenarios;
-  std::string x = "0.35:0.55:11";   ///< object x range lo:hi:n (m, world)
-  std::string y = "-0.25:0.05:11";  ///< object y range (m, world)
+  std::string x = "0.30:0.80:11";   ///< object x range lo:hi:n (m, world)
+  std::string y = "-0.40:0.20:11";  ///< object y range (m, world)
   std::string yaw = "0";            ///< object yaw range about world z (deg)
   /// Scenario labels ("T2") or names swept with both signs of their rotation.
   std::vector<std::string> both_signs;
