@@ -1,4 +1,5 @@
 // The tovsim command run as a user would: outputs, exit codes, one-line errors.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -364,6 +365,41 @@ TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
   EXPECT_EQ(s["conditions"]["unguided"]["trials"], 2);
   EXPECT_GE(s["conditions"]["unguided"]["failed"].get<int>(), 1);
   EXPECT_EQ(s["conditions"]["unguided"]["errors"], 0);
+}
+
+
+TEST(CliSearch, OptimizeJsonIsAdmissibleAndBelowTheStart) {
+  const CliRun r = tovsim("optimize " + scenario("exp2_T1.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  expectAllFinite(j);
+  EXPECT_TRUE(j["optimum"]["admissible"].get<bool>());
+  EXPECT_LT(j["optimum"]["H"].get<double>(), j["start"]["H"].get<double>());
+  EXPECT_GT(j["reduction_H_pct"].get<double>(), 0.0);
+}
+
+TEST(CliSearch, SweepCsvHasNoNanAndBadInputIsOneLine) {
+  const auto out = std::filesystem::temp_directory_path() / ("tov_cli_sweep_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  // A corner of the reach, where some placements are out of reach: empty cells, never nan.
+  const CliRun r = tovsim("sweep " + scenario("exp2_T2.yaml") + " --both-signs T2 --x 0.70:0.85:2 --y -0.30:0.20:2 "
+                          "--threads 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("sweep: 8/8"), std::string::npos) << r.err;
+  const std::string csv = fileBytes(out / "sweep.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
+  for (const char* bad : {"nan", "inf"}) EXPECT_EQ(csv.find(bad), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"T2-90\""), std::string::npos);
+  EXPECT_NE(csv.find("\"T2+90\""), std::string::npos);
+  const std::string s = scenario("exp2_T1.yaml");
+  const std::string o = " --out " + out.string();
+  for (const std::string& args : {"sweep " + s + " --x 0.3:0.5" + o, "sweep " + s + " --y 0.5:0.3:3" + o,
+                                  "sweep " + s + " --x 0.3:0.5:0" + o, "sweep " + s + " --yaw abc" + o,
+                                  "sweep " + s + " --both-signs T2" + o, "sweep " + s + " --threads -1" + o,
+                                  "sweep " + s + " --no-such-flag" + o, "sweep /no/such.yaml" + o,
+                                  "optimize " + s + " --grasp \"0 0 0 2 0 0 0\"", "optimize " + s + " --bad",
+                                  std::string("optimize /no/such.yaml")})
+    expectOneLineError(tovsim(args));
 }
 
 }  // namespace
