@@ -261,7 +261,8 @@ def figure6_paper(out):
     (dotted red) and the mean grasp without (left) and with (right) guidance; one row per path."""
     from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the 3-D projection)
     size = (0.20, 0.05, 0.05)
-    fig = plt.figure(figsize=(11, 13))
+    fig = plt.figure(figsize=(10, 12))
+    fig.subplots_adjust(left=0.02, right=0.98, top=0.93, bottom=0.02, wspace=0.02, hspace=0.12)
     for r_i, path in enumerate(PATHS):
         tr = trial_table(out, "exp2", path)
         obj = rows(os.path.join(out, "exp2", path, "path.csv"))
@@ -270,10 +271,13 @@ def figure6_paper(out):
         R1 = quat_to_R(*(num(obj[-1][k]) for k in ("qw", "qx", "qy", "qz")))
         for c_i, cond in enumerate(("unguided", "guided")):
             ax = fig.add_subplot(3, 2, 2 * r_i + c_i + 1, projection="3d")
-            # Robot base (the world origin) and the table top around the scene.
-            ax.plot([0, 0], [0, 0], [0, 0.33], color="0.4", lw=6, solid_capstyle="round")
-            ax.text(0, 0, 0.36, "robot base", fontsize=7, ha="center")
-            xs, ys = np.meshgrid([-0.1, 0.9], [-0.5, 0.3])
+            lo = P.min(axis=0) - 0.15
+            hi = P.max(axis=0) + 0.15
+            # The table top around the scene, and an arrow towards the robot base (the world origin).
+            xs, ys = np.meshgrid([lo[0], hi[0]], [lo[1], hi[1]])
+            towards = -P[0, :2] / np.linalg.norm(P[0, :2]) * 0.12
+            ax.quiver(P[0, 0] - 0.05, P[0, 1], 0, towards[0], towards[1], 0, color="0.3", lw=1.5)
+            ax.text(P[0, 0] - 0.05 + towards[0], P[0, 1] + towards[1], 0.01, "to the robot", fontsize=7)
             ax.plot_surface(xs, ys, np.zeros_like(xs), color="#d9c7a7", alpha=0.25, linewidth=0)
             for a, b in box_edges(P[0], R0, size):
                 ax.plot(*zip(a, b), color="#1d3557", lw=1.5)
@@ -296,13 +300,11 @@ def figure6_paper(out):
                              f"{100 * t[0]:+.1f} cm along the box, approach "
                              f"{math.degrees(math.acos(max(-1, min(1, -approach[2])))):.0f} deg from vertical",
                              fontsize=8)
-            lo = P.min(axis=0) - 0.12
-            hi = P.max(axis=0) + 0.12
-            ax.set_xlim(min(lo[0], -0.05), hi[0])
+            ax.set_xlim(lo[0], hi[0])
             ax.set_ylim(lo[1], hi[1])
-            ax.set_zlim(0, 0.4)
-            ax.set_box_aspect((hi[0] - min(lo[0], -0.05), hi[1] - lo[1], 0.4))
-            ax.view_init(elev=22, azim=-60)
+            ax.set_zlim(0, 0.35)
+            ax.set_box_aspect((hi[0] - lo[0], hi[1] - lo[1], 0.35))
+            ax.view_init(elev=25, azim=-120)
             ax.set_xlabel("x (m)", fontsize=7)
             ax.set_ylabel("y (m)", fontsize=7)
             ax.set_zlabel("z (m)", fontsize=7)
@@ -423,12 +425,48 @@ def study_against_paper(out, s):
     with open(os.path.join(out, "study_reductions.json.tmp"), "w") as f:
         json.dump(cis, f, indent=2)
     os.replace(os.path.join(out, "study_reductions.json.tmp"), os.path.join(out, "study_reductions.json"))
-    L.extend(DIFFERENCES)
+    L.extend(differences(s, cis))
     return L
 
 
-# Why the study's numbers differ from the paper's (written against the identified scene's results).
-DIFFERENCES = []
+def differences(s, cis):
+    """Why the study's numbers differ from the paper's, with the numbers of this run."""
+    o = s.get("optimum", {})
+    if not all(o.get(p) for p in PATHS):
+        return []
+
+    def share(path, key):
+        best = o[path]["H_reduction_pct" if key == "H" else "jointvel_reduction_pct"]
+        got = cis[path][key]["pct"]
+        return f"{got:.1f} % of a possible {best:.1f} %"
+    t2 = cis["T2"]["unguided_executable"]
+    return [
+        "**The differences, explained.**\n",
+        f"- *T1* (paper 40 / 25): the virtual people cut H by {share('T1', 'H')} and the joint speed by "
+        f"{share('T1', 'speed')} (*best achievable*: the admissible optimum). At the identified scene no "
+        "admissible grasp reaches the paper's 40 % on T1: the criterion only asks 30-60 %, and the scene sits "
+        "at the far edge of the reach, where T1's potential is smallest (T1 map) and T3's too. The "
+        "joint-speed reduction is smaller than the H reduction for the optimum itself: H weighs the "
+        "ellipsoid radius squared, the joint speed only its square root.",
+        f"- *T2* (paper 87 / 63): {t2['n']} of {t2['of']} unguided grasps are executable, every one of them "
+        f"passing within sigma_min {t2['sigma_min'][2]:.3f} (median {t2['sigma_min'][1]:.3f}) of the wrist "
+        "singularity and the others failing because of it (listed above): the paper's 'always passing very "
+        f"close to a kinematic singularity'. The optimum removes {o['T2']['H_reduction_pct']:.1f} % of H, as in "
+        f"the paper, but the virtual people reach {share('T2', 'H')}, and for the joint speed "
+        f"{share('T2', 'speed')}: the optimum tilts the approach by about 45 deg about the closing axis, "
+        "while the cue's torque (cue_gains.rotation) moves the noise-modelled person's hand by a few degrees "
+        "only; the translational cue takes the grasp to the 5 cm centre-offset limit instead (Fig. 6). "
+        "The paper's people went further than the virtual ones do.",
+        f"- *T3* (paper about 0): H falls by {share('T3', 'H')}. The paper's 'no significant effect' came from "
+        "six trials per condition; with 100 paired virtual people a few per cent are highly significant. The "
+        "criterion's T3 bound (at most 5 % to gain) holds nowhere where the intuitive grasp can follow all "
+        "three paths: the admissible optimum always finds a grasp at least this much cheaper on T3 "
+        "(the T3 map); it is smallest at the reach's far edge, which is why the identified scene is there.",
+        "- *Executed paths*: with the cues, the grasps end 10-15 deg off in yaw (the TOV optimum sits on the "
+        "15 deg closing-axis tolerance), and closing re-seats the box against the pads by that much; the "
+        "arrival check allows 20 deg for that reason (exp2_T*.yaml). The joint speeds are measured in MuJoCo "
+        "either way.\n",
+    ]
 
 
 def scene_section(out, s):

@@ -141,7 +141,7 @@ def edges(v):
 
 def mark(ax, chosen, today):
     if today:
-        ax.plot(*today, marker="s", ms=11, mfc="none", mec="white", mew=2, label="today's placement")
+        ax.plot(*today, marker="s", ms=11, mfc="none", mec="white", mew=2, label="hand-picked placement")
     if chosen:
         ax.plot(chosen[0], chosen[1], marker="*", ms=16, mfc="gold", mec="black", label="chosen scene")
 
@@ -181,14 +181,14 @@ def heat_maps(sweep_dir, rows, ranked, today=None, chosen=None, chosen_t2=None):
         if path.startswith("T2"):
             levels, ax_sigma = [c["T2_reduction_min"]], axes[1]
             if np.isfinite(S).sum() > 3:
-                ax_sigma.contour(X, Y, np.nan_to_num(S, nan=1.0), levels=[c["T2_sigma_max"]], colors="cyan",
+                ax_sigma.contour(X, Y, np.ma.masked_invalid(S), levels=[c["T2_sigma_max"]], colors="cyan",
                                  linewidths=1.5)
         elif path == "T1":
             levels = list(c["T1_reduction_range"])
         else:
             levels = [c["T3_reduction_max"]]
         if np.isfinite(Z).sum() > 3 and np.nanmin(Z) < max(levels) and np.nanmax(Z) > min(levels):
-            axes[0].contour(X, Y, np.nan_to_num(Z, nan=-1.0), levels=levels, colors="white", linewidths=1.5)
+            axes[0].contour(X, Y, np.ma.masked_invalid(Z), levels=levels, colors="white", linewidths=1.5)
         fig.suptitle(f"Path {path} (object yaw {yaw:g} deg): letters mark placements where the intuitive grasp "
                      "is not executable (J joint limit, S singular, R out of reach, B branch jump, A inadmissible)",
                      fontsize=9)

@@ -253,8 +253,8 @@ nlohmann::json experiment2(const std::string& dir, const std::string& out, const
   return j;
 }
 
-/// The scene identification's sweeps: the default grid, and a zoom of +-7 cm in x and +-8 cm in y
-/// in 2 cm steps around the exp2 scenarios' placement (which the identification chose).
+/// The scene identification's sweeps: the default grid, and a zoom of +-8 cm in 2 cm steps around
+/// the exp2 scenarios' placement (which the identification chose: the zoom's best is that placement).
 nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int threads) {
   nlohmann::json j;
   SweepArgs args;
@@ -269,7 +269,7 @@ nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int t
     o << c - half << ":" << c + half << ":" << n;
     return o.str();
   };
-  args.x = range(p[0], 0.07, 8);
+  args.x = range(p[0], 0.08, 9);
   args.y = range(p[1], 0.08, 9);
   args.out_dir = out + "/sweep/zoom";
   if (runSweepCommand(args) != kExitOk) throw std::runtime_error("the zoomed placement sweep failed");
