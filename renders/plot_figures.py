@@ -440,6 +440,8 @@ def differences(s, cis):
         got = cis[path][key]["pct"]
         return f"{got:.1f} % of a possible {best:.1f} %"
     t2 = cis["T2"]["unguided_executable"]
+    g = o["T2"]["grasp"]
+    tilt = math.degrees(math.acos(max(-1.0, min(1.0, -quat_to_R(*g[3:])[2, 2]))))
     return [
         "**The differences, explained.**\n",
         f"- *T1* (paper 40 / 25): the virtual people cut H by {share('T1', 'H')} and the joint speed by "
@@ -448,12 +450,12 @@ def differences(s, cis):
         "at the far edge of the reach, where T1's potential is smallest (T1 map) and T3's too. The "
         "joint-speed reduction is smaller than the H reduction for the optimum itself: H weighs the "
         "ellipsoid radius squared, the joint speed only its square root.",
-        f"- *T2* (paper 87 / 63): {t2['n']} of {t2['of']} unguided grasps are executable, every one of them "
-        f"passing within sigma_min {t2['sigma_min'][2]:.3f} (median {t2['sigma_min'][1]:.3f}) of the wrist "
-        "singularity and the others failing because of it (listed above): the paper's 'always passing very "
+        f"- *T2* (paper 87 / 63): {t2['n']} of {t2['of']} unguided grasps are executable, none of them with "
+        f"sigma_min above {t2['sigma_min'][2]:.3f} along its path (median {t2['sigma_min'][1]:.3f}), and most of the "
+        "others fail at the wrist singularity itself (listed above): the paper's 'always passing very "
         f"close to a kinematic singularity'. The optimum removes {o['T2']['H_reduction_pct']:.1f} % of H, as in "
         f"the paper, but the virtual people reach {share('T2', 'H')}, and for the joint speed "
-        f"{share('T2', 'speed')}: the optimum tilts the approach by about 45 deg about the closing axis, "
+        f"{share('T2', 'speed')}: the optimum tilts the approach by {tilt:.0f} deg from vertical, "
         "while the cue's torque (cue_gains.rotation) moves the noise-modelled person's hand by a few degrees "
         "only; the translational cue takes the grasp to the 5 cm centre-offset limit instead (Fig. 6). "
         "The paper's people went further than the virtual ones do.",
@@ -495,11 +497,12 @@ def scene_section(out, s):
          f"T3 {ch['r3']:.1f} %. The exp2 scenarios stand at ({sw['scenario_placement'][0]:.2f}, "
          f"{sw['scenario_placement'][1]:.2f}).\n"]
     if not iz["all_hold_somewhere"] and not ic["all_hold_somewhere"]:
-        broken = [k for k, v in ic["held_anywhere"].items() if not v]
+        broken = [k for k, v in ic["held_anywhere"].items() if not (v or iz["held_anywhere"][k])]
         L.append("**No placement satisfies all observations.** " +
                  ("Nowhere where the intuitive grasp follows all three paths is the T3 bound met: the best achievable "
                   f"T3 reduction is at least {ic['min_T3_reduction_executable']:.1f} % over the coarse grid "
-                  "(T3 map: no white 5 % contour). " if "T3_reduction" in broken else "") +
+                  f"(T3 map: no white 5 % contour) and {iz['min_T3_reduction_executable']:.1f} % over the zoom. "
+                  if "T3_reduction" in broken else "") +
                  "The observations also pull apart: T1's 30-60 % holds nearer the robot, T2's singular passage "
                  "needs -90 deg and y below about -0.2 m or above 0, and the T3 reduction is lowest at the far "
                  "edge of the reach, where T1's falls under 30 %. The chosen scene is the best compromise the score "
