@@ -175,7 +175,8 @@ std::map<std::string, std::string> csvFiles(const std::filesystem::path& dir) {
 
 TEST(Cli, ReproduceWritesEveryResultAndTwoRunsGiveIdenticalCsvs) {
   // Small sizes keep the test quick; the default run is 6 and 100 trials per path and condition.
-  const auto base = std::filesystem::temp_directory_path() / "tov_cli_reproduce";
+  // Per process: another checkout's tests may run this test at the same time.
+  const auto base = std::filesystem::temp_directory_path() / ("tov_cli_reproduce_" + std::to_string(::getpid()));
   std::filesystem::remove_all(base);
   for (const char* run : {"a", "b"}) {
     const CliRun r = tovsim("reproduce --no-video --trials 2 --study-trials 3 --out " + (base / run).string());
@@ -206,6 +207,14 @@ TEST(Cli, ReproduceWritesEveryResultAndTwoRunsGiveIdenticalCsvs) {
   EXPECT_NE(report.str().find("| path | H reduction % | mean joint speed reduction % | paper's numbers"),
             std::string::npos);
   EXPECT_NE(report.str().find("figures/fig5_exp2.png"), std::string::npos);
+  // The scene identification: both sweeps, the criterion's ranking, the maps and the section.
+  for (const char* sub : {"coarse", "zoom"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/sweep/" + sub + "/identify.csv")) << sub;
+    EXPECT_TRUE(std::filesystem::exists(out + "/sweep/" + sub + "/figures/sweep_T2m90.png")) << sub;
+  }
+  EXPECT_NE(report.str().find("## Identifying the paper's scene"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out + "/figures/fig6_paper.png"));
+  for (const char* p : {"T1", "T2", "T3"}) EXPECT_GT(j["optimum"][p]["H_reduction_pct"].get<double>(), 0.0) << p;
   // Two runs: the same CSV files, byte for byte.
   const auto a = csvFiles(base / "a"), b = csvFiles(base / "b");
   EXPECT_GT(a.size(), 30u);

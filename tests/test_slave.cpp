@@ -74,6 +74,12 @@ TEST_F(Slave, ConstantTwistIsTracked) {
                         (Vec6() << 0, 0, 0, 0, 0, 0.3).finished(), (Vec6() << 0.02, -0.02, 0.01, 0.1, -0.1, 0.2).finished()}) {
     mj_resetDataKeyframe(m, data_.get(), scene_.home_key);
     mj_forward(m, data_.get());
+    // From mid-workspace, the home orientation 0.25 m above (0.45, -0.10): the home keyframe is
+    // above the box at the far edge of the reach, where an outward twist soon runs out of reach.
+    Pose T_mid = sitePose(m, data_.get(), scene_.tcp_site);
+    T_mid.translation() = Vec3(0.45, -0.10, 0.275);
+    ASSERT_TRUE(placeArm(scene_, data_.get(), T_mid, armQ(scene_, data_.get())));
+    mj_forward(m, data_.get());
     c.reset(data_.get());
     for (int k = 0; k < 300; ++k) tick(c, [&] { c.commandTwist(V, dt); });  // settle in
     const Pose A = sitePose(m, data_.get(), scene_.tcp_site);
