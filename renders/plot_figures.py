@@ -552,8 +552,8 @@ def report(out, summary, st, fig3):
              "duration, so its reduction compares with the measured mean joint speed's.")
     L.append("\nH is the chosen grasp's TOV over the whole path (hard joint limits, 100 samples), averaged over the "
              "admissible, feasible grasps; the joint speed is measured in MuJoCo while the robot executes the path "
-             "with that grasp. A grasp the robot cannot execute (its path leaves a joint's range) has no H: on T2 "
-             "most unguided grasps are of that kind, so the unguided mean covers the few that are executable.\n")
+             "with that grasp. A grasp the robot cannot execute (its path leaves a joint's range, meets a singularity "
+             "or leaves the reach) has no H: each mean covers the executable grasps (the last column counts them).\n")
     L.append("![Fig. 5](figures/fig5_exp2.png)\n")
     L.append("![Fig. 6](figures/fig6_grasps.png)\n")
     L.append("Fig. 6 as the paper draws it: the object in the workspace, its post-grasp path and the mean grasp "

@@ -77,9 +77,9 @@ haptic:
   cue_tov:                 # the cue's TOV, evaluated at every haptic tick
     # 50 samples: T2's wrist motion is sharp; 20 samples would put dH/dx 15-30 % off.
     samples: 50
-    # On T2 the intuitive grasp ends within a few degrees of q5's limit, and small deviations
-    # cross it: with hard limits there is no cue there at all. Soft limits plus a penalty within
-    # 10 deg of each limit give a cue that steers the grasp back into range (beyond the paper).
+    # Where a grasp's path crosses a joint limit, hard limits give no cue at all. Soft limits plus a
+    # penalty within 10 deg of each limit give a cue that steers the grasp back into range (beyond
+    # the paper; needed at the hand-picked scene, where T2's intuitive grasp ends near q5's limit).
     joint_limits: soft
     joint_limit_margin_deg: 10
     joint_limit_weight: 10

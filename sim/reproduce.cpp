@@ -75,7 +75,7 @@ nlohmann::json intuitiveGrasps(const std::string& dir, const std::string& out) {
         << n(e["avg_radius"]) << "," << n(e["joint_velocity_integral"]) << "," << n(e["min_singular_value"]) << ","
         << n(e["min_singular_s"]) << "," << nearSingularity(setup.model, data) << "\n";
 
-    // Executed by the robot alone, from the exp2 scene (the box at x = 0.45).
+    // Executed by the robot alone, in the exp2 scene (the box where exp2_T*.yaml put it).
     RunArgs run;
     run.scenario = (fs::path(dir) / ("exp2_" + std::string(path) + ".yaml")).string();
     run.grasp = "0 0 0 0 0 1 0";
