@@ -64,7 +64,7 @@
     <camera name="side" pos="0.45 -1.55 0.6" xyaxes="1 0 0 0 0.35 0.94" fovy="45"/>
     <camera name="top" pos="0.5 0.0 1.9" xyaxes="1 0 0 0 1 0" fovy="45"/>
     <!-- Close on the grasp area and the first part of the paths (the haptic trial videos). -->
-    <camera name="grasp" pos="1.0 -0.65 0.5" xyaxes="0.763 0.646 0 -0.263 0.311 0.913" fovy="45"/>
+    <camera name="grasp" pos="1.33 -0.83 0.5" xyaxes="0.763 0.646 0 -0.263 0.311 0.913" fovy="45"/>
   </worldbody>
 
   <keyframe>
