@@ -8,6 +8,7 @@
 
 #include "core/ik.hpp"
 #include "sim/execution_setup.hpp"
+#include "sim/grasp_search.hpp"
 #include "sim/haptic_batch.hpp"
 #include "sim/haptic_loop.hpp"
 #include "sim/scenario.hpp"
@@ -51,6 +52,24 @@ TEST_P(NoAllocation, EvaluateTovAllocatesNothing) {
   const long after = g_allocations.load();
   ASSERT_TRUE(data.feasible);
   EXPECT_EQ(after - before, 0) << "heap allocations during two evaluations";
+}
+
+TEST(NoAllocationOptimizer, LocalDescentAllocatesNothing) {
+  // The optimiser's inner loop (projection, warm evaluations, line search) on preallocated data.
+  const TovSetup setup = makeTovSetup(loadScenario(test::sourcePath("scenarios/exp2_T2.yaml")));
+  const PlacedProblem p = makePlacedProblem(setup.chain, setup.scenario, setup.seed_q, setup.scenario);
+  ASSERT_TRUE(p.seeded);
+  GraspOptimizerData data(setup.chain, p.model);
+  const Pose start = perturbGrasp(p.T_og_intuitive, (Vec6() << -0.02, 0, 0.005, 0, -0.3, 0).finished());
+  VecQ q = p.q_seed;
+  const long before = g_allocations.load();
+  ASSERT_TRUE(seedTowardGrasp(setup.chain, data.chain, p.model.options, p.model.path.front().T_ro, p.T_og_intuitive,
+                              start, q));
+  const GraspOptimum r = optimizeGraspLocal(setup.chain, p.model, p.admissibility, data, start, q);
+  const long after = g_allocations.load();
+  ASSERT_TRUE(r.found);
+  EXPECT_GT(r.iterations, 0);
+  EXPECT_EQ(after - before, 0) << "heap allocations during a local descent";
 }
 
 TEST(NoAllocationHaptic, HapticTickAllocatesNothing) {
