@@ -446,8 +446,9 @@ def differences(s, cis):
         "**The differences, explained.**\n",
         f"- *T1* (paper 40 / 25): the virtual people cut H by {share('T1', 'H')} and the joint speed by "
         f"{share('T1', 'speed')} (*best achievable*: the admissible optimum). At the identified scene no "
-        "admissible grasp reaches the paper's 40 % on T1: the criterion only asks 30-60 %, and the scene sits "
-        "at the far edge of the reach, where T1's potential is smallest (T1 map) and T3's too. The "
+        f"admissible grasp reaches the paper's 40 % on T1 (at most {o['T1']['H_reduction_pct']:.1f} %): the scene "
+        "sits near the far edge of the reach, where T3's potential is smallest, and T1's with it (T1 and T3 maps); "
+        "the score trades T1's shortfall against T3's. The "
         "joint-speed reduction is smaller than the H reduction for the optimum itself: H weighs the "
         "ellipsoid radius squared, the joint speed only its square root.",
         f"- *T2* (paper 87 / 63): {t2['n']} of {t2['of']} unguided grasps are executable, none of them with "
@@ -505,8 +506,8 @@ def scene_section(out, s):
                   if "T3_reduction" in broken else "") +
                  "The observations also pull apart: T1's 30-60 % holds nearer the robot, T2's singular passage "
                  "needs -90 deg and y below about -0.2 m or above 0, and the T3 reduction is lowest at the far "
-                 "edge of the reach, where T1's falls under 30 %. The chosen scene is the best compromise the score "
-                 "finds (score map).\n")
+                 "edge of the reach, where T1's falls under 30 % and the box's far end goes out of reach ('e' on "
+                 "the maps). The chosen scene is the best compromise the score finds (score map).\n")
     L.append("| x | y | T2 | score | T2 sigma_min | T1 best % | T2 best % | T3 best % |")
     L.append("|---|---|---|---|---|---|---|---|")
     with open(os.path.join(zoom, "identify.csv")) as f:

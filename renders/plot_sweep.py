@@ -29,7 +29,9 @@ CRITERION = {
 }
 CRITERION_TEXT = (
     "A placement (x, y) and a sign of T2's rotation qualify when (1) the intuitive grasp is admissible and "
-    "executable (TOV-feasible with hard joint limits) on T1, T2 and T3; (2) on T2 its path's sigma_min is below "
+    "executable (TOV-feasible with hard joint limits) on T1, T2 and T3, and the box can be grasped anywhere along "
+    "it (the top-down grasp at -5, -2.5, +2.5 and +5 cm along the box reachable, sigma_min above the singular "
+    "threshold: the paper's people chose their grasp position freely); (2) on T2 its path's sigma_min is below "
     "near_singular_threshold = 0.05 (the paper: 'always passing very close to a kinematic singularity'); (3) the "
     "best achievable H reduction (the admissible optimum of `tovsim optimize` against the intuitive grasp) is at "
     "least 80 % on T2, (4) between 30 and 60 % on T1 and (5) at most 5 % on T3. Score = the sum of the shortfalls, "
@@ -50,9 +52,13 @@ def executable(r):
     return r["intuitive_admissible"] == "1" and r["intuitive_feasible"] == "1"
 
 
+def graspable_along(r):
+    return r.get("graspable_along", "1") == "1"
+
+
 def shortfalls(t1, t2, t3):
     """Per-observation shortfall of one placement (0 = holds), or None if (1) fails."""
-    if not all(r is not None and executable(r) for r in (t1, t2, t3)):
+    if not all(r is not None and executable(r) and graspable_along(r) for r in (t1, t2, t3)):
         return None
     c = CRITERION
     r1, r2, r3 = (fnum(r["reduction_H_pct"]) for r in (t1, t2, t3))
@@ -125,13 +131,15 @@ def grid(rows, path, key, yaw):
         i, j = ys.index(float(r["y"])), xs.index(float(r["x"]))
         if executable(r):
             Z[i, j] = fnum(r[key])
+            if not graspable_along(r):
+                reasons[(i, j)] = "along"
         else:
             reasons[(i, j)] = r["intuitive_reason"] if r["intuitive_admissible"] == "1" else "inadmissible"
     return np.array(xs), np.array(ys), Z, reasons
 
 
 REASON_MARK = {"joint_limit": "J", "singular": "S", "ik_failed": "R", "ik_branch_jump": "B", "no_ik_seed": "R",
-               "inadmissible": "A"}
+               "inadmissible": "A", "along": "e"}
 
 
 def edges(v):
@@ -190,7 +198,8 @@ def heat_maps(sweep_dir, rows, ranked, today=None, chosen=None, chosen_t2=None):
         if np.isfinite(Z).sum() > 3 and np.nanmin(Z) < max(levels) and np.nanmax(Z) > min(levels):
             axes[0].contour(X, Y, np.ma.masked_invalid(Z), levels=levels, colors="white", linewidths=1.5)
         fig.suptitle(f"Path {path} (object yaw {yaw:g} deg): letters mark placements where the intuitive grasp "
-                     "is not executable (J joint limit, S singular, R out of reach, B branch jump, A inadmissible)",
+                     "is not executable (J joint limit, S singular, R out of reach, B branch jump, A inadmissible; e: executable, "
+                     "but the box's end is out of reach)",
                      fontsize=9)
         handles, labels = axes[0].get_legend_handles_labels()
         if handles:
@@ -217,7 +226,7 @@ def heat_maps(sweep_dir, rows, ranked, today=None, chosen=None, chosen_t2=None):
             if math.isfinite(e["score"]):
                 ax.text(e["x"], e["y"], f"{e['score']:.2f}", ha="center", va="center", fontsize=6)
         ax.set_facecolor("0.88")
-        ax.set_title(f"criterion score with {t2} (grey: an intuitive grasp not executable)", fontsize=9)
+        ax.set_title(f"criterion score with {t2} (grey: fails condition 1)", fontsize=9)
         ax.set_xlabel("object x (m)")
         ax.set_ylabel("object y (m)")
         ax.set_aspect("equal")

@@ -11,16 +11,17 @@ robot:
   flange_site: flange
   # IK seed at s = 0: elbow up, wrist flipped down, the arm holding the object from above (the
   # hand-picked scene's branch carried to this placement by IK continuation: the sweep's seed_q_deg).
-  seed_q_deg: [-19.7, -7.3, 129.1, 0.0, 58.2, -19.7]
+  seed_q_deg: [-20.5, -14.7, 143.4, 0.0, 51.4, -20.5]
 
 object:
   shape: box
   size: [0.20, 0.05, 0.05]              # elongated box lying along x
   # On the table (z = 0), centre of mass. Identified by the placement sweep: of the placements where
-  # the intuitive grasp can follow all three paths, the one that best shows the paper's three
-  # observations (T2 near a singularity, T1 40 % and T2 87 % to gain, T3 nothing). The box at
-  # (0.45, -0.10), placed by hand before, is the variant exp2_handpicked_T*.yaml.
-  pose: [0.78, -0.28, 0.025, 1, 0, 0, 0]
+  # the intuitive grasp can follow all three paths and the box can be grasped anywhere along it,
+  # the one that best shows the paper's three observations (T2 near a singularity, T1 40 % and T2
+  # 87 % to gain, T3 nothing). The box at (0.45, -0.10), placed by hand before, is the variant
+  # exp2_handpicked_T*.yaml.
+  pose: [0.75, -0.28, 0.025, 1, 0, 0, 0]
 
 path:
   type: screw            # straight line + uniform rotation about a world axis through the centre

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
+
+#include <Eigen/SVD>
 
 #include "sim/csv.hpp"
 
@@ -108,6 +111,25 @@ bool homeConfiguration(const Chain& chain, const PlacedProblem& p, double height
   return seedTowardGrasp(chain, cd, p.model.options, T_ro0, p.T_og_intuitive, T_ro0.inverse() * T_top, q,
                          std::max(1, static_cast<int>(std::ceil(height / 0.01)))) &&
          chain.firstLimitViolation(q) < 0;
+}
+
+double alongObjectSigmaMin(const Chain& chain, const PlacedProblem& p) {
+  if (!p.seeded) return 0.0;
+  const GraspAdmissibility& a = p.admissibility;
+  const double half = std::max(0.0, std::min(0.5 * a.size[0] - a.limits.contact_margin, a.limits.max_centre_offset));
+  ChainData cd(chain);
+  const Pose T_ro0 = p.model.path.front().T_ro;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (double f : {-1.0, -0.5, 0.5, 1.0}) {
+    Pose T = p.T_og_intuitive;
+    T.translation().x() += f * half;
+    VecQ q = p.q_seed;
+    if (!seedTowardGrasp(chain, cd, p.model.options, T_ro0, p.T_og_intuitive, T, q) || chain.firstLimitViolation(q) >= 0)
+      return 0.0;
+    const Eigen::MatrixXd J = cd.J;  // seedTowardGrasp leaves the Jacobian at q in cd
+    lowest = std::min(lowest, Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff());
+  }
+  return lowest;
 }
 
 GraspScore scoreGrasp(const Chain& chain, const PlacedProblem& p, GraspOptimizerData& data, const Pose& T_og) {
@@ -221,6 +243,8 @@ std::vector<SweepRow> runSweep(const SweepSpec& spec, const std::function<void(i
         row.rotation_deg = placed.path.rotation_deg;
         row.seeded = problem.seeded;
         row.q_seed = problem.q_seed;
+        row.along_sigma_min = alongObjectSigmaMin(setup.chain, problem);
+        row.graspable_along = row.along_sigma_min >= problem.model.options.singular_threshold;
         row.intuitive = scoreGrasp(setup.chain, problem, *data[path], problem.T_og_intuitive);
         if (spec.optimum && problem.seeded) {
           const GraspOptimum best = searchOptimum(setup.chain, problem, *data[path], problem.T_og_intuitive);
@@ -253,7 +277,7 @@ std::string sweepCsv(const std::vector<SweepRow>& rows) {
   o.precision(10);
   o << "path,rotation_deg,x,y,yaw_deg,seeded,intuitive_admissible,intuitive_feasible,intuitive_reason,intuitive_H,"
        "intuitive_jvi,intuitive_sigma_min,optimum_found,optimum_feasible,optimum_H,optimum_jvi,optimum_sigma_min,"
-       "optimum_grasp,reduction_H_pct,reduction_jvi_pct,evaluations,seed_q_deg\n";
+       "optimum_grasp,reduction_H_pct,reduction_jvi_pct,evaluations,seed_q_deg,along_sigma_min,graspable_along\n";
   auto metrics = [&](const GraspScore& s) {
     if (s.feasible)
       o << s.H << "," << s.joint_velocity_integral << "," << s.min_singular_value;
@@ -290,7 +314,7 @@ std::string sweepCsv(const std::vector<SweepRow>& rows) {
       for (int i = 0; i < r.q_seed.size(); ++i) qs << (i ? " " : "") << r.q_seed[i] * 180.0 / kPi;
       o << csvQuote(qs.str());
     }
-    o << "\n";
+    o << "," << r.along_sigma_min << "," << r.graspable_along << "\n";
   }
   return o.str();
 }

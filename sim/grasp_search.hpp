@@ -46,6 +46,13 @@ PlacedProblem makePlacedProblem(const Chain& chain, const Scenario& base, const 
 /// from p.q_seed, the TCP lifted in 1 cm steps. Returns false if an IK step fails.
 bool homeConfiguration(const Chain& chain, const PlacedProblem& p, double height, VecQ& q);
 
+/// Whether the object can be grasped anywhere along it: the intuitive grasp moved along the
+/// object's x to -1, -1/2, +1/2 and +1 times its admissible half-range, each reached from
+/// p.q_seed by IK continuation at s = 0, within the joint limits. Returns the smallest
+/// sigma_min(J) among them, 0 if one is out of reach (an operator's grasp there cannot be reached:
+/// the arm stretches out and stalls).
+double alongObjectSigmaMin(const Chain& chain, const PlacedProblem& p);
+
 /// H and the companion metrics of one grasp (NaN-free: `feasible` says whether they exist).
 struct GraspScore {
   bool admissible = false;
@@ -87,6 +94,9 @@ struct SweepRow {
   double x = 0.0, y = 0.0, yaw_deg = 0.0, rotation_deg = 0.0;
   bool seeded = false;
   VecQ q_seed;  ///< the arm holding the intuitive grasp at s = 0 (rad)
+  /// alongObjectSigmaMin, and whether it clears the scenario's singular_threshold.
+  double along_sigma_min = 0.0;
+  bool graspable_along = false;
   GraspScore intuitive;
   bool optimum_found = false;
   GraspScore optimum;

@@ -50,9 +50,9 @@ TEST_F(Slave, SceneLoadsWithEverythingNamed) {
   // The box rests on the table where the paper reproduction has it (scenarios/exp2_T*.yaml), and
   // the home pose holds the gripper pointing down 0.25 m above it (DESIGN.md section 5).
   const Pose T = bodyPose(scene_.model.get(), data_.get(), scene_.object_body);
-  EXPECT_TRUE(test::matricesNear(T.translation(), Vec3(0.78, -0.28, 0.025), 1e-9));
+  EXPECT_TRUE(test::matricesNear(T.translation(), Vec3(0.75, -0.28, 0.025), 1e-9));
   const Pose T_tcp = sitePose(scene_.model.get(), data_.get(), scene_.tcp_site);
-  EXPECT_TRUE(test::matricesNear(T_tcp.translation(), Vec3(0.78, -0.28, 0.275), 1e-6));
+  EXPECT_TRUE(test::matricesNear(T_tcp.translation(), Vec3(0.75, -0.28, 0.275), 1e-6));
   EXPECT_NEAR(T_tcp.linear().col(2).z(), -1.0, 1e-9);
   expectNoDataWarnings(data_.get());
 }
