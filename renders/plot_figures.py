@@ -452,16 +452,17 @@ def differences(s, cis):
         "joint-speed reduction is smaller than the H reduction for the optimum itself: H weighs the "
         "ellipsoid radius squared, the joint speed only its square root.",
         f"- *T2* (paper 87 / 63): {t2['n']} of {t2['of']} unguided grasps are executable, none of them with "
-        f"sigma_min above {t2['sigma_min'][2]:.3f} along its path (median {t2['sigma_min'][1]:.3f}), and most of the "
-        "others fail at the wrist singularity itself (listed above): the paper's 'always passing very "
-        f"close to a kinematic singularity'. The optimum removes {o['T2']['H_reduction_pct']:.1f} % of H, as in "
-        f"the paper, but the virtual people reach {share('T2', 'H')}, and for the joint speed "
+        f"sigma_min above {t2['sigma_min'][2]:.3f} along its path (median {t2['sigma_min'][1]:.3f}; the others: "
+        + (", ".join(f"{n} {k}" for k, n in sorted(cis["T2"]["unguided_not_executable"].items())) or "none") +
+        "): the paper's 'always passing very "
+        f"close to a kinematic singularity'. The optimum removes {o['T2']['H_reduction_pct']:.1f} % of H (the paper's "
+        f"people 87 %), but the virtual people reach {share('T2', 'H')}, and for the joint speed "
         f"{share('T2', 'speed')}: the optimum tilts the approach by {tilt:.0f} deg from vertical, "
         "while the cue's torque (cue_gains.rotation) moves the noise-modelled person's hand by a few degrees "
         "only; the translational cue takes the grasp to the 5 cm centre-offset limit instead (Fig. 6). "
         "The paper's people went further than the virtual ones do.",
         f"- *T3* (paper about 0): H falls by {share('T3', 'H')}. The paper's 'no significant effect' came from "
-        "six trials per condition; with 100 paired virtual people a few per cent are highly significant. The "
+        "six trials per condition; with 100 paired virtual people a reduction of this size is highly significant. The "
         "criterion's T3 bound (at most 5 % to gain) holds nowhere where the intuitive grasp can follow all "
         "three paths: the admissible optimum always finds a grasp at least this much cheaper on T3 "
         "(the T3 map); it is smallest at the reach's far edge, which is why the identified scene is there.",
