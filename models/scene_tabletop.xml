@@ -1,7 +1,7 @@
 <!--
   Default table-top scene of DESIGN.md section 5 (paper Fig. 1): the Viper s850 with its gripper
   at the world origin on the table top (z = 0), the elongated box object (20 x 5 x 5 cm, 0.3 kg)
-  lying along x centred at (0.75, -0.28, 0.025), and a second object of another shape (a
+  lying along x centred at (0.60, -0.20, 0.025), and a second object of another shape (a
   cylinder, 0.2 kg) to the side. Cameras: front, side, top. Units: m, kg, s, rad.
   The box stands where the placement sweep identifies the paper's scene (scenarios/exp2_T*.yaml,
   README "Identifying the paper's scene"); the home keyframe holds the gripper 0.25 m above it,
@@ -45,7 +45,7 @@
     <geom name="table_leg4" type="box" pos="0.95 0.55 -0.385" size="0.03 0.03 0.345" material="table_leg" contype="0" conaffinity="0"/>
 
     <!-- The default object: object frame at its centre of mass, x along its length. -->
-    <body name="box" pos="0.75 -0.28 0.025">
+    <body name="box" pos="0.6 -0.2 0.025">
       <freejoint name="box"/>
       <geom name="box" type="box" size="0.1 0.025 0.025" mass="0.3" material="box_object"
             contype="1" conaffinity="3" condim="4" friction="0.9 0.02 0.0001"/>
@@ -64,12 +64,12 @@
     <camera name="side" pos="0.45 -1.55 0.6" xyaxes="1 0 0 0 0.35 0.94" fovy="45"/>
     <camera name="top" pos="0.5 0.0 1.9" xyaxes="1 0 0 0 1 0" fovy="45"/>
     <!-- Close on the grasp area and the first part of the paths (the haptic trial videos). -->
-    <camera name="grasp" pos="1.30 -0.83 0.5" xyaxes="0.763 0.646 0 -0.263 0.311 0.913" fovy="45"/>
+    <camera name="grasp" pos="1.15 -0.75 0.5" xyaxes="0.763 0.646 0 -0.263 0.311 0.913" fovy="45"/>
   </worldbody>
 
   <keyframe>
     <!-- Arm at home (gripper 0.25 m above the box, pointing down), fingers open, objects at rest. -->
-    <key name="home" qpos="-0.3573086830081 -0.546927553709833 2.408340531530816 0 1.28017967576881 -0.3573086830081 0 0
-                           0.75 -0.28 0.025 1 0 0 0  0.45 -0.42 0.04 1 0 0 0"/>
+    <key name="home" qpos="-0.321750554396642 -1.071273148896627 3.257703043550255 0 0.955162758936165 -0.321750554396642 0 0
+                           0.6 -0.2 0.025 1 0 0 0  0.45 -0.42 0.04 1 0 0 0"/>
   </keyframe>
 </mujoco>

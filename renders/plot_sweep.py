@@ -30,8 +30,9 @@ CRITERION = {
 CRITERION_TEXT = (
     "A placement (x, y) and a sign of T2's rotation qualify when (1) the intuitive grasp is admissible and "
     "executable (TOV-feasible with hard joint limits) on T1, T2 and T3, and the box can be grasped anywhere along "
-    "it (the top-down grasp at -5, -2.5, +2.5 and +5 cm along the box reachable, sigma_min above the singular "
-    "threshold: the paper's people chose their grasp position freely); (2) on T2 its path's sigma_min is below "
+    "it (the grasp at -5, -2.5, +2.5 and +5 cm along the box, top-down and tilted by +-10 deg about the closing "
+    "axis, reachable with sigma_min above the singular threshold: the paper's people chose their grasp position "
+    "freely); (2) on T2 its path's sigma_min is below "
     "near_singular_threshold = 0.05 (the paper: 'always passing very close to a kinematic singularity'); (3) the "
     "best achievable H reduction (the admissible optimum of `tovsim optimize` against the intuitive grasp) is at "
     "least 80 % on T2, (4) between 30 and 60 % on T1 and (5) at most 5 % on T3. Score = the sum of the shortfalls, "

@@ -11,7 +11,7 @@ robot:
   flange_site: flange
   # IK seed at s = 0: elbow up, wrist flipped down, the arm holding the object from above (the
   # hand-picked scene's branch carried to this placement by IK continuation: the sweep's seed_q_deg).
-  seed_q_deg: [-20.5, -14.7, 143.4, 0.0, 51.4, -20.5]
+  seed_q_deg: [-18.4, -38.1, 190.0, 0.0, 28.1, -18.4]
 
 object:
   shape: box
@@ -21,7 +21,7 @@ object:
   # the one that best shows the paper's three observations (T2 near a singularity, T1 40 % and T2
   # 87 % to gain, T3 nothing). The box at (0.45, -0.10), placed by hand before, is the variant
   # exp2_handpicked_T*.yaml.
-  pose: [0.75, -0.28, 0.025, 1, 0, 0, 0]
+  pose: [0.60, -0.20, 0.025, 1, 0, 0, 0]
 
 path:
   type: screw            # straight line + uniform rotation about a world axis through the centre

@@ -120,15 +120,19 @@ double alongObjectSigmaMin(const Chain& chain, const PlacedProblem& p) {
   ChainData cd(chain);
   const Pose T_ro0 = p.model.path.front().T_ro;
   double lowest = std::numeric_limits<double>::infinity();
-  for (double f : {-1.0, -0.5, 0.5, 1.0}) {
+  constexpr double kTilt = 10.0 * kPi / 180.0;
+  for (double f : {-1.0, -0.5, 0.5, 1.0})
+    for (double tilt : {-kTilt, 0.0, kTilt}) {
     Pose T = p.T_og_intuitive;
     T.translation().x() += f * half;
+    T.linear() = T.linear() * so3Exp(Vec3(0.0, tilt, 0.0));
+    T = projectGrasp(a, T);  // off the table
     VecQ q = p.q_seed;
     if (!seedTowardGrasp(chain, cd, p.model.options, T_ro0, p.T_og_intuitive, T, q) || chain.firstLimitViolation(q) >= 0)
       return 0.0;
     const Eigen::MatrixXd J = cd.J;  // seedTowardGrasp leaves the Jacobian at q in cd
     lowest = std::min(lowest, Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff());
-  }
+    }
   return lowest;
 }
 

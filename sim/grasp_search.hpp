@@ -47,10 +47,11 @@ PlacedProblem makePlacedProblem(const Chain& chain, const Scenario& base, const 
 bool homeConfiguration(const Chain& chain, const PlacedProblem& p, double height, VecQ& q);
 
 /// Whether the object can be grasped anywhere along it: the intuitive grasp moved along the
-/// object's x to -1, -1/2, +1/2 and +1 times its admissible half-range, each reached from
-/// p.q_seed by IK continuation at s = 0, within the joint limits. Returns the smallest
-/// sigma_min(J) among them, 0 if one is out of reach (an operator's grasp there cannot be reached:
-/// the arm stretches out and stalls).
+/// object's x to -1, -1/2, +1/2 and +1 times its admissible half-range, each also tilted by -10
+/// and +10 deg about the closing axis (an operator's few degrees of tilt, with margin; raised off
+/// the table by projectGrasp), reached from p.q_seed by IK continuation at s = 0, within the joint
+/// limits. Returns the smallest sigma_min(J) among them, 0 if one is out of reach (such a grasp
+/// leaves the arm stretched out at a singularity).
 double alongObjectSigmaMin(const Chain& chain, const PlacedProblem& p);
 
 /// H and the companion metrics of one grasp (NaN-free: `feasible` says whether they exist).

@@ -50,9 +50,9 @@ TEST_F(Slave, SceneLoadsWithEverythingNamed) {
   // The box rests on the table where the paper reproduction has it (scenarios/exp2_T*.yaml), and
   // the home pose holds the gripper pointing down 0.25 m above it (DESIGN.md section 5).
   const Pose T = bodyPose(scene_.model.get(), data_.get(), scene_.object_body);
-  EXPECT_TRUE(test::matricesNear(T.translation(), Vec3(0.75, -0.28, 0.025), 1e-9));
+  EXPECT_TRUE(test::matricesNear(T.translation(), Vec3(0.6, -0.2, 0.025), 1e-9));
   const Pose T_tcp = sitePose(scene_.model.get(), data_.get(), scene_.tcp_site);
-  EXPECT_TRUE(test::matricesNear(T_tcp.translation(), Vec3(0.75, -0.28, 0.275), 1e-6));
+  EXPECT_TRUE(test::matricesNear(T_tcp.translation(), Vec3(0.6, -0.2, 0.275), 1e-6));
   EXPECT_NEAR(T_tcp.linear().col(2).z(), -1.0, 1e-9);
   expectNoDataWarnings(data_.get());
 }
@@ -74,8 +74,9 @@ TEST_F(Slave, ConstantTwistIsTracked) {
                         (Vec6() << 0, 0, 0, 0, 0, 0.3).finished(), (Vec6() << 0.02, -0.02, 0.01, 0.1, -0.1, 0.2).finished()}) {
     mj_resetDataKeyframe(m, data_.get(), scene_.home_key);
     mj_forward(m, data_.get());
-    // From mid-workspace, the home orientation 0.25 m above (0.45, -0.10): the home keyframe is
-    // above the box at the far edge of the reach, where an outward twist soon runs out of reach.
+    // From a fixed mid-workspace pose, the home orientation 0.25 m above (0.45, -0.10): the home
+    // keyframe follows the box wherever the scene identification puts it, and an outward twist
+    // from a placement near the reach's edge soon runs out of reach.
     Pose T_mid = sitePose(m, data_.get(), scene_.tcp_site);
     T_mid.translation() = Vec3(0.45, -0.10, 0.275);
     ASSERT_TRUE(placeArm(scene_, data_.get(), T_mid, armQ(scene_, data_.get())));

@@ -184,9 +184,9 @@ const Vec6 kWide = (Vec6() << 0.04, 0.02, 0.04, 0.2, 0.2, 0.35).finished();
 const Vec6 kNarrow = (Vec6() << 0.01, 0.01, 0.01, 0.02, 0.02, 0.1).finished();
 
 INSTANTIATE_TEST_SUITE_P(PaperPaths, TovGradient,
-                         // The hand-picked exp2 scene: at the identified one (the far edge of the reach)
-                         // the wide spread reaches grasps so near a singularity that the central
-                         // differences, not the gradient, lose their accuracy.
+                         // The hand-picked exp2 scene: the identified one is chosen for its near-singular
+                         // paths, and near a singularity the central differences, not the gradient,
+                         // lose their accuracy (seen at a far placement with the wide spread).
                          ::testing::Values(GradientCase{"exp2_handpicked_T1.yaml", kIntuitive, kWide},
                                            GradientCase{"execute_T2.yaml", kTiltedT2, kNarrow},
                                            GradientCase{"exp2_handpicked_T3.yaml", kIntuitive, kWide}),
