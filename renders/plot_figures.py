@@ -445,10 +445,11 @@ def differences(s, cis):
     return [
         "**The differences, explained.**\n",
         f"- *T1* (paper 40 / 25): the virtual people cut H by {share('T1', 'H')} and the joint speed by "
-        f"{share('T1', 'speed')} (*best achievable*: the admissible optimum). At the identified scene no "
-        f"admissible grasp reaches the paper's 40 % on T1 (at most {o['T1']['H_reduction_pct']:.1f} %): the scene "
-        "sits near the far edge of the reach, where T3's potential is smallest, and T1's with it (T1 and T3 maps); "
-        "the score trades T1's shortfall against T3's. The "
+        f"{share('T1', 'speed')} (*best achievable*: the admissible optimum). "
+        + (f"No admissible grasp reaches the paper's 40 % on T1 here (at most {o['T1']['H_reduction_pct']:.1f} %): "
+           "T1's potential falls towards the far edge of the reach, where T3's is smallest, and the score trades "
+           "the two (maps). " if o["T1"]["H_reduction_pct"] < PAPER["T1"][0] else "") +
+        "The "
         "joint-speed reduction is smaller than the H reduction for the optimum itself: H weighs the "
         "ellipsoid radius squared, the joint speed only its square root.",
         f"- *T2* (paper 87 / 63): {t2['n']} of {t2['of']} unguided grasps are executable, none of them with "
@@ -465,7 +466,8 @@ def differences(s, cis):
         "six trials per condition; with 100 paired virtual people a reduction of this size is highly significant. The "
         "criterion's T3 bound (at most 5 % to gain) holds nowhere where the intuitive grasp can follow all "
         "three paths: the admissible optimum always finds a grasp at least this much cheaper on T3 "
-        "(the T3 map); it is smallest at the reach's far edge, which is why the identified scene is there.",
+        "(the T3 map); it is smallest near the far edge of the reach, where T1's potential runs out and the box's far "
+        "end goes out of reach, so the score trades T3's shortfall against T1's.",
         "- *Executed paths*: with the cues, the grasps end 10-15 deg off in yaw (the TOV optimum sits on the "
         "15 deg closing-axis tolerance), and closing re-seats the box against the pads by that much; the "
         "arrival check allows 20 deg for that reason (exp2_T*.yaml). The joint speeds are measured in MuJoCo "
@@ -517,6 +519,15 @@ def scene_section(out, s):
         L.append(f"| {float(e['x']):.2f} | {float(e['y']):.2f} | {e['T2']} | {float(e['score']):.3f} | "
                  f"{float(e['sigma']):.3f} | {float(e['r1']):.1f} | {float(e['r2']):.1f} | {float(e['r3']):.1f} |")
     L.append("\n(the ten best placements of the zoom; all in `sweep/zoom/identify.csv`)\n")
+    L.append("The five best of the coarse sweep (`sweep/coarse/identify.csv`): the criterion is nearly flat along a "
+             "ridge where T1's shortfall and T3's trade against each other, so the runner-up can lie far away.\n")
+    L.append("| x | y | T2 | score | T2 sigma_min | T1 best % | T2 best % | T3 best % |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    with open(os.path.join(coarse, "identify.csv")) as f:
+        for e in [e for e in csv.DictReader(f) if e["score"]][:5]:
+            L.append(f"| {float(e['x']):.2f} | {float(e['y']):.2f} | {e['T2']} | {float(e['score']):.3f} | "
+                     f"{float(e['sigma']):.3f} | {float(e['r1']):.1f} | {float(e['r2']):.1f} | {float(e['r3']):.1f} |")
+    L.append("")
     L.append("Maps of the coarse sweep, per path: left the best achievable H reduction, right the intuitive grasp's "
              "sigma_min; letters where the intuitive grasp cannot follow the path; white contours the criterion's "
              "bounds on that path (cyan: sigma_min = 0.05); the star the exp2 scenarios' placement (the chosen scene), the "
