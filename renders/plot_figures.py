@@ -468,10 +468,10 @@ def differences(s, cis):
         "three paths: the admissible optimum always finds a grasp at least this much cheaper on T3 "
         "(the T3 map); it is smallest near the far edge of the reach, where T1's potential runs out and the box's far "
         "end goes out of reach, so the score trades T3's shortfall against T1's.",
-        "- *Executed paths*: with the cues, the grasps end 10-15 deg off in yaw (the TOV optimum sits on the "
-        "15 deg closing-axis tolerance), and closing re-seats the box against the pads by that much; the "
-        "arrival check allows 20 deg for that reason (exp2_T*.yaml). The joint speeds are measured in MuJoCo "
-        "either way.\n",
+        "- *Executed paths*: the cues also turn the gripper about its approach (guided grasps end up to 12 deg off "
+        "in yaw, within the 15 deg closing-axis tolerance), and closing re-seats the box against the pads by "
+        "that much; the arrival check allows 20 deg for that reason (exp2_T*.yaml). The joint speeds are "
+        "measured in MuJoCo either way.\n",
     ]
 
 

@@ -189,7 +189,7 @@ def heat_maps(sweep_dir, rows, ranked, today=None, chosen=None, chosen_t2=None):
         X, Y = np.meshgrid(xs, ys)
         if path.startswith("T2"):
             levels, ax_sigma = [c["T2_reduction_min"]], axes[1]
-            if np.isfinite(S).sum() > 3:
+            if np.isfinite(S).sum() > 3 and np.nanmin(S) < c["T2_sigma_max"] < np.nanmax(S):
                 ax_sigma.contour(X, Y, np.ma.masked_invalid(S), levels=[c["T2_sigma_max"]], colors="cyan",
                                  linewidths=1.5)
         elif path == "T1":

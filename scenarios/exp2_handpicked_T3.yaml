@@ -47,10 +47,10 @@ execution:
   grip_force: 20           # N per finger (the object weighs 0.3 kg)
   trace_every: 10          # control ticks (2 ms each) between trace rows
   # Arrival: within 1 cm and 20 deg of T_ro(1). Closing re-seats the box against the fingers by
-  # the grasp's yaw error, which admissibility allows up to its 15 deg closing-axis tolerance (and
-  # the TOV optimum and the guided grasps use: on T1 and T2 here they end 10-15 deg off), and the
-  # soft pad contacts let it turn 1-4 deg more along the path; 10 deg counted every guided
-  # execution on T1 and T2 as a miss although the box was held throughout.
+  # the grasp's yaw error, which admissibility allows up to its 15 deg closing-axis tolerance and
+  # the cues use (guided grasps end up to 12 deg off), and the soft pad contacts let it turn
+  # 1-4 deg more along the path; with 10 deg, every guided execution on T1 and T2 counted as a miss
+  # at one placement of the identification, although the box was held throughout.
   arrival_position_tolerance: 0.01
   arrival_angle_tolerance_deg: 20
 
