@@ -60,7 +60,8 @@ TEST(NoAllocationOptimizer, LocalDescentAllocatesNothing) {
   const PlacedProblem p = makePlacedProblem(setup.chain, setup.scenario, setup.seed_q, setup.scenario);
   ASSERT_TRUE(p.seeded);
   GraspOptimizerData data(setup.chain, p.model);
-  const Pose start = perturbGrasp(p.T_og_intuitive, (Vec6() << -0.02, 0, 0.005, 0, -0.3, 0).finished());
+  // A start a little off the intuitive grasp (feasible wherever the scene identification puts the box).
+  const Pose start = perturbGrasp(p.T_og_intuitive, (Vec6() << 0.005, 0, 0.002, 0, 0.05, 0).finished());
   VecQ q = p.q_seed;
   const long before = g_allocations.load();
   ASSERT_TRUE(seedTowardGrasp(setup.chain, data.chain, p.model.options, p.model.path.front().T_ro, p.T_og_intuitive,
