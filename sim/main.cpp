@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   optimize_cmd->add_option("scenario", optimize.scenario, "scenario YAML file")->required();
   optimize_cmd->add_option("--grasp", optimize.grasp, "start grasp T_og \"x y z qw qx qy qz\" (m; default: the scenario's)");
   optimize_cmd->add_flag("--json", optimize.json, "print the result as JSON");
+  optimize_cmd->add_flag("--local", optimize.local, "only the local descent from the start (no spread of starts)");
 
   tov::SweepArgs sweep;
   auto* sweep_cmd = app.add_subcommand("sweep", "object placements: intuitive grasp and admissible optimum per path");

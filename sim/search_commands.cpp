@@ -62,7 +62,9 @@ int runOptimize(const OptimizeArgs& args) {
     if (!p.seeded) throw std::runtime_error("no IK solution for the intuitive grasp from robot.seed_q_deg");
     GraspOptimizerData data(setup.chain, p.model);
     const GraspScore start = scoreGrasp(setup.chain, p, data, T_start);
-    const GraspOptimum best = searchOptimum(setup.chain, p, data, T_start);
+    const GraspOptimum best = args.local ? optimizeGrasp(setup.chain, p.model, p.admissibility, data, {T_start},
+                                                         p.T_og_intuitive, p.q_seed)
+                                         : searchOptimum(setup.chain, p, data, T_start);
     const GraspScore opt = optimumScore(p, best);
     const bool reduction = best.found && start.feasible;
     const double dH = reduction ? 100.0 * (1.0 - opt.H / start.H) : 0.0;
@@ -73,7 +75,7 @@ int runOptimize(const OptimizeArgs& args) {
       out["start"] = scoreJson(start, T_start);
       out["optimum"] = best.found ? scoreJson(opt, best.T_og) : json(nullptr);
       out["optimum_from_start"] = best.found ? json(best.start) : json(nullptr);
-      out["starts"] = 1 + static_cast<int>(spreadOfStarts(p.admissibility, p.T_og_intuitive).size());
+      out["starts"] = args.local ? 1 : 1 + static_cast<int>(spreadOfStarts(p.admissibility, p.T_og_intuitive).size());
       out["evaluations"] = best.evaluations;
       out["reduction_H_pct"] = reduction ? json(dH) : json(nullptr);
       out["reduction_jvi_pct"] = reduction ? json(dJ) : json(nullptr);
@@ -94,7 +96,8 @@ int runOptimize(const OptimizeArgs& args) {
                 << "start:    " << poseText(T_start) << "\n          " << scoreText(start) << "\n";
       if (best.found)
         std::cout << "optimum:  " << poseText(best.T_og) << "\n          " << scoreText(opt) << "\n"
-                  << "          from start " << best.start << " of the start and its spread, "
+                  << (args.local ? std::string("          local descent from the start, ")
+                                 : "          from start " + std::to_string(best.start) + " of the start and its spread, ")
                   << best.evaluations << " TOV evaluations\n";
       else
         std::cout << "optimum:  no start reached a feasible admissible grasp\n";

@@ -11,6 +11,7 @@ struct OptimizeArgs {
   std::string scenario;
   std::optional<std::string> grasp;  ///< start "x y z qw qx qy qz", default: the scenario's grasp
   bool json = false;
+  bool local = false;  ///< only the local descent from the start (no spread of starts)
 };
 /// The admissible TOV optimum at the scenario's placement, from the start and the spread.
 int runOptimize(const OptimizeArgs& args);

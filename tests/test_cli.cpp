@@ -385,6 +385,13 @@ TEST(CliSearch, OptimizeJsonIsAdmissibleAndBelowTheStart) {
   EXPECT_TRUE(j["optimum"]["admissible"].get<bool>());
   EXPECT_LT(j["optimum"]["H"].get<double>(), j["start"]["H"].get<double>());
   EXPECT_GT(j["reduction_H_pct"].get<double>(), 0.0);
+  // The local descent alone ends no lower than the search with the spread of starts.
+  const CliRun l = tovsim("optimize " + scenario("exp2_T1.yaml") + " --local --json");
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  const nlohmann::json jl = nlohmann::json::parse(l.out);
+  EXPECT_EQ(jl["starts"], 1);
+  EXPECT_TRUE(jl["optimum"]["admissible"].get<bool>());
+  EXPECT_GE(jl["optimum"]["H"].get<double>(), j["optimum"]["H"].get<double>() - 1e-9);
 }
 
 TEST(CliSearch, SweepCsvHasNoNanAndBadInputIsOneLine) {
