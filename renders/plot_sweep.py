@@ -198,10 +198,9 @@ def heat_maps(sweep_dir, rows, ranked, today=None, chosen=None, chosen_t2=None):
             levels = [c["T3_reduction_max"]]
         if np.isfinite(Z).sum() > 3 and np.nanmin(Z) < max(levels) and np.nanmax(Z) > min(levels):
             axes[0].contour(X, Y, np.ma.masked_invalid(Z), levels=levels, colors="white", linewidths=1.5)
-        fig.suptitle(f"Path {path} (object yaw {yaw:g} deg): letters mark placements where the intuitive grasp "
-                     "is not executable (J joint limit, S singular, R out of reach, B branch jump, A inadmissible; e: executable, "
-                     "but the box's end is out of reach)",
-                     fontsize=9)
+        fig.suptitle(f"Path {path} (object yaw {yaw:g} deg). Letters: the intuitive grasp is not executable (J joint "
+                     "limit, S singular, R out of reach, B branch jump, A inadmissible),\nor it is but part of the box "
+                     "is out of reach (e)", fontsize=9)
         handles, labels = axes[0].get_legend_handles_labels()
         if handles:
             axes[0].legend(handles, labels, fontsize=7, loc="lower left")
