@@ -1,5 +1,6 @@
 # Paper experiment 2, post-grasp path T1 (Ghalamzan et al., IROS 2017, section VI-B).
-# The table-top scene of DESIGN.md section 5 with the box 15 cm nearer the robot (see object).
+# The table-top scene of DESIGN.md section 5 with the box where the placement sweep puts the paper's
+# scene (README, 'Identifying the paper's scene'; tovsim sweep, renders/plot_sweep.py).
 # Units: m, degrees where a key says _deg.
 name: exp2_T1
 description: "Trajectory 1: pure translation of 35 cm along y and 15 cm along z"
@@ -8,17 +9,19 @@ robot:
   model: ../models/viper_s850.xml
   tcp_site: tcp          # between the fingertips, 0.14 m past the flange
   flange_site: flange
-  # IK seed at s = 0: elbow up, wrist flipped down, the arm holding the object from above.
-  seed_q_deg: [-9.5, -40.5, 195.0, 0.0, 25.5, -9.5]
+  # IK seed at s = 0: elbow up, wrist flipped down, the arm holding the object from above (the
+  # hand-picked scene's branch carried to this placement by IK continuation: the sweep's seed_q_deg).
+  seed_q_deg: [-18.4, -38.1, 190.0, 0.0, 28.1, -18.4]
 
 object:
   shape: box
   size: [0.20, 0.05, 0.05]              # elongated box lying along x
-  # On the table (z = 0), centre of mass. The paper reproduction places the box at x = 0.45, 15 cm
-  # nearer the robot than DESIGN.md's default 0.60 (execute_T*.yaml): at 0.60 the intuitive
-  # grasp cannot follow T2 at all (q5 passes its 120 deg limit), yet the paper's subjects executed
-  # it; from x = 0.45 on it can, just (see the README's results section).
-  pose: [0.45, -0.10, 0.025, 1, 0, 0, 0]
+  # On the table (z = 0), centre of mass. Identified by the placement sweep: of the placements where
+  # the intuitive grasp can follow all three paths and the box can be grasped anywhere along it,
+  # the one that best shows the paper's three observations (T2 near a singularity, T1 40 % and T2
+  # 87 % to gain, T3 nothing). The box at (0.45, -0.10), placed by hand before, is the variant
+  # exp2_handpicked_T*.yaml.
+  pose: [0.60, -0.20, 0.025, 1, 0, 0, 0]
 
 path:
   type: screw            # straight line + uniform rotation about a world axis through the centre
@@ -44,11 +47,13 @@ execution:
   hold_time: 0.3           # s
   grip_force: 20           # N per finger (the object weighs 0.3 kg)
   trace_every: 5           # control ticks (4 ms each) between trace rows: 20 ms
-  # Arrival: within 1 cm and 10 deg of T_ro(1). Closing re-seats the box against the fingers (by
-  # the person's few degrees of yaw error), and the soft pad contacts let it turn 1-4 deg more
-  # along the path; 5 deg (execute_T*.yaml, scripted exact grasps) would count those as misses.
+  # Arrival: within 1 cm and 20 deg of T_ro(1). Closing re-seats the box against the fingers by
+  # the grasp's yaw error, which admissibility allows up to its 15 deg closing-axis tolerance and
+  # the cues use (guided grasps end up to 12 deg off), and the soft pad contacts let it turn
+  # 1-4 deg more along the path; with 10 deg, every guided execution on T1 and T2 counted as a miss
+  # at one placement of the identification, although the box was held throughout.
   arrival_position_tolerance: 0.01
-  arrival_angle_tolerance_deg: 10
+  arrival_angle_tolerance_deg: 20
 
 # Paper experiment 2: the noise-modelled human reaches from the home pose and grasps, without
 # and with the TOV cues (each trial index runs both conditions with the same person: the same

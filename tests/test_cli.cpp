@@ -1,4 +1,5 @@
 // The tovsim command run as a user would: outputs, exit codes, one-line errors.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -174,7 +175,8 @@ std::map<std::string, std::string> csvFiles(const std::filesystem::path& dir) {
 
 TEST(Cli, ReproduceWritesEveryResultAndTwoRunsGiveIdenticalCsvs) {
   // Small sizes keep the test quick; the default run is 6 and 100 trials per path and condition.
-  const auto base = std::filesystem::temp_directory_path() / "tov_cli_reproduce";
+  // Per process: another checkout's tests may run this test at the same time.
+  const auto base = std::filesystem::temp_directory_path() / ("tov_cli_reproduce_" + std::to_string(::getpid()));
   std::filesystem::remove_all(base);
   for (const char* run : {"a", "b"}) {
     const CliRun r = tovsim("reproduce --no-video --trials 2 --study-trials 3 --out " + (base / run).string());
@@ -205,6 +207,14 @@ TEST(Cli, ReproduceWritesEveryResultAndTwoRunsGiveIdenticalCsvs) {
   EXPECT_NE(report.str().find("| path | H reduction % | mean joint speed reduction % | paper's numbers"),
             std::string::npos);
   EXPECT_NE(report.str().find("figures/fig5_exp2.png"), std::string::npos);
+  // The scene identification: both sweeps, the criterion's ranking, the maps and the section.
+  for (const char* sub : {"coarse", "zoom"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/sweep/" + sub + "/identify.csv")) << sub;
+    EXPECT_TRUE(std::filesystem::exists(out + "/sweep/" + sub + "/figures/sweep_T2m90.png")) << sub;
+  }
+  EXPECT_NE(report.str().find("## Identifying the paper's scene"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out + "/figures/fig6_paper.png"));
+  for (const char* p : {"T1", "T2", "T3"}) EXPECT_GT(j["optimum"][p]["H_reduction_pct"].get<double>(), 0.0) << p;
   // Two runs: the same CSV files, byte for byte.
   const auto a = csvFiles(base / "a"), b = csvFiles(base / "b");
   EXPECT_GT(a.size(), 30u);
@@ -346,7 +356,7 @@ TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
   // T2 with the box where DESIGN.md puts it (x = 0.60): the unguided person's top-down grasp
   // takes q5 past its limit, so the robot cannot execute it.
   std::string extra;
-  const std::string file = scenarioCopy("exp2_T2.yaml", "tov_cli_t2_far.yaml", "");
+  const std::string file = scenarioCopy("exp2_handpicked_T2.yaml", "tov_cli_t2_far.yaml", "");
   {
     std::ifstream in(file);
     std::stringstream text;
@@ -366,6 +376,48 @@ TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
   EXPECT_EQ(s["conditions"]["unguided"]["trials"], 2);
   EXPECT_GE(s["conditions"]["unguided"]["failed"].get<int>(), 1);
   EXPECT_EQ(s["conditions"]["unguided"]["errors"], 0);
+}
+
+
+TEST(CliSearch, OptimizeJsonIsAdmissibleAndBelowTheStart) {
+  const CliRun r = tovsim("optimize " + scenario("exp2_T1.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  expectAllFinite(j);
+  EXPECT_TRUE(j["optimum"]["admissible"].get<bool>());
+  EXPECT_LT(j["optimum"]["H"].get<double>(), j["start"]["H"].get<double>());
+  EXPECT_GT(j["reduction_H_pct"].get<double>(), 0.0);
+  // The local descent alone ends no lower than the search with the spread of starts.
+  const CliRun l = tovsim("optimize " + scenario("exp2_T1.yaml") + " --local --json");
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  const nlohmann::json jl = nlohmann::json::parse(l.out);
+  EXPECT_EQ(jl["starts"], 1);
+  EXPECT_TRUE(jl["optimum"]["admissible"].get<bool>());
+  EXPECT_GE(jl["optimum"]["H"].get<double>(), j["optimum"]["H"].get<double>() - 1e-9);
+}
+
+TEST(CliSearch, SweepCsvHasNoNanAndBadInputIsOneLine) {
+  const auto out = std::filesystem::temp_directory_path() / ("tov_cli_sweep_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  // A corner of the reach, where some placements are out of reach: empty cells, never nan.
+  const CliRun r = tovsim("sweep " + scenario("exp2_T2.yaml") + " --both-signs T2 --x 0.70:0.85:2 --y -0.30:0.20:2 "
+                          "--threads 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("sweep: 8/8"), std::string::npos) << r.err;
+  const std::string csv = fileBytes(out / "sweep.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
+  for (const char* bad : {"nan", "inf"}) EXPECT_EQ(csv.find(bad), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"T2-90\""), std::string::npos);
+  EXPECT_NE(csv.find("\"T2+90\""), std::string::npos);
+  const std::string s = scenario("exp2_T1.yaml");
+  const std::string o = " --out " + out.string();
+  for (const std::string& args : {"sweep " + s + " --x 0.3:0.5" + o, "sweep " + s + " --y 0.5:0.3:3" + o,
+                                  "sweep " + s + " --x 0.3:0.5:0" + o, "sweep " + s + " --yaw abc" + o,
+                                  "sweep " + s + " --both-signs T2" + o, "sweep " + s + " --threads -1" + o,
+                                  "sweep " + s + " --no-such-flag" + o, "sweep /no/such.yaml" + o,
+                                  "optimize " + s + " --grasp \"0 0 0 2 0 0 0\"", "optimize " + s + " --bad",
+                                  std::string("optimize /no/such.yaml")})
+    expectOneLineError(tovsim(args));
 }
 
 }  // namespace

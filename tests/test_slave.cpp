@@ -50,9 +50,9 @@ TEST_F(Slave, SceneLoadsWithEverythingNamed) {
   // The box rests on the table where the paper reproduction has it (scenarios/exp2_T*.yaml), and
   // the home pose holds the gripper pointing down 0.25 m above it (DESIGN.md section 5).
   const Pose T = bodyPose(scene_.model.get(), data_.get(), scene_.object_body);
-  EXPECT_TRUE(test::matricesNear(T.translation(), Vec3(0.45, -0.1, 0.025), 1e-9));
+  EXPECT_TRUE(test::matricesNear(T.translation(), Vec3(0.6, -0.2, 0.025), 1e-9));
   const Pose T_tcp = sitePose(scene_.model.get(), data_.get(), scene_.tcp_site);
-  EXPECT_TRUE(test::matricesNear(T_tcp.translation(), Vec3(0.45, -0.1, 0.275), 1e-6));
+  EXPECT_TRUE(test::matricesNear(T_tcp.translation(), Vec3(0.6, -0.2, 0.275), 1e-6));
   EXPECT_NEAR(T_tcp.linear().col(2).z(), -1.0, 1e-9);
   expectNoDataWarnings(data_.get());
 }
@@ -73,6 +73,13 @@ TEST_F(Slave, ConstantTwistIsTracked) {
   for (const Vec6& V : {(Vec6() << 0.05, 0, 0, 0, 0, 0).finished(), (Vec6() << 0, 0.04, 0.03, 0, 0, 0).finished(),
                         (Vec6() << 0, 0, 0, 0, 0, 0.3).finished(), (Vec6() << 0.02, -0.02, 0.01, 0.1, -0.1, 0.2).finished()}) {
     mj_resetDataKeyframe(m, data_.get(), scene_.home_key);
+    mj_forward(m, data_.get());
+    // From a fixed mid-workspace pose, the home orientation 0.25 m above (0.45, -0.10): the home
+    // keyframe follows the box wherever the scene identification puts it, and an outward twist
+    // from a placement near the reach's edge soon runs out of reach.
+    Pose T_mid = sitePose(m, data_.get(), scene_.tcp_site);
+    T_mid.translation() = Vec3(0.45, -0.10, 0.275);
+    ASSERT_TRUE(placeArm(scene_, data_.get(), T_mid, armQ(scene_, data_.get())));
     mj_forward(m, data_.get());
     c.reset(data_.get());
     for (int k = 0; k < 300; ++k) tick(c, [&] { c.commandTwist(V, dt); });  // settle in
