@@ -5,7 +5,7 @@
 // algorithms are free functions `f(chain, data, q)` that write their outputs into `data` and
 // never allocate.
 //
-// Frames: world w (= robot base frame r of DESIGN.md when the base sits at the origin), one body
+// Frames: world w (= robot base frame r of docs/design.md when the base sits at the origin), one body
 // frame per joint, and the tool centre point frame `tcp` (gripper frame g: z = approach, y = finger
 // closing direction).
 #pragma once

@@ -31,7 +31,7 @@ struct Cue {
   bool torque_saturated = false;
 };
 
-/// f = -K_m Q dH/dx: the gradient (object frame, per m and per rad, DESIGN.md section 3) rotated
+/// f = -K_m Q dH/dx: the gradient (object frame, per m and per rad, docs/design.md section 3) rotated
 /// into the master frame by R_mo (= R_ro: the master frame is parallel to the world frame), scaled
 /// by the gains, and each part scaled down to the device's limits keeping its direction.
 Cue tovCue(const Vec6& grad_o, const Mat3& R_mo, const CueGains& gains, const MasterDeviceParams& device);

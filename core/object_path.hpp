@@ -1,6 +1,6 @@
 // Object paths T_ro(s), s in [0, 1], with their exact twist per unit s (no finite differences).
 //
-// DESIGN.md section 2: the object twist is V_o(s) = (v_o, w_o) in the object frame, with
+// docs/design.md section 2: the object twist is V_o(s) = (v_o, w_o) in the object frame, with
 // v_o = R_ro^T dp_ro/ds and [w_o]x = R_ro^T dR_ro/ds.
 #pragma once
 

@@ -1,6 +1,6 @@
 // SE(3) helpers shared by the whole project.
 //
-// Conventions (DESIGN.md section 1): a pose T_ab is frame b expressed in frame a; on every
+// Conventions (docs/design.md section 1): a pose T_ab is frame b expressed in frame a; on every
 // interface a pose is 7 numbers [x, y, z, qw, qx, qy, qz] (MuJoCo's quaternion order), lengths in
 // metres, angles in radians. A twist is V = (v, w): linear part first, then angular.
 #pragma once

@@ -1,5 +1,5 @@
 // The task-oriented velocity manipulability cost (TOV, paper eqs. 2-6) and its exact gradient
-// with respect to the grasp (DESIGN.md sections 2-3).
+// with respect to the grasp (docs/design.md sections 2-3).
 //
 // For a grasp T_og (gripper pose in the object frame) and an object path T_ro(s), the gripper
 // follows T_rg(s) = T_ro(s) T_og; q(s) is its IK by continuation from q(0). At each sample:
@@ -29,12 +29,12 @@ enum class Quadrature {
 };
 
 enum class GradientMethod {
-  kExact,  ///< DESIGN.md section 3: exact derivative of the discretised H
+  kExact,  ///< docs/design.md section 3: exact derivative of the discretised H
   kPaper,  ///< the paper's eq. (16): separate pseudo-inverses of J's linear and angular blocks
   kNone,   ///< H only
 };
 
-/// Why a grasp is infeasible (DESIGN.md section 2).
+/// Why a grasp is infeasible (docs/design.md section 2).
 enum class Infeasibility {
   kNone,          ///< feasible
   kIkFailed,      ///< IK did not converge at the failing sample (out of reach)
@@ -156,7 +156,7 @@ struct TovData {
 void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og,
                  const VecQ& q_start, Seeding seeding = Seeding::kContinuation);
 
-/// The grasp perturbed by x = (dt, dtheta) as DESIGN.md section 3 defines it:
+/// The grasp perturbed by x = (dt, dtheta) as docs/design.md section 3 defines it:
 /// t_og += dt, R_og <- exp([dtheta]x) R_og.
 Pose perturbGrasp(const Pose& T_og, const Vec6& x);
 

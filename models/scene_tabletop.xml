@@ -1,5 +1,5 @@
 <!--
-  Default table-top scene of DESIGN.md section 5 (paper Fig. 1): the Viper s850 with its gripper
+  Default table-top scene of docs/design.md section 5 (paper Fig. 1): the Viper s850 with its gripper
   at the world origin on the table top (z = 0), the elongated box object (20 x 5 x 5 cm, 0.3 kg)
   lying along x centred at (0.60, -0.20, 0.025), and a second object of another shape (a
   cylinder, 0.2 kg) to the side. Cameras: front, side, top. Units: m, kg, s, rad.

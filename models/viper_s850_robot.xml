@@ -5,7 +5,7 @@
   against the whole model): models/viper_s850.xml is the robot alone with its keyframes,
   models/scene_tabletop.xml the table-top scene.
 
-  Kinematics: standard DH of DESIGN.md section 5 (maker's data, the conventions of ViSP's
+  Kinematics: standard DH of docs/design.md section 5 (maker's data, the conventions of ViSP's
   vpViper850), T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i):
       i   theta_i    d_i     a_i     alpha_i
       1   q1         0.335   0.075   -pi/2

@@ -1,4 +1,4 @@
-// Reaching operators (DESIGN.md section 6): a person who heads for a grasp with a minimum-jerk
+// Reaching operators (docs/design.md section 6): a person who heads for a grasp with a minimum-jerk
 // reach (start -> pre-grasp -> grasp), holds the handle with an arm impedance, corrects what they
 // see with a delay, and closes the gripper once settled.
 //

@@ -1,5 +1,5 @@
 // Virtual operators: the hand wrench tau_h a person applies to the master handle at each haptic
-// tick, from what a person could perceive (DESIGN.md section 6).
+// tick, from what a person could perceive (docs/design.md section 6).
 #pragma once
 
 #include "core/haptic_cue.hpp"

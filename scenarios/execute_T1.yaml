@@ -1,5 +1,5 @@
 # Execution of post-grasp path T1 in MuJoCo with a given grasp (default: the intuitive one).
-# Default table-top scene of DESIGN.md section 5. Units: m, degrees where a key says _deg.
+# Default table-top scene of docs/design.md section 5. Units: m, degrees where a key says _deg.
 name: execute_T1
 description: "Trajectory 1: pure translation of 35 cm along y and 15 cm along z"
 

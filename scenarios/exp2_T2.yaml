@@ -1,5 +1,5 @@
 # Paper experiment 2, post-grasp path T2 (Ghalamzan et al., IROS 2017, section VI-B).
-# The table-top scene of DESIGN.md section 5 with the box where the placement sweep puts the paper's
+# The table-top scene of docs/design.md section 5 with the box where the placement sweep puts the paper's
 # scene (README, 'Identifying the paper's scene'; tovsim sweep, renders/plot_sweep.py).
 # Units: m, degrees where a key says _deg.
 name: exp2_T2
@@ -85,5 +85,8 @@ haptic:
     joint_limit_margin_deg: 10
     joint_limit_weight: 10
   trace_every: 20          # haptic ticks between trace rows
-  # No cue_rate_hz: the cue at every slave step (250 Hz). At 50 or 25 Hz the study's guided H
-  # moves by 2 % (1.879 against 1.836), outside its 95 % CI (README, performance).
+  # The cue's TOV 50 times a second, held in between (zero-order hold): the 100-person study
+  # agrees with the cue at every slave step (250 Hz) within its 95 % CIs on T1-T3 (guided H
+  # 10.822 +- 0.061 against 10.816 +- 0.061 here; README, performance). At the hand-picked scene
+  # T2's guided outcome depended on the cue's rate above 50 Hz (the cue chattered at the wrist).
+  cue_rate_hz: 50

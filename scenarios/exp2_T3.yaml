@@ -1,5 +1,5 @@
 # Paper experiment 2, post-grasp path T3 (Ghalamzan et al., IROS 2017, section VI-B).
-# The table-top scene of DESIGN.md section 5 with the box where the placement sweep puts the paper's
+# The table-top scene of docs/design.md section 5 with the box where the placement sweep puts the paper's
 # scene (README, 'Identifying the paper's scene'; tovsim sweep, renders/plot_sweep.py).
 # Units: m, degrees where a key says _deg.
 name: exp2_T3
@@ -79,6 +79,6 @@ haptic:
     samples: 20
   trace_every: 20          # haptic ticks between trace rows
   # The cue's TOV 50 times a second, held in between (zero-order hold): the 100-person study
-  # agrees with the cue at every slave step (250 Hz) within its 95 % CIs (H 5.336 +- 0.017 against
-  # 5.338 +- 0.017 on T1; 0.539 +- 0.004 on T3 both ways; README, performance).
+  # agrees with the cue at every slave step (250 Hz) within its 95 % CIs on T1-T3 (README,
+  # performance; 25 Hz agrees too).
   cue_rate_hz: 50

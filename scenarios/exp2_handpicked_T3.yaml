@@ -16,7 +16,7 @@ robot:
 object:
   shape: box
   size: [0.20, 0.05, 0.05]              # elongated box lying along x
-  # On the table (z = 0), centre of mass: placed by hand, 15 cm nearer the robot than DESIGN.md's
+  # On the table (z = 0), centre of mass: placed by hand, 15 cm nearer the robot than docs/design.md's
   # default 0.60 (execute_T*.yaml), where the intuitive grasp cannot follow T2 (+90 deg) at all.
   pose: [0.45, -0.10, 0.025, 1, 0, 0, 0]
 

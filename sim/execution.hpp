@@ -1,4 +1,4 @@
-// One execution trial in MuJoCo (DESIGN.md section 5): from above the chosen grasp, approach
+// One execution trial in MuJoCo (docs/design.md section 5): from above the chosen grasp, approach
 // under resolved-rate control, close the gripper on the object with real contacts, then execute
 // the object path T_ro(s(t)) with that grasp (IK joint trajectory tracked by the arm under a
 // minimum-jerk timing law) and measure what the robot really did.

@@ -1,4 +1,4 @@
-// The closed haptic loop (DESIGN.md section 4), at the haptic rate: operator force -> master
+// The closed haptic loop (docs/design.md section 4), at the haptic rate: operator force -> master
 // device -> coupling -> slave controller -> MuJoCo -> TOV and its gradient at the current
 // relative pose -> cue -> master. This is the approach phase: the gripper moves about the object
 // under the operator's hand and the cue; the grasp chosen is the relative pose at the end.

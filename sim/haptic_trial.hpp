@@ -1,4 +1,4 @@
-// One closed-loop haptic trial (DESIGN.md sections 4-6): from the home pose (or a given starting
+// One closed-loop haptic trial (docs/design.md sections 4-6): from the home pose (or a given starting
 // grasp) the operator moves the master, the slave follows in MuJoCo and the TOV cue pushes back,
 // until the operator closes the gripper; the chosen grasp is then checked (admissibility, TOV
 // with hard limits) and, if it can be carried out, executed along the post-grasp path.

@@ -1,4 +1,4 @@
-// tovsim: the command-line front end (DESIGN.md section 7).
+// tovsim: the command-line front end (docs/design.md section 7).
 #include <iostream>
 #include <string>
 #include <vector>

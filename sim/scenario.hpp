@@ -1,4 +1,4 @@
-// Scenario files: every number an experiment uses (DESIGN.md section 8), loaded strictly.
+// Scenario files: every number an experiment uses (docs/design.md section 8), loaded strictly.
 #pragma once
 
 #include <array>

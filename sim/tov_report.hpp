@@ -1,4 +1,4 @@
-// Reports of one TOV evaluation: the JSON of DESIGN.md section 7 and a short text for people.
+// Reports of one TOV evaluation: the JSON of docs/design.md section 7 and a short text for people.
 #pragma once
 
 #include <string>

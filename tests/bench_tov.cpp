@@ -110,7 +110,7 @@ BENCHMARK(BM_TovFiniteDifferenceGradient)->Unit(benchmark::kMicrosecond);
 
 // ---- Orocos KDL baseline ----
 
-/// The Viper s850 of DESIGN.md section 5 as a KDL chain (standard DH), TCP 0.14 m past the flange.
+/// The Viper s850 of docs/design.md section 5 as a KDL chain (standard DH), TCP 0.14 m past the flange.
 KDL::Chain viperKdlChain() {
   KDL::Chain c;
   const double pi = M_PI;

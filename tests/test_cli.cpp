@@ -85,7 +85,7 @@ TEST(Cli, EvalTextSaysWhetherThePathNearsASingularity) {
 }
 
 TEST(Cli, IntuitiveGraspOnT2IsReportedInfeasibleWithItsReason) {
-  // The box at DESIGN.md's default place (execute_T2.yaml), the intuitive grasp.
+  // The box at docs/design.md's default place (execute_T2.yaml), the intuitive grasp.
   const CliRun r = tovsim("eval " + scenario("execute_T2.yaml") + " --grasp \"0 0 0 0 0 1 0\" --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -353,7 +353,7 @@ TEST(CliBatch, AnInterruptedBatchResumesWithoutRedoingFinishedTrials) {
 }
 
 TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
-  // T2 with the box where DESIGN.md puts it (x = 0.60): the unguided person's top-down grasp
+  // T2 with the box where docs/design.md puts it (x = 0.60): the unguided person's top-down grasp
   // takes q5 past its limit, so the robot cannot execute it.
   std::string extra;
   const std::string file = scenarioCopy("exp2_handpicked_T2.yaml", "tov_cli_t2_far.yaml", "");

@@ -49,7 +49,7 @@ TEST_F(Execution, IntuitiveGraspCarriesTheObjectAlongT1AndT3) {
 }
 
 TEST_F(Execution, InfeasibleGraspIsRefusedBeforeMotion) {
-  // T2 with the intuitive grasp and the box at DESIGN.md's default place leaves q5's range (see
+  // T2 with the intuitive grasp and the box at docs/design.md's default place leaves q5's range (see
   // the TOV tests).
   const Pose intuitive = poseFromArray({0, 0, 0, 0, 0, 1, 0});
   const ExecutionResult r = run("execute_T2.yaml", &intuitive);

@@ -48,7 +48,7 @@ TEST_F(Slave, SceneLoadsWithEverythingNamed) {
   EXPECT_GE(scene_.home_key, 0);
   EXPECT_GT(scene_.model->body_mass[scene_.object_body], 0.0);
   // The box rests on the table where the paper reproduction has it (scenarios/exp2_T*.yaml), and
-  // the home pose holds the gripper pointing down 0.25 m above it (DESIGN.md section 5).
+  // the home pose holds the gripper pointing down 0.25 m above it (docs/design.md section 5).
   const Pose T = bodyPose(scene_.model.get(), data_.get(), scene_.object_body);
   EXPECT_TRUE(test::matricesNear(T.translation(), Vec3(0.6, -0.2, 0.025), 1e-9));
   const Pose T_tcp = sitePose(scene_.model.get(), data_.get(), scene_.tcp_site);

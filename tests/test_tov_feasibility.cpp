@@ -29,7 +29,7 @@ class TovFeasibility : public test::MujocoTest {
 };
 
 TEST_F(TovFeasibility, IntuitiveGraspOnT2LeavesTheWristRange) {
-  // With the box at DESIGN.md's default place (x = 0.60, execute_T2.yaml), turning the top-down
+  // With the box at docs/design.md's default place (x = 0.60, execute_T2.yaml), turning the top-down
   // gripper 90 deg about y bends the wrist past q5's 120 deg limit.
   const TovSetup s = makeTovSetup(loadScenario(test::sourcePath("scenarios/execute_T2.yaml")));
   TovData data(s.chain, s.model);

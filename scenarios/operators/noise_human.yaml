@@ -1,4 +1,4 @@
-# The noise-modelled human (DESIGN.md section 6). Every default and its source; the code's
+# The noise-modelled human (docs/design.md section 6). Every default and its source; the code's
 # defaults (operators/human_operator.hpp) are the same values.
 hand:
   # Endpoint stiffness of the arm in posture is of the order of 100-1000 N/m (Mussa-Ivaldi,

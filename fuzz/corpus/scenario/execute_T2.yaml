@@ -1,5 +1,5 @@
 # Execution of post-grasp path T2 in MuJoCo with a given grasp (default: the intuitive one).
-# Default table-top scene of DESIGN.md section 5. Units: m, degrees where a key says _deg.
+# Default table-top scene of docs/design.md section 5. Units: m, degrees where a key says _deg.
 name: execute_T2
 description: "Trajectory 2: 25 cm along y, 15 cm along z, 90 deg about y at the object centre"
 

@@ -1,5 +1,5 @@
 # Paper experiment 2, post-grasp path T1 (Ghalamzan et al., IROS 2017, section VI-B).
-# The table-top scene of DESIGN.md section 5 with the box 15 cm nearer the robot (see object).
+# The table-top scene of docs/design.md section 5 with the box 15 cm nearer the robot (see object).
 # Units: m, degrees where a key says _deg.
 name: exp2_T1
 description: "Trajectory 1: pure translation of 35 cm along y and 15 cm along z"
@@ -15,7 +15,7 @@ object:
   shape: box
   size: [0.20, 0.05, 0.05]              # elongated box lying along x
   # On the table (z = 0), centre of mass. The paper reproduction places the box at x = 0.45, 15 cm
-  # nearer the robot than DESIGN.md's default 0.60 (execute_T*.yaml): at 0.60 the intuitive
+  # nearer the robot than docs/design.md's default 0.60 (execute_T*.yaml): at 0.60 the intuitive
   # grasp cannot follow T2 at all (q5 passes its 120 deg limit), yet the paper's subjects executed
   # it; from x = 0.45 on it can, just (see the README's results section).
   pose: [0.45, -0.10, 0.025, 1, 0, 0, 0]
