@@ -1,5 +1,8 @@
 #include "sim/yaml_strict.hpp"
 
+#include <filesystem>
+#include <ios>
+
 #include <cmath>
 #include <sstream>
 
@@ -15,10 +18,16 @@ std::string positioned(const std::string& file, const YAML::Node& node, const st
 }
 
 YAML::Node loadYamlFile(const std::string& file) {
+  // A folder opens as a stream on Linux and fails only when read (found by fuzzing: an empty
+  // file key names the scenario's own folder).
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw ConfigError(file + ": not a file");
   try {
     return YAML::LoadFile(file);
   } catch (const YAML::BadFile&) {
     throw ConfigError(file + ": cannot open the file");
+  } catch (const std::ios_base::failure& e) {
+    throw ConfigError(file + ": cannot read the file (" + e.what() + ")");
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);

@@ -134,6 +134,18 @@ TEST_F(ScenarioFile, AComplexKeyIsAnErrorWithPosition) {
   EXPECT_NE(errorOf(replaced(kValid, "path:\n", "? path:\n")).find("a key must be a plain name"), std::string::npos);
 }
 
+TEST_F(ScenarioFile, AFolderWhereAFileBelongsIsAnError) {
+  // Found by fuzz/fuzz_scenario: an empty file key (device:, human:) resolves to the scenario's own
+  // folder, which opened as a stream and failed when read, escaping as std::ios_base::failure.
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  try {
+    loadYamlFile(folder);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), folder + ": not a file");
+  }
+}
+
 TEST_F(ScenarioFile, MissingModelFileIsAModelError) {
   const std::string file = write(replaced(kValid, "model: MODEL", "model: /no/such/robot.xml"));
   EXPECT_THROW(makeTovSetup(loadScenario(file)), ModelError);
