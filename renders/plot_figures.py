@@ -320,21 +320,30 @@ def reduction_ci(out, sub, path, seed=1, resamples=4000):
     CIs, resampling the virtual people (trial indices, both conditions together)."""
     tr = trial_table(out, sub, path)
     people = sorted({int(p["trial"]) for p in tr})
-    by = {k: [p for p in tr if int(p["trial"]) == k] for k in people}
-
-    def red(sample, key, need):
-        v = {c: [num(p[key]) for k in sample for p in by[k] if p["condition"] == c and all(p[n] == "1" for n in need)]
-             for c in ("unguided", "guided")}
-        if not v["unguided"] or not v["guided"] or not np.mean(v["unguided"]) > 0:
-            return math.nan
-        return 100.0 * (1.0 - np.mean(v["guided"]) / np.mean(v["unguided"]))
-
+    slot = {k: i for i, k in enumerate(people)}
     rng = np.random.default_rng(seed)
+    samples = rng.integers(0, len(people), size=(resamples, len(people)))  # people drawn, per resample
+
+    def reductions(picks, key, need):
+        """1 - mean guided / mean unguided for each row of person indices (NaN where undefined)."""
+        means = {}
+        for c in ("unguided", "guided"):
+            total, count = np.zeros(len(people)), np.zeros(len(people))
+            for p in tr:
+                if p["condition"] == c and all(p[n] == "1" for n in need):
+                    total[slot[int(p["trial"])]] += num(p[key])
+                    count[slot[int(p["trial"])]] += 1
+            with np.errstate(invalid="ignore", divide="ignore"):
+                means[c] = total[picks].sum(axis=1) / count[picks].sum(axis=1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            r = 100.0 * (1.0 - means["guided"] / means["unguided"])
+        return np.where(np.isfinite(r) & (means["unguided"] > 0), r, np.nan)
+
     result = {}
     for name, key, need in (("H", "H", ["admissible", "feasible"]), ("speed", "mean_joint_speed_rad_s", ["executed"])):
-        point = red(people, key, need)
-        boots = [red(list(rng.choice(people, len(people))), key, need) for _ in range(resamples)]
-        boots = np.array([b for b in boots if math.isfinite(b)])
+        point = float(reductions(np.arange(len(people))[None, :], key, need)[0])
+        boots = reductions(samples, key, need)
+        boots = boots[np.isfinite(boots)]
         lo, hi = (np.percentile(boots, [2.5, 97.5]) if len(boots) > 10 else (math.nan, math.nan))
         result[name] = {"pct": point, "ci95": [float(lo), float(hi)]}
     un = [p for p in tr if p["condition"] == "unguided"]
