@@ -26,7 +26,7 @@ done
 wait "$pid" || { echo "soak: tovsim failed (log: $out.log)" >&2; tail -5 "$out.log" >&2; exit 1; }
 wall=$(( $(date +%s) - start ))
 trials=$(count)
-nonfinite=$(grep -rliE '(^|[^a-z])(-?nan|-?inf|infinity)([^a-z]|$)' --include='*.csv' --include='*.json' "$out" | wc -l)
+nonfinite=$( (grep -rliE '(^|[^a-z])(-?nan|-?inf|infinity)([^a-z]|$)' --include='*.csv' --include='*.json' "$out" || true) | wc -l)
 echo "soak: $trials trials in ${wall} s; files with NaN or inf: $nonfinite; RSS after 100 trials ${rss_first} kB, at the end ${rss_last} kB"
 growth=$(awk -v a="$rss_first" -v b="$rss_last" 'BEGIN {printf "%.1f", 100 * (b - a) / a}')
 echo "soak: RSS growth ${growth} %"
