@@ -6,7 +6,7 @@
 # Not part of CI (about 10 minutes on 2 cores).   bash scripts/soak.sh [PEOPLE_PER_PATH] [OUT]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-people="${1:-1650}"   # 3 paths x 2 conditions x 1650 = 9900 study trials (+ experiment 2)
+people="${1:-1667}"   # 3 paths x 2 conditions x 1667 = 10002 study trials (+ experiment 2)
 out="${2:-$(mktemp -d)/soak}"
 bash scripts/build.sh release tovsim >/dev/null
 rm -rf "$out"
