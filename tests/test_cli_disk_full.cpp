@@ -69,7 +69,9 @@ TEST(CliDiskFull, AFullDiskStopsTheBatchCleanlyAndItResumesOnceThereIsSpace) {
   // Space again: the same command resumes and ends as the batch that never ran out.
   ASSERT_EQ(::mount("tmpfs", (base / "small").c_str(), "tmpfs", MS_REMOUNT, "size=20m"), 0);
   ASSERT_EQ(runBatch(cut, err), 0) << err;
-  if (records > 0) EXPECT_NE(err.find("resuming: " + std::to_string(records) + " of 6"), std::string::npos) << err;
+  if (records > 0) {
+    EXPECT_NE(err.find("resuming: " + std::to_string(records) + " of 6"), std::string::npos) << err;
+  }
   EXPECT_EQ(fileText(base / "whole" / "trials.csv"), fileText(cut / "trials.csv"));
   EXPECT_EQ(fileText(base / "whole" / "summary.json"), fileText(cut / "summary.json"));
   ::umount((base / "small").c_str());

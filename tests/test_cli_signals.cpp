@@ -114,7 +114,9 @@ TEST(CliSignalsTwice, TheSecondSignalStopsAtOnceAndNoFinishedRecordIsLost) {
   const int kept = records(base / "cut");
   EXPECT_GE(kept, 1);
   for (const auto& e : fs::directory_iterator(base / "cut" / "jobs"))
-    if (e.path().extension() == ".json") EXPECT_NO_THROW(nlohmann::json::parse(fileText(e.path()))) << e.path();
+    if (e.path().extension() == ".json") {
+      EXPECT_NO_THROW(nlohmann::json::parse(fileText(e.path()))) << e.path();
+    }
   ASSERT_EQ(runToEnd(base / "cut", base / "resume.err"), 0);
   EXPECT_NE(fileText(base / "resume.err").find("resuming: " + std::to_string(kept) + " of 6"), std::string::npos);
   fs::remove_all(base);

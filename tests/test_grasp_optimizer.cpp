@@ -63,7 +63,9 @@ TEST_P(GraspOptimizerTest, MatchesADenseGridFromThreeStarts) {
     // The reported H is that of the returned grasp on the branch the optimiser followed.
     const GraspScore again = scoreGrasp(setup_->chain, problem_, *data_, best.T_og);
     EXPECT_TRUE(again.feasible);
-    if (again.feasible) EXPECT_NEAR(again.H, best.H, 1e-6 * best.H);
+    if (again.feasible) {
+      EXPECT_NEAR(again.H, best.H, 1e-6 * best.H);
+    }
   }
 }
 

@@ -52,7 +52,9 @@ TEST(ObjectPath, ArcPathRunsAHalfCircleKeepingItsOrientation) {
   for (double s : {0.0, 0.25, 0.5, 0.8, 1.0}) {
     EXPECT_NEAR((path.sample(s).T_ro.translation() - centre).norm(), 0.2, 1e-15) << "s = " << s;
     const double ds = s == 0.0 || s == 1.0 ? 0.0 : 1e-6;
-    if (ds > 0) EXPECT_TRUE(test::matricesNear(path.sample(s).V_o, numericTwist(path, s), 1e-8)) << "s = " << s;
+    if (ds > 0) {
+      EXPECT_TRUE(test::matricesNear(path.sample(s).V_o, numericTwist(path, s), 1e-8)) << "s = " << s;
+    }
     EXPECT_NEAR(path.sample(s).V_o.head<3>().norm(), 0.2 * M_PI, 1e-12);  // constant speed pi r
   }
   EXPECT_THROW(ArcPath(kStart, kStart.translation(), Vec3(0, 1, 0), M_PI), std::invalid_argument);
