@@ -11,18 +11,15 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "test_files.hpp"
 #include <nlohmann/json.hpp>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string fileText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using tov::test::fileText;
 
 /// `tovsim run` of 3 people (6 trials, with traces) on one thread into `out`; returns the exit
 /// code, stderr in `err`.

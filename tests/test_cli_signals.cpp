@@ -11,6 +11,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include "test_files.hpp"
 #include <nlohmann/json.hpp>
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -22,12 +24,7 @@ namespace fs = std::filesystem;
 
 const std::string kScenario = std::string(TOV_SOURCE_DIR) + "/scenarios/exp2_T3.yaml";
 
-std::string fileText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using tov::test::fileText;
 
 int records(const fs::path& dir) {
   int n = 0;

@@ -12,6 +12,7 @@
 #include "sim/execution_setup.hpp"
 #include "sim/haptic_batch.hpp"
 #include "sim/scenario.hpp"
+#include "test_files.hpp"
 #include "test_support.hpp"
 
 namespace tov {
@@ -19,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fileText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using tov::test::fileText;
 
 TEST(MujocoErrors, AnExhaustedStackThrowsAndTheDataCanBeResetAndReused) {
   // 100 stack fields: enough for the compiler's pass with the box in the air, not for a step with
