@@ -17,7 +17,11 @@ elseif(TOV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+option(TOV_WERROR "Treat compiler warnings as errors (the presets turn it on; CI builds with it)" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(TOV_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
@@ -28,7 +32,12 @@ find_package(CLI11 REQUIRED)
 # Paths baked into the binaries so that tests find the models and references from any directory.
 set(TOV_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# ---- core: SE(3), chain kinematics, IK, paths, TOV + gradient. Eigen only. ----
+# The layers (README "Architecture"): each a target that links only the layers below it.
+# scripts/check_layers.sh fails on an #include that points upward.
+#
+#   app -> study -> config, renders -> sim -> operators -> core
+
+# ---- core: SE(3), chain kinematics, IK, paths, TOV + gradient, atomic files. Eigen only. ----
 add_library(tov_core STATIC
   core/se3.cpp
   core/chain.cpp
@@ -39,6 +48,7 @@ add_library(tov_core STATIC
   core/haptic_cue.cpp
   core/grasp_admissibility.cpp
   core/grasp_optimizer.cpp
+  core/atomic_file.cpp
 )
 target_include_directories(tov_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tov_core PUBLIC Eigen3::Eigen)
@@ -49,38 +59,29 @@ add_library(tov_operators STATIC
 )
 target_link_libraries(tov_operators PUBLIC tov_core)
 
-# ---- sim: MuJoCo adapter, scenario loading, the commands. ----
+# ---- sim: the MuJoCo adapter, scene, slave controller, execution, haptic loop and trial. ----
 add_library(tov_sim STATIC
   sim/mujoco_model.cpp
   sim/chain_from_mjcf.cpp
-  sim/yaml_strict.cpp
-  sim/scenario.cpp
-  sim/tov_setup.cpp
-  sim/tov_report.cpp
-  sim/atomic_file.cpp
   sim/scene.cpp
   sim/slave_controller.cpp
   sim/execution.cpp
-  sim/execution_setup.cpp
-  sim/run_command.cpp
-  sim/trial_render.cpp
   sim/haptic_loop.cpp
   sim/haptic_trial.cpp
-  sim/haptic_batch.cpp
-  sim/haptic_results.cpp
-  sim/haptic_render.cpp
-  sim/haptic_study.cpp
-  sim/interrupt.cpp
-  sim/commands.cpp
-  sim/reproduce.cpp
-  sim/grasp_search.cpp
-  sim/search_commands.cpp
 )
-target_compile_definitions(tov_sim PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
-find_package(Threads REQUIRED)
-target_link_libraries(tov_sim PUBLIC Threads::Threads tov_core tov_operators tov_render mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(tov_sim PUBLIC tov_core tov_operators mujoco::mujoco)
 
-# ---- renders: off-screen rendering (OSMesa, no display), overlays, PNG, MP4 through ffmpeg. ----
+# ---- config: strict YAML, the scenario schemas, the setups built from a scenario. ----
+add_library(tov_config STATIC
+  config/yaml_strict.cpp
+  config/scenario.cpp
+  config/tov_setup.cpp
+  config/execution_setup.cpp
+)
+target_link_libraries(tov_config PUBLIC tov_sim yaml-cpp)
+
+# ---- renders: off-screen rendering (OSMesa, no display), overlays, PNG, MP4 through ffmpeg,
+# and the trial videos. ----
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
@@ -89,23 +90,51 @@ add_library(tov_render STATIC
   renders/camera.cpp
   renders/projection.cpp
   renders/overlays.cpp
-  renders/atomic_output.cpp
   renders/image.cpp
   renders/video_writer.cpp
   renders/renderer.cpp
+  renders/trial_render.cpp
+  renders/haptic_render.cpp
 )
-target_link_libraries(tov_render PUBLIC tov_core mujoco::mujoco
+target_link_libraries(tov_render PUBLIC tov_sim
                                  PRIVATE PkgConfig::OSMESA PNG::PNG ${CMAKE_DL_LIBS})
 
-add_executable(tovsim sim/main.cpp)
-target_link_libraries(tovsim PRIVATE tov_sim CLI11::CLI11)
+# ---- study: batches (resume, shard, merge), records and tables, sweeps, the experiment
+# registry and reproduce. ----
+find_package(Threads REQUIRED)
+add_library(tov_study STATIC
+  study/interrupt.cpp
+  study/tov_report.cpp
+  study/execution_batch.cpp
+  study/haptic_batch.cpp
+  study/haptic_results.cpp
+  study/haptic_study.cpp
+  study/grasp_search.cpp
+  study/placement_sweep.cpp
+  study/experiments.cpp
+  study/reproduce.cpp
+)
+target_compile_definitions(tov_study PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
+target_link_libraries(tov_study PUBLIC tov_config tov_render Threads::Threads nlohmann_json::nlohmann_json)
+
+# ---- app: main and one file per command. ----
+add_executable(tovsim
+  app/main.cpp
+  app/eval_command.cpp
+  app/optimize_command.cpp
+  app/sweep_command.cpp
+  app/run_command.cpp
+  app/merge_command.cpp
+  app/reproduce_command.cpp
+)
+target_link_libraries(tovsim PRIVATE tov_study CLI11::CLI11)
 
 # ---- libFuzzer harnesses (scripts/fuzz.sh) ----
 if(TOV_FUZZ)
   foreach(harness fuzz_scenario fuzz_pose fuzz_record)
     add_executable(${harness} fuzz/${harness}.cpp)
     target_compile_definitions(${harness} PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
-    target_link_libraries(${harness} PRIVATE tov_sim)
+    target_link_libraries(${harness} PRIVATE tov_study)
     target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "fuzz/fuzz_support.hpp"
-#include "sim/scenario.hpp"
+#include "config/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "fuzz/fuzz_support.hpp"
-#include "sim/scenario.hpp"
+#include "config/scenario.hpp"
 
 namespace {
 

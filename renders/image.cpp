@@ -4,7 +4,7 @@
 
 #include <png.h>
 
-#include "renders/atomic_output.hpp"
+#include "core/atomic_file.hpp"
 #include "renders/offscreen_context.hpp"
 #include "renders/render_error.hpp"
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "renders/atomic_output.hpp"
+#include "core/atomic_file.hpp"
 
 namespace tov {
 

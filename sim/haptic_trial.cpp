@@ -2,26 +2,16 @@
 
 #include <cmath>
 
-#include "sim/execution_setup.hpp"
-
 namespace tov {
 
 const char* conditionName(CueCondition c) { return c == CueCondition::kGuided ? "guided" : "unguided"; }
 
-GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex) {
-  const Scenario& sc = ex.scenario();
-  const HapticScenario& h = sc.haptic;
-  const Vec3 size(sc.object.size[0], sc.object.size[1], sc.object.size[2]);
-  return makeGraspAdmissibility(size, ex.path->sample(0.0).T_ro, h.table_z, h.gripper, h.admissibility);
-}
-
-HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, Operator& op,
+HapticTrialResult runHapticTrial(const HapticTrialSetup& ex, mjData* d, const TovModel& cue_model, Operator& op,
                                  CueCondition condition, const HapticObserver& observer, TrialProfile* profile) {
-  const Scenario& sc = ex.scenario();
-  const HapticScenario& h = sc.haptic;
+  const HapticScenario& h = ex.haptic;
   const Scene& scene = ex.scene;
   const mjModel* m = scene.model.get();
-  const Pose T_ro0 = ex.path->sample(0.0).T_ro;
+  const Pose T_ro0 = ex.path.sample(0.0).T_ro;
   HapticTrialResult result;
   result.condition = condition;
 
@@ -30,7 +20,7 @@ HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovM
   const Pose7 p = poseToArray(T_ro0);
   for (int i = 0; i < 7; ++i) d->qpos[scene.object_qpos + i] = p[i];
   for (int k = 0; k < 2; ++k) d->qpos[scene.finger_qpos[k]] = 0.0;
-  if (h.start_grasp && !placeArm(scene, d, T_ro0 * poseFromArray(*h.start_grasp), ex.tov.seed_q)) {
+  if (h.start_grasp && !placeArm(scene, d, T_ro0 * poseFromArray(*h.start_grasp), ex.seed_q)) {
     result.reason = "start grasp unreachable";
     return result;
   }
@@ -38,7 +28,7 @@ HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovM
 
   HapticLoopConfig loop_cfg = h.loop;
   loop_cfg.cues = condition == CueCondition::kGuided;
-  HapticLoop loop(scene, d, *ex.path, cue_model, op, loop_cfg, sc.execution.controller);
+  HapticLoop loop(scene, d, ex.path, cue_model, op, loop_cfg, ex.controller);
   loop.setProfile(profile);
   const long max_ticks = std::lround(loop_cfg.duration * loop_cfg.rate);
   const long ticks_per_step = std::max(1L, std::lround(m->opt.timestep * loop_cfg.rate));
@@ -64,9 +54,9 @@ HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovM
   ChainData cd(scene.chain);
   forwardKinematics(scene.chain, cd, q);
   result.T_og = T_ro0.inverse() * cd.T_w_tcp;
-  result.admissibility = checkGrasp(makeAdmissibility(ex), result.T_og);
-  TovData tov(scene.chain, ex.tov.model);
-  evaluateTov(scene.chain, ex.tov.model, tov, result.T_og, q);
+  result.admissibility = checkGrasp(ex.admissibility, result.T_og);
+  TovData tov(scene.chain, ex.model);
+  evaluateTov(scene.chain, ex.model, tov, result.T_og, q);
   result.feasible = tov.feasible;
   result.reason = tov.feasible ? "ok"
                                : std::string(infeasibilityName(tov.reason)) + " at s = " + std::to_string(tov.failed_s);
@@ -80,12 +70,12 @@ HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovM
   if (!h.execute || !result.admissibility.admissible() || !tov.feasible) return result;
 
   // Close and execute the post-grasp path from where the operator left the gripper.
-  ExecutionConfig exec_cfg = sc.execution.config;
+  ExecutionConfig exec_cfg = ex.execution;
   exec_cfg.start_from_current_state = true;
   const double t0 = result.approach_time;
   const Cue no_cue;
   result.execution = runExecution(
-      scene, d, *ex.path, ex.tov.model, result.T_og, q, exec_cfg, sc.execution.controller, &result.execution_trace,
+      scene, d, ex.path, ex.model, result.T_og, q, exec_cfg, ex.controller, &result.execution_trace,
       observer ? StepObserver([&](const mjData* dd, double t) { observer(dd, t0 + t, no_cue); }) : StepObserver(),
       &tov, profile);
   result.executed = !result.execution.refused;

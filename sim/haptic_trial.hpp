@@ -65,16 +65,24 @@ struct HapticTrialResult {
 /// the execution phase), e.g. to render frames.
 using HapticObserver = std::function<void(const mjData* d, double t, const Cue& cue)>;
 
-struct ExecutionSetup;
+/// What a haptic trial reads, all of it outliving the trial (config/execution_setup.hpp builds
+/// it from a scenario).
+struct HapticTrialSetup {
+  const Scene& scene;
+  const ObjectPath& path;
+  const TovModel& model;  ///< scores the chosen grasp (the scenario's options, hard limits)
+  const VecQ& seed_q;     ///< IK seed (rad) for a start grasp
+  const HapticScenario& haptic;
+  const ExecutionConfig& execution;
+  const SlaveControllerConfig& controller;
+  GraspAdmissibility admissibility;  ///< the object on its table
+};
 
-/// Runs one trial in `d` (a data of ex.scene.model) with `op`. `cue_model` is the TOV model of
-/// the cue (the scenario's haptic cue_tov); the chosen grasp is scored with ex.tov.model.
-/// `profile`, if given, receives the per-phase wall times.
-HapticTrialResult runHapticTrial(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, Operator& op,
+/// Runs one trial in `d` (a data of setup.scene.model) with `op`. `cue_model` is the TOV model
+/// of the cue (the scenario's haptic cue_tov). `profile`, if given, receives the per-phase wall
+/// times.
+HapticTrialResult runHapticTrial(const HapticTrialSetup& setup, mjData* d, const TovModel& cue_model, Operator& op,
                                  CueCondition condition, const HapticObserver& observer = nullptr,
                                  TrialProfile* profile = nullptr);
-
-/// The admissibility problem of the scenario's object on its table.
-GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex);
 
 }  // namespace tov

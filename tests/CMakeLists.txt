@@ -3,37 +3,29 @@ include(GoogleTest)
 
 set(TOV_TEST_DEFS TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
 
-# Unit and integration tests of the core and the MuJoCo adapter.
-add_executable(tov_tests
-  test_se3.cpp
-  test_object_path.cpp
-  test_chain_mujoco.cpp
-  test_ik.cpp
-  test_tov_planar.cpp
-  test_tov_gradient.cpp
-  test_tov_feasibility.cpp
-  test_scenario.cpp
-  test_slave.cpp
-  test_execution.cpp
-  test_haptic.cpp
-  test_grasp_admissibility.cpp
-  test_operators.cpp
-  test_haptic_trial.cpp
-  test_scenarios_smoke.cpp
-  test_haptic_loop.cpp
-  test_render.cpp
-  test_mujoco_errors.cpp
-  test_grasp_optimizer.cpp
-)
-target_compile_definitions(tov_tests PRIVATE ${TOV_TEST_DEFS})
-target_link_libraries(tov_tests PRIVATE tov_sim tov_render GTest::gtest GTest::gtest_main)
-gtest_discover_tests(tov_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# One test binary per layer, each linking its layer (and, where a test reads a scenario file, the
+# config layer that loads it).
+function(tov_layer_tests name link)
+  add_executable(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE ${TOV_TEST_DEFS})
+  target_link_libraries(${name} PRIVATE ${link} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tov_layer_tests(tov_core_tests tov_core
+  test_se3.cpp test_object_path.cpp test_haptic.cpp test_grasp_admissibility.cpp)
+tov_layer_tests(tov_operators_tests tov_operators test_operators.cpp)
+tov_layer_tests(tov_sim_tests tov_sim
+  test_chain_mujoco.cpp test_ik.cpp test_tov_planar.cpp test_slave.cpp)
+tov_layer_tests(tov_config_tests tov_config
+  test_scenario.cpp test_tov_gradient.cpp test_execution.cpp test_haptic_loop.cpp)
+tov_layer_tests(tov_render_tests tov_render test_render.cpp)
+tov_layer_tests(tov_study_tests tov_study
+  test_tov_feasibility.cpp test_haptic_trial.cpp test_scenarios_smoke.cpp test_mujoco_errors.cpp
+  test_grasp_optimizer.cpp)
 
 # Allocation test in its own binary: it replaces the global operator new.
-add_executable(tov_alloc_tests test_no_allocation.cpp)
-target_compile_definitions(tov_alloc_tests PRIVATE ${TOV_TEST_DEFS})
-target_link_libraries(tov_alloc_tests PRIVATE tov_sim GTest::gtest GTest::gtest_main)
-gtest_discover_tests(tov_alloc_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+tov_layer_tests(tov_alloc_tests tov_study test_no_allocation.cpp)
 
 # The command line, run as a user would.
 add_executable(tov_cli_tests test_cli.cpp test_cli_signals.cpp test_cli_disk_full.cpp)
@@ -48,10 +40,16 @@ if(TOV_BUILD_BENCHMARKS)
   add_executable(tovsim_bench bench_tov.cpp)
   target_compile_definitions(tovsim_bench PRIVATE ${TOV_TEST_DEFS})
   target_include_directories(tovsim_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(tovsim_bench PRIVATE tov_sim benchmark::benchmark ${orocos_kdl_LIBRARIES})
+  target_link_libraries(tovsim_bench PRIVATE tov_study benchmark::benchmark ${orocos_kdl_LIBRARIES})
 
   # Off-screen rendering: ms per 640x480 frame of the Viper model.
   add_executable(tov_render_bench bench_render.cpp)
   target_compile_definitions(tov_render_bench PRIVATE ${TOV_TEST_DEFS})
-  target_link_libraries(tov_render_bench PRIVATE tov_sim tov_render benchmark::benchmark)
+  target_link_libraries(tov_render_bench PRIVATE tov_render benchmark::benchmark)
 endif()
+
+# The layers: no #include points upward, no include cycle; and the check fails on planted ones.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers.no_upward_includes COMMAND ${Python3_EXECUTABLE} ${TOV_SOURCE_DIR}/scripts/check_layers.py ${TOV_SOURCE_DIR})
+add_test(NAME layers.planted_violations_fail COMMAND bash ${TOV_SOURCE_DIR}/tests/check_layers_planted.sh ${TOV_SOURCE_DIR})
+set_tests_properties(layers.no_upward_includes layers.planted_violations_fail PROPERTIES LABELS lint)

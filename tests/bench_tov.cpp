@@ -20,11 +20,11 @@
 
 #include "core/ik.hpp"
 #include "sim/execution.hpp"
-#include "sim/execution_setup.hpp"
-#include "sim/haptic_batch.hpp"
+#include "config/execution_setup.hpp"
+#include "study/haptic_batch.hpp"
 #include "sim/haptic_loop.hpp"
-#include "sim/scenario.hpp"
-#include "sim/tov_setup.hpp"
+#include "config/scenario.hpp"
+#include "config/tov_setup.hpp"
 #include "sim/trial_profile.hpp"
 
 namespace tov {
@@ -257,7 +257,7 @@ BENCHMARK(BM_HapticTickGuidedHuman)->Unit(benchmark::kMicrosecond)->Iterations(6
 /// The guided trial of `scenario` (exp2_T*.yaml) that the trial benchmarks run: person 0 of seed 1.
 HapticTrialResult guidedTrial(const ExecutionSetup& ex, const TovModel& cue_model, TrialProfile* profile = nullptr) {
   const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, CueCondition::kGuided}, 1);
-  return runHapticTrial(ex, ex.data.get(), cue_model, *op, CueCondition::kGuided, nullptr, profile);
+  return runHapticTrial(hapticTrialSetup(ex), ex.data.get(), cue_model, *op, CueCondition::kGuided, nullptr, profile);
 }
 
 /// A whole guided trial without rendering: the haptic approach from home until the person closes,

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/chain_from_mjcf.hpp"
-#include "test_support.hpp"
+#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "sim/execution.hpp"
-#include "sim/scenario.hpp"
-#include "sim/tov_setup.hpp"
-#include "test_support.hpp"
+#include "config/scenario.hpp"
+#include "config/tov_setup.hpp"
+#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "core/grasp_optimizer.hpp"
-#include "sim/grasp_search.hpp"
-#include "sim/yaml_strict.hpp"
+#include "study/grasp_search.hpp"
+#include "config/yaml_strict.hpp"
 #include "test_support.hpp"
 
 namespace tov {

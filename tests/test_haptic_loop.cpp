@@ -6,12 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "core/ik.hpp"
-#include "sim/execution_setup.hpp"
+#include "config/execution_setup.hpp"
 #include "sim/haptic_loop.hpp"
-#include "sim/scenario.hpp"
-#include "sim/tov_setup.hpp"
+#include "config/scenario.hpp"
+#include "config/tov_setup.hpp"
 #include "sim/trial_profile.hpp"
-#include "test_support.hpp"
+#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "core/ik.hpp"
 #include "sim/chain_from_mjcf.hpp"
-#include "test_support.hpp"
+#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {

@@ -9,11 +9,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "sim/execution_setup.hpp"
-#include "sim/haptic_batch.hpp"
-#include "sim/scenario.hpp"
+#include "config/execution_setup.hpp"
+#include "study/haptic_batch.hpp"
+#include "config/scenario.hpp"
 #include "test_files.hpp"
-#include "test_support.hpp"
+#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {
@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 
 using tov::test::fileText;
 
-TEST(MujocoErrors, AnExhaustedStackThrowsAndTheDataCanBeResetAndReused) {
+class MujocoErrors : public test::MujocoTest {};
+
+TEST_F(MujocoErrors, AnExhaustedStackThrowsAndTheDataCanBeResetAndReused) {
   // 100 stack fields: enough for the compiler's pass with the box in the air, not for a step with
   // the box's four contacts on the plane.
   const MjModelPtr small = loadModelFromString(R"(
@@ -46,7 +48,7 @@ TEST(MujocoErrors, AnExhaustedStackThrowsAndTheDataCanBeResetAndReused) {
   EXPECT_LT(d2->qpos[2], 0.0);  // it fell
 }
 
-TEST(MujocoErrors, InABatchEachTrialFailsWithTheMessageAndTheBatchFinishes) {
+TEST_F(MujocoErrors, InABatchEachTrialFailsWithTheMessageAndTheBatchFinishes) {
   // The table-top scene with the smallest mjData stack it compiles with (the compiler's own
   // forward pass, at rest): a trial needs more (the gripper's contacts) and hits mju_error.
   const fs::path dir = fs::temp_directory_path() / ("tov_mujoco_error_" + std::to_string(::getpid()));

@@ -7,13 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "core/ik.hpp"
-#include "sim/execution_setup.hpp"
-#include "sim/grasp_search.hpp"
-#include "sim/haptic_batch.hpp"
+#include "config/execution_setup.hpp"
+#include "study/grasp_search.hpp"
+#include "study/haptic_batch.hpp"
 #include "sim/haptic_loop.hpp"
-#include "sim/scenario.hpp"
-#include "sim/tov_setup.hpp"
-#include "test_support.hpp"
+#include "config/scenario.hpp"
+#include "config/tov_setup.hpp"
+#include "mujoco_test.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -73,7 +73,9 @@ TEST(NoAllocationOptimizer, LocalDescentAllocatesNothing) {
   EXPECT_EQ(after - before, 0) << "heap allocations during a local descent";
 }
 
-TEST(NoAllocationHaptic, HapticTickAllocatesNothing) {
+class NoAllocationHaptic : public test::MujocoTest {};
+
+TEST_F(NoAllocationHaptic, HapticTickAllocatesNothing) {
   // A whole haptic tick: TOV + gradient, cue, operator, master device, coupling, slave control
   // and the MuJoCo step when due.
   Scenario sc = loadScenario(test::sourcePath("scenarios/execute_T1.yaml"));
@@ -92,7 +94,7 @@ TEST(NoAllocationHaptic, HapticTickAllocatesNothing) {
   EXPECT_TRUE(loop.tov().feasible);
 }
 
-TEST(NoAllocationHaptic, GuidedHumanTickAllocatesNothing) {
+TEST_F(NoAllocationHaptic, GuidedHumanTickAllocatesNothing) {
   // The noise-modelled human yielding to the cue (delay line, tremor, drift, admissibility
   // projection) from the home pose, through the reach, the descent and the settling, on T1 and on
   // T2 (soft joint limits and the limit penalty).

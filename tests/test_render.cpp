@@ -17,7 +17,7 @@
 #include "renders/renderer.hpp"
 #include "renders/video_writer.hpp"
 #include "sim/mujoco_model.hpp"
-#include "test_support.hpp"
+#include "mujoco_test.hpp"
 
 // Mesa's libOSMesa leaks a few hundred bytes per context (its framebuffer bookkeeping, freed by
 // no API). LeakSanitizer reads this at exit; it suppresses only allocations made inside

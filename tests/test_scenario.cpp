@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/scenario.hpp"
-#include "sim/tov_setup.hpp"
+#include "config/scenario.hpp"
+#include "config/tov_setup.hpp"
 #include "test_support.hpp"
 
 namespace tov {

@@ -5,11 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/execution_setup.hpp"
-#include "sim/haptic_batch.hpp"
-#include "sim/scenario.hpp"
-#include "sim/tov_setup.hpp"
-#include "test_support.hpp"
+#include "config/execution_setup.hpp"
+#include "study/haptic_batch.hpp"
+#include "config/scenario.hpp"
+#include "config/tov_setup.hpp"
+#include "study/experiments.hpp"
+#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {
@@ -26,13 +27,12 @@ class ScenarioSmoke : public test::MujocoTest {};
 
 TEST_F(ScenarioSmoke, EveryScenarioLoadsAndRuns) {
   const std::vector<std::string> files = scenarioFiles();
-  // One per paper figure and experiment (tovsim reproduce runs these), and the execution ones.
-  for (const char* name : {"fig2_planar_line", "fig3_planar_arc", "exp1_follow_cues", "exp2_T1", "exp2_T2",
-                           "exp2_T3", "execute_T1", "execute_T2", "execute_T3"})
-    EXPECT_NE(std::find_if(files.begin(), files.end(),
-                           [&](const std::string& f) { return f.find(std::string(name) + ".yaml") != std::string::npos; }),
-              files.end())
-        << name;
+  // Every scenario of the experiment registry (tovsim reproduce runs these) is among them.
+  const std::string dir = test::sourcePath("scenarios");
+  for (const Experiment& e : experiments())
+    for (size_t i = 0; i < e.scenarios.size(); ++i)
+      EXPECT_NE(std::find(files.begin(), files.end(), scenarioFile(dir, e.name, i)), files.end())
+          << e.name << ": " << e.scenarios[i].stem;
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
     Scenario sc = loadScenario(file);
@@ -48,7 +48,7 @@ TEST_F(ScenarioSmoke, EveryScenarioLoadsAndRuns) {
       const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
       for (CueCondition c : sc.haptic.conditions) {
         const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, c}, 1);
-        const HapticTrialResult r = runHapticTrial(ex, ex.data.get(), cue_model, *op, c);
+        const HapticTrialResult r = runHapticTrial(hapticTrialSetup(ex), ex.data.get(), cue_model, *op, c);
         EXPECT_NEAR(r.approach_time, 0.3, 1e-9);
         EXPECT_FALSE(r.trace.empty());
       }
@@ -62,6 +62,26 @@ TEST_F(ScenarioSmoke, EveryScenarioLoadsAndRuns) {
       expectNoDataWarnings(ex.data.get());
     }
   }
+}
+
+TEST(ExperimentRegistry, NamesAreUniqueAndLookupsFailClearly) {
+  std::vector<std::string_view> names;
+  for (const Experiment& e : experiments()) {
+    EXPECT_FALSE(e.scenarios.empty()) << e.name;
+    EXPECT_EQ(&experiment(e.name), &e);
+    names.push_back(e.name);
+  }
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(std::adjacent_find(names.begin(), names.end()), names.end());
+  for (const char* name : {"fig2", "fig3", "exp1", "exp2"}) EXPECT_NO_THROW(experiment(name)) << name;
+  try {
+    experiment("exp9");
+    FAIL() << "no error";
+  } catch (const std::out_of_range& e) {
+    EXPECT_NE(std::string(e.what()).find("exp9"), std::string::npos);
+  }
+  EXPECT_THROW(scenarioFile("x", "fig2", 1), std::out_of_range);
+  EXPECT_EQ(scenarioFile("/s", "exp2", 1), "/s/exp2_T2.yaml");
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 
 #include "sim/scene.hpp"
 #include "sim/slave_controller.hpp"
-#include "test_support.hpp"
+#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {

@@ -1,4 +1,4 @@
-// Shared test helpers: paths of the source tree, a MuJoCo fixture that fails on warnings, and
+// Shared test helpers (Eigen and core only): paths of the source tree, random configurations, and
 // matrix comparisons that print both sides on failure.
 #pragma once
 
@@ -9,41 +9,16 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <mujoco/mujoco.h>
-
 #include <Eigen/Core>
 
 #include "core/chain.hpp"
 #include "core/tov.hpp"
-#include "sim/mujoco_model.hpp"
 
 namespace tov::test {
 
 inline std::string sourcePath(const std::string& relative) {
   return std::string(TOV_SOURCE_DIR) + "/" + relative;
 }
-
-/// Every MuJoCo warning becomes a test failure (in the style of MuJoCo's own test fixtures).
-class MujocoTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    warnings().clear();
-    mju_user_warning = [](const char* msg) { warnings().push_back(msg); };
-  }
-  void TearDown() override {
-    mju_user_warning = nullptr;
-    for (const std::string& w : warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
-  }
-  /// Fails for any warning counter set in `d`.
-  static void expectNoDataWarnings(const mjData* d) {
-    for (int i = 0; i < mjNWARNING; ++i)
-      EXPECT_EQ(d->warning[i].number, 0) << "MuJoCo mjData warning " << i;
-  }
-  static std::vector<std::string>& warnings() {
-    static std::vector<std::string> w;
-    return w;
-  }
-};
 
 /// Compares matrices elementwise to an absolute tolerance, printing both on failure.
 template <typename A, typename B>

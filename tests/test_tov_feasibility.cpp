@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/scenario.hpp"
-#include "sim/tov_report.hpp"
-#include "sim/tov_setup.hpp"
-#include "test_support.hpp"
+#include "config/scenario.hpp"
+#include "study/tov_report.hpp"
+#include "config/tov_setup.hpp"
+#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {

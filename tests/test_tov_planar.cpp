@@ -5,7 +5,7 @@
 
 #include "core/tov.hpp"
 #include "sim/chain_from_mjcf.hpp"
-#include "test_support.hpp"
+#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {

@@ -1,0 +1,29 @@
+// tovsim: the command-line front end (docs/design.md section 7). Each subcommand lives in its own
+// app/<name>_command.cpp.
+#include <iostream>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "app/command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tovsim: haptic shared-control grasping testbed (TOV cost, MuJoCo 2.2)"};
+  app.require_subcommand(1);
+  const std::vector<tov::Command> commands = {tov::addEvalCommand(app),  tov::addOptimizeCommand(app),
+                                              tov::addSweepCommand(app), tov::addRunCommand(app),
+                                              tov::addMergeCommand(app), tov::addReproduceCommand(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "tovsim: error: " << e.what() << " (see tovsim --help)\n";
+    return tov::kExitBadInput;
+  }
+  for (const tov::Command& c : commands)
+    if (*c.parsed) return c.run();
+  return tov::kExitBadInput;
+}

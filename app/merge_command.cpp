@@ -1,0 +1,27 @@
+// `tovsim merge OUT SHARD...`: joins the shard folders of one haptic batch (study/haptic_study.hpp).
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/command.hpp"
+#include "study/haptic_study.hpp"
+
+namespace tov {
+
+Command addMergeCommand(CLI::App& app) {
+  auto out = std::make_shared<std::string>();
+  auto shards = std::make_shared<std::vector<std::string>>();
+  CLI::App* cmd = app.add_subcommand("merge", "join the shard folders of one haptic batch");
+  cmd->add_option("out", *out, "output folder")->required();
+  cmd->add_option("shards", *shards, "the shard folders (tovsim run --shard K/N --out ...)")->required();
+  return {cmd, [out, shards] {
+            return guardedCommand([&] {
+              mergeStudies(*out, *shards);
+              std::cerr << "merged " << shards->size() << " shards into " << *out << "\n";
+              return kExitOk;
+            });
+          }};
+}
+
+}  // namespace tov

@@ -1,0 +1,100 @@
+// `tovsim run SCENARIO`: haptic trials (study/haptic_study.hpp: resumable, shardable) if the
+// scenario has a `haptic` section and no --grasp is given, execution trials otherwise
+// (study/execution_batch.hpp).
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/command.hpp"
+#include "config/scenario.hpp"
+#include "study/execution_batch.hpp"
+#include "study/haptic_study.hpp"
+
+namespace tov {
+
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::optional<std::string> grasp;  ///< "x y z qw qx qy qz"; default: the scenario's grasp
+  std::string out_dir = "out/run";
+  int trials = 1;
+  std::uint64_t seed = 1;  ///< haptic trials: operator k is seeded from (seed, k)
+  int threads = 0;         ///< haptic trials: 0 = all cores
+  std::optional<std::string> shard;  ///< haptic trials: "K/N" (default: Slurm's array task, or all)
+  bool render = false;
+  bool traces = true;  ///< haptic trials: write the per-trial traces
+};
+
+/// The shard of this run: --shard K/N, else a Slurm job array's task (SLURM_ARRAY_TASK_ID among
+/// SLURM_ARRAY_TASK_COUNT tasks, counted from SLURM_ARRAY_TASK_MIN), else the whole batch.
+void shardFromArgs(const RunArgs& args, int& index, int& count) {
+  index = 0;
+  count = 1;
+  if (args.shard) {
+    parseShard(*args.shard, "--shard", index, count);
+    return;
+  }
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  const char* n = std::getenv("SLURM_ARRAY_TASK_COUNT");
+  if (!id || !n) return;
+  const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+  try {
+    const int k = std::stoi(id) - (min ? std::stoi(min) : 0);
+    parseShard(std::to_string(k) + "/" + n, "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT", index, count);
+  } catch (const std::logic_error&) {
+    throw ConfigError(std::string("SLURM_ARRAY_TASK_ID/COUNT are not numbers: '") + id + "', '" + n + "'");
+  }
+}
+
+int runRun(const RunArgs& args) {
+  return guardedCommand([&] {
+    const Scenario sc = loadScenario(args.scenario);
+    if (sc.haptic.present && !args.grasp) {
+      StudyArgs study;
+      study.scenario = args.scenario;
+      study.out_dir = args.out_dir;
+      study.trials = args.trials;
+      study.seed = args.seed;
+      study.threads = args.threads;
+      study.render = args.render;
+      study.traces = args.traces;
+      shardFromArgs(args, study.shard_index, study.shard_count);
+      runStudy(study);
+    } else
+      executeTrials({args.scenario, args.grasp, args.out_dir, args.trials, args.render});
+    return kExitOk;
+  });
+}
+
+}  // namespace
+
+Command addRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto no_traces = std::make_shared<bool>(false);
+  CLI::App* cmd =
+      app.add_subcommand("run", "trials in MuJoCo: haptic approach (if the scenario has one), grasp, post-grasp path");
+  cmd->add_option("scenario", args->scenario, "scenario YAML file with an 'execution' (and optionally 'haptic') section")
+      ->required();
+  cmd->add_option("--grasp", args->grasp, "grasp T_og as \"x y z qw qx qy qz\" (m; default: the scenario's)");
+  cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();
+  cmd->add_option("--trials", args->trials, "number of trials")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "haptic trials: batch seed (operator k is seeded from it and k)")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "haptic trials: worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--shard", args->shard,
+                  "haptic trials: run shard K of N (0 <= K < N: trials k with k % N == K); default: "
+                  "SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT if set, else all");
+  cmd->add_flag("--render", args->render, "write a video and a still per trial");
+  cmd->add_flag("--no-traces", *no_traces, "haptic trials: skip the per-trial trace files (large batches)");
+  return {cmd, [args, no_traces] {
+            args->traces = !*no_traces;
+            return runRun(*args);
+          }};
+}
+
+}  // namespace tov

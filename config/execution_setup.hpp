@@ -1,0 +1,34 @@
+// Everything an execution or haptic trial of a scenario needs: the TOV setup (chain, path-sampled
+// model, IK seed), the MuJoCo scene of its `execution` section, the object path and an mjData.
+#pragma once
+
+#include <memory>
+
+#include "core/object_path.hpp"
+#include "sim/haptic_trial.hpp"
+#include "sim/scene.hpp"
+#include "config/tov_setup.hpp"
+
+namespace tov {
+
+struct ExecutionSetup {
+  TovSetup tov;
+  Scene scene;
+  std::unique_ptr<ObjectPath> path;
+  MjDataPtr data;
+
+  const Scenario& scenario() const { return tov.scenario; }
+};
+
+/// Builds the setup of a scenario with an `execution` section. Throws ConfigError if it has none,
+/// ModelError for a bad scene. Controllers and loops keep references into it: do not move it
+/// after handing it out.
+ExecutionSetup makeExecutionSetup(const Scenario& scenario);
+
+/// The admissibility problem of the scenario's object on its table.
+GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex);
+
+/// The inputs of a haptic trial of the scenario (references into `ex`).
+HapticTrialSetup hapticTrialSetup(const ExecutionSetup& ex);
+
+}  // namespace tov

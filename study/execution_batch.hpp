@@ -1,0 +1,29 @@
+// Execution trials of a scenario in MuJoCo (no operator: the slave alone carries out a given
+// grasp along the post-grasp path), with per-trial CSV, a JSON summary, a time trace per trial
+// and, optionally, a video and a still per trial:
+//   OUT/trials.csv, OUT/summary.json, OUT/trace_<k>.csv
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/execution.hpp"
+
+namespace tov {
+
+struct ExecutionBatchArgs {
+  std::string scenario;
+  std::optional<std::string> grasp;  ///< "x y z qw qx qy qz"; default: the scenario's grasp
+  std::string out_dir = "out/run";
+  int trials = 1;
+  bool render = false;  ///< a video and a still per trial
+};
+
+/// Runs the trials and writes their results; throws on bad input (ConfigError, ModelError).
+std::vector<ExecutionResult> executeTrials(const ExecutionBatchArgs& args);
+
+/// An execution trace as CSV (time, phase, s, joints, TCP / planned / object poses, errors).
+std::string traceCsv(const std::vector<TraceRow>& rows);
+
+}  // namespace tov

@@ -1,0 +1,67 @@
+#include "study/haptic_batch.hpp"
+
+#include <chrono>
+#include <mutex>
+
+#include "core/random.hpp"
+#include "study/job_pool.hpp"
+
+namespace tov {
+
+std::vector<HapticJob> hapticJobs(const Scenario& sc, int trials) {
+  std::vector<HapticJob> jobs;
+  for (int k = 0; k < trials; ++k)
+    for (CueCondition c : sc.haptic.conditions) jobs.push_back({k, c});
+  return jobs;
+}
+
+std::unique_ptr<Operator> makeOperator(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed) {
+  const Scenario& sc = ex.scenario();
+  const HapticScenario& h = sc.haptic;
+  if (h.op == OperatorKind::kPassive)
+    return std::make_unique<PassiveFollower>(h.passive_damping_translation, h.passive_damping_rotation);
+  HumanParams params = h.human;
+  params.yield.enabled = h.op == OperatorKind::kHuman && job.condition == CueCondition::kGuided;
+  const Pose intended = poseFromArray(h.intended_grasp ? *h.intended_grasp : sc.grasp);
+  return std::make_unique<HumanOperator>(params, intended, makeAdmissibility(ex), h.loop.coupling,
+                                         1.0 / h.loop.rate, streamSeed(seed, static_cast<std::uint64_t>(job.trial)));
+}
+
+HapticTrialResult failedTrial(CueCondition condition, const std::string& what) {
+  HapticTrialResult r;
+  r.condition = condition;
+  r.reason = "error: " + what;
+  return r;
+}
+
+HapticTrialResult runHapticJob(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, const HapticJob& job,
+                               std::uint64_t seed, const HapticObserver& observer) {
+  try {
+    std::unique_ptr<Operator> op = makeOperator(ex, job, seed);
+    return runHapticTrial(hapticTrialSetup(ex), d, cue_model, *op, job.condition, observer);
+  } catch (const std::exception& e) {
+    return failedTrial(job.condition, e.what());
+  }
+}
+
+std::vector<HapticTrialResult> runHapticBatch(const ExecutionSetup& ex, const std::vector<HapticJob>& jobs,
+                                              std::uint64_t seed, int threads, const JobDone& done) {
+  std::vector<HapticTrialResult> results(jobs.size());
+  const TovModel cue_model = makeTovModel(*ex.path, ex.scenario().haptic.cue_tov);
+  std::mutex done_mutex;
+  // One mjData per worker, made on its first job (no memory for one stops the batch).
+  std::vector<MjDataPtr> data(static_cast<size_t>(resolveThreads(threads, jobs.size())));
+  runJobPool(jobs.size(), threads, [&](size_t j, int w) {
+    if (!data[w]) data[w] = makeData(ex.scene.model.get());
+    const auto start = std::chrono::steady_clock::now();
+    results[j] = runHapticJob(ex, data[w].get(), cue_model, jobs[j], seed);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (done) {
+      std::lock_guard<std::mutex> lock(done_mutex);
+      done(j, results[j], wall);
+    }
+  });
+  return results;
+}
+
+}  // namespace tov

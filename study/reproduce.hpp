@@ -1,0 +1,25 @@
+// `tovsim reproduce`: the paper's experiments and figures, and the studies beyond it, into one
+// folder (study/experiments.hpp lists them; study/reproduce.cpp lists the files it writes).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace tov {
+
+struct ReproduceArgs {
+  std::string out_dir = "out/paper";
+  std::string scenarios_dir;  ///< default: the source tree's scenarios/
+  bool video = true;
+  int trials = 6;             ///< experiment 2: trials per path and condition (the paper's six)
+  int study_trials = 100;     ///< the larger study: virtual operators per path and condition
+  int threads = 0;            ///< 0: all cores
+  std::uint64_t seed = 1;
+};
+
+/// Runs every experiment of the registry into args.out_dir, then draws the figures and
+/// report.md (renders/plot_figures.py). Throws ConfigError on bad input, std::runtime_error if a
+/// part fails (the results written so far stay).
+void reproducePaper(const ReproduceArgs& args);
+
+}  // namespace tov
