@@ -12,6 +12,7 @@
 
 #include "app/command.hpp"
 #include "config/tov_setup.hpp"
+#include "core/units.hpp"
 #include "study/grasp_search.hpp"
 
 namespace tov {
@@ -89,7 +90,7 @@ int runOptimize(const OptimizeArgs& args) {
       out["reduction_jvi_pct"] = reduction ? json(dJ) : json(nullptr);
       auto degrees = [](const VecQ& q) {
         std::vector<double> v;
-        for (int i = 0; i < q.size(); ++i) v.push_back(q[i] * 180.0 / 3.14159265358979323846);
+        for (int i = 0; i < q.size(); ++i) v.push_back(radToDeg(q[i]));
         return v;
       };
       // The arm holding the intuitive grasp (robot.seed_q_deg's branch) and, on that branch, the

@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/units.hpp"
+
 namespace tov {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string resolvePath(const std::string& dir, const std::string& file);
 
@@ -17,7 +17,7 @@ void readRobot(YamlMap map, const std::string& scenario_dir, RobotConfig& robot)
   robot.tcp_site = map.string("tcp_site", robot.tcp_site);
   robot.flange_site = map.string("flange_site", robot.flange_site);
   robot.seed_q.clear();
-  for (double deg : map.numbers("seed_q_deg")) robot.seed_q.push_back(deg * kPi / 180.0);
+  for (double deg : map.numbers("seed_q_deg")) robot.seed_q.push_back(degToRad(deg));
   map.finish();
 }
 
@@ -118,7 +118,7 @@ void readTov(YamlMap map, TovOptions& tov) {
   tov.ik.tolerance = map.number("ik_tolerance", tov.ik.tolerance, 1e-15, 1e-3);
   tov.joint_limits = map.choice("joint_limits", {"hard", "soft"}, tov.joint_limits ? "hard" : "soft") == "hard";
   tov.joint_limit_margin =
-      map.number("joint_limit_margin_deg", tov.joint_limit_margin * 180.0 / kPi, 0.0, 90.0) * kPi / 180.0;
+      degToRad(map.number("joint_limit_margin_deg", radToDeg(tov.joint_limit_margin), 0.0, 90.0));
   tov.joint_limit_weight = map.number("joint_limit_weight", tov.joint_limit_weight, 0.0, 1e9);
   map.finish();
 }
@@ -138,7 +138,7 @@ void readDevice(YamlMap map, MasterDeviceParams& d) {
   d.damping_rotation = map.number("damping_rotation", d.damping_rotation, 0.0, 1e3);
   d.workspace_half_extent = vec3(map, "workspace_half_extent", d.workspace_half_extent);
   if (!(d.workspace_half_extent.minCoeff() > 0.0)) map.fail("workspace_half_extent", "must be positive (m)");
-  d.workspace_angle = map.number("workspace_angle_deg", d.workspace_angle * 180.0 / kPi, 1.0, 180.0) * kPi / 180.0;
+  d.workspace_angle = degToRad(map.number("workspace_angle_deg", radToDeg(d.workspace_angle), 1.0, 180.0));
   d.max_force = map.number("max_force", d.max_force, 0.0, 1e3);
   d.max_torque = map.number("max_torque", d.max_torque, 0.0, 1e2);
   map.finish();
@@ -161,7 +161,7 @@ void readHuman(YamlMap map, HumanParams& p) {
     r.reach_time = m->number("reach_time", r.reach_time, 0.05, 60.0);
     r.descend_time = m->number("descend_time", r.descend_time, 0.05, 60.0);
     r.position_tolerance = m->number("position_tolerance", r.position_tolerance, 1e-5, 1.0);
-    r.angle_tolerance = m->number("angle_tolerance_deg", r.angle_tolerance * 180.0 / kPi, 1e-3, 90.0) * kPi / 180.0;
+    r.angle_tolerance = degToRad(m->number("angle_tolerance_deg", radToDeg(r.angle_tolerance), 1e-3, 90.0));
     r.settle_speed = m->number("settle_speed", r.settle_speed, 1e-5, 10.0);
     r.settle_time = m->number("settle_time", r.settle_time, 0.0, 60.0);
     r.max_time = m->number("max_time", r.max_time, 0.1, 600.0);
@@ -177,12 +177,12 @@ void readHuman(YamlMap map, HumanParams& p) {
     n.tremor_low_hz = band[0];
     n.tremor_high_hz = band[1];
     n.drift_std = m->number("drift_std", n.drift_std, 0.0, 0.1);
-    n.drift_angle_std = m->number("drift_angle_std_deg", n.drift_angle_std * 180.0 / kPi, 0.0, 30.0) * kPi / 180.0;
+    n.drift_angle_std = degToRad(m->number("drift_angle_std_deg", radToDeg(n.drift_angle_std), 0.0, 30.0));
     n.drift_time_constant = m->number("drift_time_constant", n.drift_time_constant, 1e-3, 1e3);
     n.force_threshold = m->number("force_threshold", n.force_threshold, 0.0, 100.0);
     n.torque_threshold = m->number("torque_threshold", n.torque_threshold, 0.0, 10.0);
     n.grasp_spread_position = vec3(*m, "grasp_spread_position", n.grasp_spread_position);
-    n.grasp_spread_angle = vec3(*m, "grasp_spread_angle_deg", n.grasp_spread_angle, kPi / 180.0);
+    n.grasp_spread_angle = vec3(*m, "grasp_spread_angle_deg", n.grasp_spread_angle, degToRad(1.0));
     if (n.grasp_spread_position.minCoeff() < 0.0 || n.grasp_spread_angle.minCoeff() < 0.0)
       m->fail("grasp_spread_position", "spreads are standard deviations: non-negative");
     m->finish();
@@ -263,8 +263,8 @@ void readHaptic(YamlMap map, const std::string& dir, Scenario& sc) {
     a.clearance = m->number("clearance", a.clearance, 0.0, 0.5);
     a.contact_margin = m->number("contact_margin", a.contact_margin, 0.0, 0.5);
     a.closing_axis_tolerance =
-        m->number("closing_axis_tolerance_deg", a.closing_axis_tolerance * 180.0 / kPi, 0.0, 90.0) * kPi / 180.0;
-    a.max_approach_tilt = m->number("max_approach_tilt_deg", a.max_approach_tilt * 180.0 / kPi, 0.0, 180.0) * kPi / 180.0;
+        degToRad(m->number("closing_axis_tolerance_deg", radToDeg(a.closing_axis_tolerance), 0.0, 90.0));
+    a.max_approach_tilt = degToRad(m->number("max_approach_tilt_deg", radToDeg(a.max_approach_tilt), 0.0, 180.0));
     a.max_centre_offset = m->number("max_centre_offset", a.max_centre_offset, 0.0, 10.0);
     m->finish();
   }
@@ -305,12 +305,12 @@ std::unique_ptr<ObjectPath> makeObjectPath(const Scenario& sc) {
   if (p.type == "arc") {
     return std::make_unique<ArcPath>(T_ro0, Vec3(p.centre[0], p.centre[1], p.centre[2]),
                                      Vec3(p.rotation_axis[0], p.rotation_axis[1], p.rotation_axis[2]),
-                                     p.rotation_deg * kPi / 180.0);
+                                     degToRad(p.rotation_deg));
   }
   if (p.type == "screw") {
     return std::make_unique<ScrewPath>(T_ro0, Vec3(p.translation[0], p.translation[1], p.translation[2]),
                                        Vec3(p.rotation_axis[0], p.rotation_axis[1], p.rotation_axis[2]),
-                                       p.rotation_deg * kPi / 180.0);
+                                       degToRad(p.rotation_deg));
   }
   std::vector<Pose> poses{T_ro0};
   for (const Pose7& w : p.waypoints) poses.push_back(poseFromArray(w));

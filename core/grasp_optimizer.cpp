@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.hpp"
+
 namespace tov {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// The grasp displacement x = (dt, dtheta) from A to B (object frame, as perturbGrasp applies it).
 Vec6 graspDisplacement(const Pose& A, const Pose& B) {
@@ -105,7 +105,7 @@ std::vector<Pose> spreadOfStarts(const GraspAdmissibility& problem, const Pose& 
     for (double f : {0.0, -0.6, 0.6}) {
       Pose T = T_centre;
       T.translation() += Vec3(f * half, 0.0, 0.0);
-      T.linear() = T_centre.linear() * so3Exp(Vec3(0.0, tilt_deg * kPi / 180.0, 0.0));
+      T.linear() = T_centre.linear() * so3Exp(Vec3(0.0, degToRad(tilt_deg), 0.0));
       starts.push_back(projectGrasp(problem, T));
     }
   return starts;

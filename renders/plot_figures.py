@@ -38,7 +38,9 @@ def num(v):
 def save(fig, out, name):
     os.makedirs(os.path.join(out, "figures"), exist_ok=True)
     for ext in ("png", "pdf"):
-        fig.savefig(os.path.join(out, "figures", f"{name}.{ext}"), dpi=130, bbox_inches="tight")
+        # No creation date in the PDF: two runs on the same data write the same bytes.
+        meta = {"CreationDate": None} if ext == "pdf" else {}
+        fig.savefig(os.path.join(out, "figures", f"{name}.{ext}"), dpi=130, bbox_inches="tight", metadata=meta)
     plt.close(fig)
 
 

@@ -5,12 +5,11 @@
 
 #include "core/ik.hpp"
 #include "core/timing_law.hpp"
+#include "core/units.hpp"
 
 namespace tov {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 /// Which finger pads touch the object geom in the current contact list.
 std::array<bool, 2> padContacts(const Scene& scene, const mjData* d) {
@@ -37,7 +36,7 @@ VecQ armQd(const Scene& scene, const mjData* d) {
   return qd;
 }
 
-double angleDeg(const Mat3& R) { return so3Log(R).norm() * kRadToDeg; }
+double angleDeg(const Mat3& R) { return so3Log(R).norm() * kDegPerRad; }
 
 }  // namespace
 
@@ -102,7 +101,7 @@ ExecutionResult runExecution(const Scene& scene, mjData* d, const ObjectPath& pa
   bool was_both = false;
   std::vector<bool> near_limit(n, false);
   double tcp_error_sum = 0.0;
-  const double margin = cfg.limit_margin_deg / kRadToDeg;
+  const double margin = cfg.limit_margin_deg / kDegPerRad;
   const Vec6 approach_twist = (Vec6() << cfg.approach_speed * approach_w, Vec3::Zero()).finished();
 
   for (int k = 0; k < total; ++k) {

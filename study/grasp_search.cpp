@@ -11,13 +11,12 @@
 
 #include <Eigen/SVD>
 
+#include "core/units.hpp"
 #include "study/csv.hpp"
 
 namespace tov {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// IK continuation of q (holding T_og) from object pose A to B in 1 cm / 2 deg steps.
 bool carryAlong(const Chain& chain, ChainData& cd, const TovOptions& opt, const Pose& A, const Pose& B,
@@ -25,7 +24,7 @@ bool carryAlong(const Chain& chain, ChainData& cd, const TovOptions& opt, const 
   const Vec3 dp = B.translation() - A.translation();
   const Vec3 dr = so3Log(B.linear() * A.linear().transpose());
   const int steps = std::max({1, static_cast<int>(std::ceil(dp.norm() / 0.01)),
-                              static_cast<int>(std::ceil(dr.norm() / (2.0 * kPi / 180.0)))});
+                              static_cast<int>(std::ceil(dr.norm() / degToRad(2.0)))});
   for (int k = 1; k <= steps; ++k) {
     const double a = static_cast<double>(k) / steps;
     const Pose T = makePose(A.translation() + a * dp, so3Exp(a * dr) * A.linear());
@@ -63,7 +62,7 @@ TovOptions scoringOptions(const TovOptions& options) {
 Scenario placeScenario(const Scenario& base, double x, double y, double yaw_deg, int rotation_sign) {
   Scenario s = base;
   const Pose T0 = poseFromArray(base.object.pose);
-  const Mat3 R = so3Exp(Vec3(0.0, 0.0, yaw_deg * kPi / 180.0)) * T0.linear();
+  const Mat3 R = so3Exp(Vec3(0.0, 0.0, degToRad(yaw_deg))) * T0.linear();
   s.object.pose = poseToArray(makePose(Vec3(x, y, T0.translation().z()), R));
   s.path.rotation_deg = rotation_sign * base.path.rotation_deg;
   return s;
@@ -120,7 +119,7 @@ double alongObjectSigmaMin(const Chain& chain, const PlacedProblem& p) {
   ChainData cd(chain);
   const Pose T_ro0 = p.model.path.front().T_ro;
   double lowest = std::numeric_limits<double>::infinity();
-  constexpr double kTilt = 10.0 * kPi / 180.0;
+  constexpr double kTilt = degToRad(10.0);
   for (double f : {-1.0, -0.5, 0.5, 1.0})
     for (double tilt : {-kTilt, 0.0, kTilt}) {
     Pose T = p.T_og_intuitive;
@@ -315,7 +314,7 @@ std::string sweepCsv(const std::vector<SweepRow>& rows) {
     if (r.seeded) {
       std::ostringstream qs;
       qs.precision(8);
-      for (int i = 0; i < r.q_seed.size(); ++i) qs << (i ? " " : "") << r.q_seed[i] * 180.0 / kPi;
+      for (int i = 0; i < r.q_seed.size(); ++i) qs << (i ? " " : "") << radToDeg(r.q_seed[i]);
       o << csvQuote(qs.str());
     }
     o << "," << r.along_sigma_min << "," << r.graspable_along << "\n";

@@ -29,6 +29,7 @@
 #include "config/execution_setup.hpp"
 #include "config/tov_setup.hpp"
 #include "core/atomic_file.hpp"
+#include "core/units.hpp"
 #include "study/execution_batch.hpp"
 #include "study/experiments.hpp"
 #include "study/haptic_batch.hpp"
@@ -185,7 +186,6 @@ nlohmann::json experiment1(const std::string& dir, const std::string& out, int t
   csv << "t_s,H_exact_run,H_paper_run,angle_between_gradients_deg,translation_angle_deg,rotation_angle_deg\n";
   const size_t n = std::min(run_exact.trace.size(), run_paper.trace.size());
   std::vector<double> angles;
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
   auto angle = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     const double c = a.dot(b) / (a.norm() * b.norm());
     return std::acos(std::max(-1.0, std::min(1.0, c)));
@@ -197,10 +197,10 @@ nlohmann::json experiment1(const std::string& dir, const std::string& out, int t
     evaluateTov(exact.tov.chain, m_paper, d_paper, T_og, exact.tov.seed_q, i ? Seeding::kWarm : Seeding::kContinuation);
     csv << row.t << "," << row.H << "," << run_paper.trace[i].H << ",";
     if (d_exact.feasible && d_paper.feasible && d_exact.grad.norm() > 0 && d_paper.grad.norm() > 0) {
-      const double a = angle(d_exact.grad, d_paper.grad) * kDeg;
+      const double a = angle(d_exact.grad, d_paper.grad) * kDegPerRad;
       angles.push_back(a);
-      csv << a << "," << angle(d_exact.grad.head<3>(), d_paper.grad.head<3>()) * kDeg << ","
-          << angle(d_exact.grad.tail<3>(), d_paper.grad.tail<3>()) * kDeg;
+      csv << a << "," << angle(d_exact.grad.head<3>(), d_paper.grad.head<3>()) * kDegPerRad << ","
+          << angle(d_exact.grad.tail<3>(), d_paper.grad.tail<3>()) * kDegPerRad;
     } else {
       csv << ",,";
     }

@@ -9,13 +9,13 @@
 #include "core/grasp_admissibility.hpp"
 #include "core/master_device.hpp"
 #include "core/tov.hpp"
+#include "core/units.hpp"
 #include "operators/human_operator.hpp"
 
 namespace tov {
 namespace {
 
 constexpr double kDt = 0.001;
-constexpr double kPi = 3.14159265358979323846;
 
 GraspAdmissibility boxProblem() {
   return makeGraspAdmissibility(Vec3(0.20, 0.05, 0.05), makePose(Vec3(0.45, -0.1, 0.025), Mat3::Identity()), 0.0);
