@@ -93,8 +93,7 @@ add_library(tov_render STATIC
   renders/image.cpp
   renders/video_writer.cpp
   renders/renderer.cpp
-  renders/trial_render.cpp
-  renders/haptic_render.cpp
+  renders/trial_video.cpp
 )
 target_link_libraries(tov_render PUBLIC tov_sim
                                  PRIVATE PkgConfig::OSMESA PNG::PNG ${CMAKE_DL_LIBS})

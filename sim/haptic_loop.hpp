@@ -4,6 +4,7 @@
 // under the operator's hand and the cue; the grasp chosen is the relative pose at the end.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "core/haptic_cue.hpp"
@@ -62,6 +63,13 @@ class HapticLoop {
   /// cue's TOV is evaluated only when the slave has moved since the last evaluation (and, with
   /// config.cue_rate, when an evaluation is due); without cues, never (see traceRow).
   void tick();
+
+  /// Ticks until config.duration has passed, or until `stop` (if given), asked right after each
+  /// tick, says so; returns whether it did. After tick k (from 0) a trace row goes to `trace`
+  /// (if given) when k % config.trace_every == 0, and `on_step` (if given) is called after each
+  /// MuJoCo step. The one loop of every haptic run.
+  bool runUntil(const std::function<bool()>& stop, std::vector<HapticTraceRow>* trace,
+                const std::function<void()>& on_step = {});
 
   /// Records per-phase wall times into `profile` (null: off).
   void setProfile(TrialProfile* profile) { profile_ = profile; }

@@ -30,19 +30,9 @@ HapticTrialResult runHapticTrial(const HapticTrialSetup& ex, mjData* d, const To
   loop_cfg.cues = condition == CueCondition::kGuided;
   HapticLoop loop(scene, d, ex.path, cue_model, op, loop_cfg, ex.controller);
   loop.setProfile(profile);
-  const long max_ticks = std::lround(loop_cfg.duration * loop_cfg.rate);
-  const long ticks_per_step = std::max(1L, std::lround(m->opt.timestep * loop_cfg.rate));
-  long k = 0;
-  for (; k < max_ticks; ++k) {
-    loop.tick();
-    if (loop_cfg.trace_every > 0 && k % loop_cfg.trace_every == 0) result.trace.push_back(loop.traceRow());
-    if (observer && (k + 1) % ticks_per_step == 0) observer(d, loop.time(), loop.cue());
-    if (op.state().wants_to_close) {
-      result.operator_closed = true;
-      ++k;
-      break;
-    }
-  }
+  result.operator_closed = loop.runUntil(
+      [&] { return op.state().wants_to_close; }, &result.trace,
+      observer ? std::function<void()>([&] { observer(d, loop.time(), loop.cue()); }) : std::function<void()>());
   result.approach_time = loop.time();
   result.cue_ticks = loop.cueTicks();
   result.saturated_ticks = loop.saturatedTicks();

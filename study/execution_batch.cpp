@@ -10,7 +10,7 @@
 #include "config/execution_setup.hpp"
 #include "config/scenario.hpp"
 #include "core/atomic_file.hpp"
-#include "renders/trial_render.hpp"
+#include "renders/trial_video.hpp"
 #include "study/csv.hpp"
 #include "study/tov_report.hpp"
 
@@ -100,11 +100,13 @@ std::vector<ExecutionResult> executeTrials(const ExecutionBatchArgs& args) {
   summary["scenario"] = sc.name;
   summary["grasp"] = poseJson(T_og);
   summary["trials"] = nlohmann::json::array();
+  const TrialVideoConfig video;
   for (int k = 0; k < args.trials; ++k) {
     std::vector<TraceRow> trace;
-    std::unique_ptr<TrialRenderer> renderer;
+    std::unique_ptr<TrialVideo> renderer;
     if (args.render && plan.feasible)
-      renderer = std::make_unique<TrialRenderer>(scene, path, T_og, plan, args.out_dir, k);
+      renderer = std::make_unique<TrialVideo>(scene, args.out_dir + "/trial_" + std::to_string(k),
+                                              executionOverlays(scene, path, T_og, plan, video), video);
     const auto start = std::chrono::steady_clock::now();
     const ExecutionResult r =
         runExecution(scene, data, path, setup.model, T_og, setup.seed_q, sc.execution.config,

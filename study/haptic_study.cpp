@@ -18,7 +18,7 @@
 
 #include "core/atomic_file.hpp"
 #include "config/execution_setup.hpp"
-#include "renders/haptic_render.hpp"
+#include "renders/trial_video.hpp"
 #include "study/interrupt.hpp"
 #include "study/job_pool.hpp"
 #include "study/execution_batch.hpp"
@@ -203,7 +203,8 @@ HapticTrialResult runBatchJob(const Batch& b, mjData* d, size_t t) {
   const HapticJob& job = b.todo[t];
   if (!b.args.render) return runHapticJob(*b.ex, d, b.cue_model, job, b.args.seed);
   try {  // the video (ffmpeg, the GL context) can fail too
-    HapticTrialRenderer renderer(b.ex->scene, *b.ex->path, b.args.out_dir, "trial_" + jobStem(job));
+    TrialVideo renderer(b.ex->scene, b.args.out_dir + "/trial_" + jobStem(job), hapticOverlays(*b.ex->path),
+                        TrialVideoConfig::closeUp());
     HapticTrialResult r = runHapticJob(*b.ex, d, b.cue_model, job, b.args.seed,
                                        [&](const mjData* dd, double time, const Cue& cue) { renderer.observe(dd, time, cue); });
     renderer.finish(d);

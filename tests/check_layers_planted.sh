@@ -17,5 +17,5 @@ plant() {  # plant NAME FILE LINE: copy the tree, append LINE to FILE, expect th
 }
 /usr/bin/env python3 "$src/scripts/check_layers.py" "$src" >/dev/null
 plant "upward include" sim/scene.hpp '#include "study/haptic_study.hpp"'
-plant "sibling include" renders/trial_render.hpp '#include "config/scenario.hpp"'
+plant "sibling include" renders/trial_video.hpp '#include "config/scenario.hpp"'
 plant "include cycle" core/se3.hpp '#include "core/tov.hpp"'
