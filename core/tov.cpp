@@ -145,238 +145,310 @@ bool trackInterval(const Chain& chain, const TovModel& model, TovData& data, int
   return true;
 }
 
-/// The evaluation with the task size K fixed at compile time (Eigen::Dynamic for other sizes).
+/// The evaluation with the task size K fixed at compile time (Eigen::Dynamic for other sizes),
+/// in stages: per path sample, track the IK solution, take the task direction u, the
+/// manipulability h along it, check for a singularity, then the gradients; finally integrate.
+/// The workspaces are fixed-size members: an evaluation allocates nothing.
 template <int K>
-void evaluateTovImpl(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og,
-                     const VecQ& q_start, Seeding seeding) {
-  constexpr int kMax = K == Eigen::Dynamic ? 6 : K;
+class TovEvaluation {
+ public:
+  TovEvaluation(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og)
+      : chain_(chain),
+        model_(model),
+        opt_(model.options),
+        task_(model.options.task),
+        data_(data),
+        T_og_(T_og),
+        t_og_(T_og.translation()),
+        k_(task_.size),
+        position_only_(task_.positionOnly()),
+        limit_penalty_(opt_.joint_limit_margin > 0.0),
+        dq_ds_(VecQ::Zero(chain.dof())),
+        g_limit_(VecQ::Zero(chain.dof())),
+        J_(MatK::Zero(k_, k_)),
+        J_prev_(MatK::Zero(k_, k_)),
+        J_inv_(MatK::Zero(k_, k_)),
+        M_task_(MatK::Zero(k_, k_)),
+        u_task_(k_),
+        u_bar_(k_),
+        w_(k_),
+        y_(k_),
+        z_(k_),
+        Py_(k_),
+        r_(k_),
+        du_dx_task_(k_, 6),
+        lu_(k_) {}
+
+  void run(const VecQ& q_start, Seeding seeding) {
+    const int N = static_cast<int>(model_.s.size());
+    const bool warm = seeding == Seeding::kWarm && data_.prev_feasible && data_.prev_evaluated == N;
+    if (warm) std::swap(data_.q, data_.q_prev);
+    resetResult();
+    VecQ q = q_start;
+    for (int i = 0; i < N; ++i) {
+      if (i > 0) q = predict(i, warm);
+      if (!track(i, q)) break;
+      taskDirection(i);
+      manipulability(i);
+      if (!clearOfSingularity(i)) break;
+      data_.psi[i] = limit_penalty_ ? limitPenalty(chain_, opt_.joint_limit_margin, q, g_limit_) : 0.0;
+      if (opt_.gradient == GradientMethod::kNone) {
+        data_.dh[i].setZero();
+        data_.dpsi[i].setZero();
+        continue;
+      }
+      if (limit_penalty_) limitPenaltyGradient(i);
+      costGradient(i);
+    }
+    data_.prev_evaluated = data_.evaluated;
+    data_.prev_feasible = data_.feasible;
+    if (opt_.report_min_singular_value && data_.jacobians_evaluated > 0) findMinSingularValue(data_);
+    integrate();
+  }
+
+ private:
+  static constexpr int kMax = K == Eigen::Dynamic ? 6 : K;
   using MatK = Eigen::Matrix<double, K, K, 0, kMax, kMax>;
   using VecKf = Eigen::Matrix<double, K, 1, 0, kMax, 1>;
   using MatK6 = Eigen::Matrix<double, K, 6, 0, kMax, 6>;
-  const TovOptions& opt = model.options;
-  const TaskSpace& task = opt.task;
-  const int N = static_cast<int>(model.s.size());
-  const int k = task.size;
 
-  const bool warm = seeding == Seeding::kWarm && data.prev_feasible && data.prev_evaluated == N;
-  if (warm) std::swap(data.q, data.q_prev);
+  void resetResult() {
+    data_.feasible = true;
+    data_.reason = Infeasibility::kNone;
+    data_.failed_sample = -1;
+    data_.failed_s = -1.0;
+    data_.failed_joint = -1;
+    data_.evaluated = 0;
+    data_.jacobians_evaluated = 0;
+    data_.ik_iterations = 0;
+    data_.min_singular_value = 0.0;
+    data_.min_singular_sample = -1;
+  }
 
-  data.feasible = true;
-  data.reason = Infeasibility::kNone;
-  data.failed_sample = -1;
-  data.failed_s = -1.0;
-  data.failed_joint = -1;
-  data.evaluated = 0;
-  data.jacobians_evaluated = 0;
-  data.ik_iterations = 0;
-  data.min_singular_value = 0.0;
-  data.min_singular_sample = -1;
+  void fail(int i, Infeasibility reason) {
+    data_.feasible = false;
+    data_.reason = reason;
+    data_.failed_sample = i;
+    data_.failed_s = model_.s[i];
+  }
 
-  const Vec3 t_og = T_og.translation();
-  // A position-only task (planar arms) does not control the TCP orientation: u must then be
-  // expressed in the actual TCP frame, which depends on q; a full task reaches R_og exactly.
-  const bool position_only = task.positionOnly();
+  /// The IK start at sample i: warm, the last evaluation's solution shifted by this one's change
+  /// at i-1; cold, a first-order step along dq/ds from i-1.
+  VecQ predict(int i, bool warm) const {
+    if (warm) return data_.q_prev[i] + (data_.q[i - 1] - data_.q_prev[i - 1]);
+    return data_.q[i - 1] + (model_.s[i] - model_.s[i - 1]) * dq_ds_;
+  }
 
-  VecQ q = q_start;
-  VecQ dq_ds = VecQ::Zero(chain.dof());
-  MatK J = MatK::Zero(k, k), J_prev = MatK::Zero(k, k), J_inv = MatK::Zero(k, k), M_task = MatK::Zero(k, k);
-  VecKf u_task(k), u_bar(k), w(k), y(k), z(k), Py(k), r(k);
-  VecQ g_limit = VecQ::Zero(chain.dof());
-  const bool limit_penalty = opt.joint_limit_margin > 0.0;
-  MatK6 du_dx_task(k, 6);
-  Mat6 du_dx;
-  SmallLu<K> lu(k);
-
-  auto fail = [&](int i, Infeasibility reason) {
-    data.feasible = false;
-    data.reason = reason;
-    data.failed_sample = i;
-    data.failed_s = model.s[i];
-  };
-
-  for (int i = 0; i < N; ++i) {
-    if (i > 0) {
-      if (warm)
-        q = data.q_prev[i] + (data.q[i - 1] - data.q_prev[i - 1]);
-      else
-        q = data.q[i - 1] + (model.s[i] - model.s[i - 1]) * dq_ds;
-    }
-    const PathSample& path = model.path[i];
-    data.T_rg[i] = path.T_ro * T_og;
-    const IkResult ik = solveIk(chain, data.chain, task, opt.ik, data.T_rg[i], q);
-    data.ik_iterations += ik.iterations;
-    data.q[i] = q;
-    data.evaluated = i + 1;
-    data.sigma[i] = -1.0;
+  /// Solves the IK at sample i from q (updated in place), telling a continuous fast motion from
+  /// a jump to another branch, and checks the joint limits. False (and the reason recorded) if
+  /// the sample is infeasible.
+  bool track(int i, VecQ& q) {
+    data_.T_rg[i] = model_.path[i].T_ro * T_og_;
+    const IkResult ik = solveIk(chain_, data_.chain, task_, opt_.ik, data_.T_rg[i], q);
+    data_.ik_iterations += ik.iterations;
+    data_.q[i] = q;
+    data_.evaluated = i + 1;
+    data_.sigma[i] = -1.0;
     if (ik.status != IkStatus::kConverged) {
       fail(i, Infeasibility::kIkFailed);
-      break;
+      return false;
     }
-    int joint = opt.joint_limits ? chain.firstLimitViolation(q) : -1;
-    if (joint < 0 && i > 0 && (q - data.q[i - 1]).cwiseAbs().maxCoeff() > opt.max_joint_step) {
+    int joint = opt_.joint_limits ? chain_.firstLimitViolation(q) : -1;
+    if (joint < 0 && i > 0 && (q - data_.q[i - 1]).cwiseAbs().maxCoeff() > opt_.max_joint_step) {
       // A large step is either fast but continuous motion (near a singularity) or a jump to
       // another IK branch: track the interval in small steps to tell which.
-      if (!trackInterval(chain, model, data, i, T_og)) {
+      if (!trackInterval(chain_, model_, data_, i, T_og_)) {
         fail(i, Infeasibility::kBranchJump);
-        break;
+        return false;
       }
-      q = data.q[i];
-      joint = opt.joint_limits ? chain.firstLimitViolation(q) : -1;
+      q = data_.q[i];
+      joint = opt_.joint_limits ? chain_.firstLimitViolation(q) : -1;
     }
     if (joint >= 0) {
       fail(i, Infeasibility::kJointLimit);
-      data.failed_joint = joint;
-      break;
+      data_.failed_joint = joint;
+      return false;
     }
+    return true;
+  }
 
-    // Gripper twist per unit s in the gripper frame (eq. 10) and its task-space direction.
-    const Mat3 R_og = position_only ? Mat3(path.T_ro.linear().transpose() * data.chain.T_w_tcp.linear())
-                                    : Mat3(T_og.linear());
-    const Mat3 R_go = R_og.transpose();
+  /// The gripper twist per unit s in the gripper frame (eq. 10) and its task-space direction.
+  /// A position-only task (planar arms) does not control the TCP orientation: u must then be
+  /// expressed in the actual TCP frame, which depends on q; a full task reaches R_og exactly.
+  void taskDirection(int i) {
+    const PathSample& path = model_.path[i];
+    R_og_ = position_only_ ? Mat3(path.T_ro.linear().transpose() * data_.chain.T_w_tcp.linear())
+                           : Mat3(T_og_.linear());
+    R_go_ = R_og_.transpose();
     const Vec3 v_o = path.V_o.head<3>();
-    const Vec3 w_o = path.V_o.tail<3>();
-    const Vec3 v_go = v_o + w_o.cross(t_og);  // velocity of the TCP point, object frame
-    Vec6 u;
-    u.head<3>() = R_go * v_go;
-    u.tail<3>() = R_go * w_o;
-    for (int a = 0; a < k; ++a) u_task[a] = u[task.rows[a]];
-    const double u_norm = u_task.norm();
-    u_bar = u_task / u_norm;
+    w_o_ = path.V_o.tail<3>();
+    v_go_ = v_o + w_o_.cross(t_og_);  // velocity of the TCP point, object frame
+    u_.head<3>() = R_go_ * v_go_;
+    u_.tail<3>() = R_go_ * w_o_;
+    for (int a = 0; a < k_; ++a) u_task_[a] = u_[task_.rows[a]];
+    u_norm_ = u_task_.norm();
+    u_bar_ = u_task_ / u_norm_;
+  }
 
+  /// h = |J^-1 u_bar|^2 at sample i, the velocity radius 1/sqrt(h), the joint speed and dq/ds.
+  void manipulability(int i) {
     if constexpr (K == 6) {
-      J = data.chain.J;
+      J_ = data_.chain.J;
     } else {
-      for (int a = 0; a < k; ++a) J.row(a) = data.chain.J.row(task.rows[a]);
+      for (int a = 0; a < k_; ++a) J_.row(a) = data_.chain.J.row(task_.rows[a]);
     }
-    data.J_task[i] = J;
-    const bool regular = lu.compute(J, 0.0);
-    if (regular) {
-      w = lu.solve(u_bar);
+    data_.J_task[i] = J_;
+    regular_ = lu_.compute(J_, 0.0);
+    if (regular_) {
+      w_ = lu_.solve(u_bar_);
     } else {
-      w.setConstant(std::numeric_limits<double>::infinity());  // exactly singular
+      w_.setConstant(std::numeric_limits<double>::infinity());  // exactly singular
     }
-    const double h = w.squaredNorm();
-    data.h[i] = h;
-    data.radius[i] = 1.0 / std::sqrt(h);
-    data.joint_speed[i] = u_norm * std::sqrt(h);
-    dq_ds = u_norm * w;
+    h_ = w_.squaredNorm();
+    data_.h[i] = h_;
+    data_.radius[i] = 1.0 / std::sqrt(h_);
+    data_.joint_speed[i] = u_norm_ * std::sqrt(h_);
+    dq_ds_ = u_norm_ * w_;
+  }
 
-    // Singularity check with a guaranteed lower bound on sigma_min(J), cheapest first:
-    // sigma_min is 1-Lipschitz in J, so sigma_min(J_i) >= bound_{i-1} - |J_i - J_{i-1}|_F; when
-    // that no longer clears the threshold, a fresh bound 1/|J^-1|_F; the exact value (SVD) only
-    // when even that one does not.
-    data.jacobians_evaluated = i + 1;
+  /// Singularity check with a guaranteed lower bound on sigma_min(J), cheapest first:
+  /// sigma_min is 1-Lipschitz in J, so sigma_min(J_i) >= bound_{i-1} - |J_i - J_{i-1}|_F; when
+  /// that no longer clears the threshold, a fresh bound 1/|J^-1|_F; the exact value (SVD) only
+  /// when even that one does not.
+  bool clearOfSingularity(int i) {
+    data_.jacobians_evaluated = i + 1;
     double bound = -1.0;
-    if (i > 0 && regular) bound = data.sigma_lower[i - 1] - (J - J_prev).norm();
-    if (!(bound >= opt.singular_threshold) && regular) {
-      lu.inverse(J_inv);
-      bound = 1.0 / J_inv.norm();
+    if (i > 0 && regular_) bound = data_.sigma_lower[i - 1] - (J_ - J_prev_).norm();
+    if (!(bound >= opt_.singular_threshold) && regular_) {
+      lu_.inverse(J_inv_);
+      bound = 1.0 / J_inv_.norm();
     }
-    data.sigma_lower[i] = std::max(bound, 0.0);
-    J_prev = J;
-    if (!(data.sigma_lower[i] >= opt.singular_threshold)) {
-      data.sigma[i] = exactSigmaMin(data, i);
-      if (!(data.sigma[i] >= opt.singular_threshold) || !std::isfinite(h)) {
+    data_.sigma_lower[i] = std::max(bound, 0.0);
+    J_prev_ = J_;
+    if (!(data_.sigma_lower[i] >= opt_.singular_threshold)) {
+      data_.sigma[i] = exactSigmaMin(data_, i);
+      if (!(data_.sigma[i] >= opt_.singular_threshold) || !std::isfinite(h_)) {
         fail(i, Infeasibility::kSingular);
-        break;
+        return false;
       }
-      data.sigma_lower[i] = data.sigma[i];
+      data_.sigma_lower[i] = data_.sigma[i];
     }
+    return true;
+  }
 
-    data.psi[i] = limit_penalty ? limitPenalty(chain, opt.joint_limit_margin, q, g_limit) : 0.0;
-    if (opt.gradient == GradientMethod::kNone) {
-      data.dh[i].setZero();
-      data.dpsi[i].setZero();
-      continue;
-    }
-    if (limit_penalty) {
-      // d psi/dx = (dq/dx)^T g with dq = J^-1 S G dx, G = blockdiag(R_go, R_go).
-      data.dpsi[i].setZero();
-      if (data.psi[i] > 0.0) {
-        for (int a = 0; a < k; ++a) r[a] = g_limit[a];
-        z = lu.solveTranspose(r);
-        Vec6 z6 = Vec6::Zero();
-        for (int a = 0; a < k; ++a) z6[task.rows[a]] = z[a];
-        data.dpsi[i].head<3>() = R_og * z6.head<3>();
-        data.dpsi[i].tail<3>() = position_only ? Vec3::Zero() : Vec3(R_og * z6.tail<3>());
-      }
-    }
+  /// d psi/dx = (dq/dx)^T g with dq = J^-1 S G dx, G = blockdiag(R_go, R_go).
+  void limitPenaltyGradient(int i) {
+    data_.dpsi[i].setZero();
+    if (!(data_.psi[i] > 0.0)) return;
+    for (int a = 0; a < k_; ++a) r_[a] = g_limit_[a];
+    z_ = lu_.solveTranspose(r_);
+    Vec6 z6 = Vec6::Zero();
+    for (int a = 0; a < k_; ++a) z6[task_.rows[a]] = z_[a];
+    data_.dpsi[i].head<3>() = R_og_ * z6.head<3>();
+    data_.dpsi[i].tail<3>() = position_only_ ? Vec3::Zero() : Vec3(R_og_ * z6.tail<3>());
+  }
+
+  /// dh/dx at sample i, exact or the paper's eq. (16).
+  void costGradient(int i) {
     // du/dx for x = (dt, dtheta): linear rows R_go [w_o]x dt + R_go [v_go]x dtheta,
     // angular rows R_go [w_o]x dtheta.
     // (With a position-only task R_og follows q, not the grasp: no dtheta terms.)
-    const Mat3 Rw = R_go * skew(w_o);
-    du_dx.setZero();
-    du_dx.topLeftCorner<3, 3>() = Rw;
-    if (!position_only) {
-      du_dx.topRightCorner<3, 3>() = R_go * skew(v_go);
-      du_dx.bottomRightCorner<3, 3>() = Rw;
+    const Mat3 Rw = R_go_ * skew(w_o_);
+    du_dx_.setZero();
+    du_dx_.topLeftCorner<3, 3>() = Rw;
+    if (!position_only_) {
+      du_dx_.topRightCorner<3, 3>() = R_go_ * skew(v_go_);
+      du_dx_.bottomRightCorner<3, 3>() = Rw;
     }
-    for (int a = 0; a < k; ++a) du_dx_task.row(a) = du_dx.row(task.rows[a]);
+    for (int a = 0; a < k_; ++a) du_dx_task_.row(a) = du_dx_.row(task_.rows[a]);
 
-    y = lu.solveTranspose(w);
-    Py = y - u_bar * u_bar.dot(y);
-    computeJacobianContraction(chain, data.chain, w);
-    for (int a = 0; a < k; ++a) M_task.row(a) = data.chain.M.row(task.rows[a]);
-    Vec6 dh = du_dx_task.transpose() * Py / u_norm;
-    r.noalias() = M_task.transpose() * y;
-    if (opt.gradient == GradientMethod::kExact) {
+    y_ = lu_.solveTranspose(w_);
+    Py_ = y_ - u_bar_ * u_bar_.dot(y_);
+    computeJacobianContraction(chain_, data_.chain, w_);
+    for (int a = 0; a < k_; ++a) M_task_.row(a) = data_.chain.M.row(task_.rows[a]);
+    Vec6 dh = du_dx_task_.transpose() * Py_ / u_norm_;
+    r_.noalias() = M_task_.transpose() * y_;
+    if (opt_.gradient == GradientMethod::kExact) {
       // dh = 2 (Py^T S du/dx / |Su| - r^T dq) with r = M^T y - (du/dq)^T S^T Py / |Su| and
       // dq = J^-1 S G dx, G = blockdiag(R_go, R_go). du/dq is zero for a full task; for a
       // position-only one du_lin/dq = [u_lin]x J_w (the TCP frame turns with q).
-      if (position_only) {
+      if (position_only_) {
         Vec3 py_lin = Vec3::Zero();
-        for (int a = 0; a < k; ++a) py_lin[task.rows[a]] = Py[a];
-        r += data.chain.J.bottomRows<3>().transpose() * (u.head<3>().cross(py_lin)) / u_norm;
+        for (int a = 0; a < k_; ++a) py_lin[task_.rows[a]] = Py_[a];
+        r_ += data_.chain.J.bottomRows<3>().transpose() * (u_.head<3>().cross(py_lin)) / u_norm_;
       }
-      z = lu.solveTranspose(r);
+      z_ = lu_.solveTranspose(r_);
       Vec6 z6 = Vec6::Zero();
-      for (int a = 0; a < k; ++a) z6[task.rows[a]] = z[a];
-      dh.head<3>() -= R_og * z6.head<3>();
-      dh.tail<3>() -= R_og * z6.tail<3>();
+      for (int a = 0; a < k_; ++a) z6[task_.rows[a]] = z_[a];
+      dh.head<3>() -= R_og_ * z6.head<3>();
+      dh.tail<3>() -= R_og_ * z6.tail<3>();
     } else {
       // Paper eq. (16): dq/dt = Jv^+ R_go, dq/dtheta = Jw^+ R_go (6-D task only).
-      const Eigen::Matrix<double, 3, 6> Jv = data.chain.J.topRows<3>();
-      const Eigen::Matrix<double, 3, 6> Jw = data.chain.J.bottomRows<3>();
+      const Eigen::Matrix<double, 3, 6> Jv = data_.chain.J.topRows<3>();
+      const Eigen::Matrix<double, 3, 6> Jw = data_.chain.J.bottomRows<3>();
       const Eigen::Matrix<double, 6, 3> Jv_pinv = Jv.transpose() * (Jv * Jv.transpose()).inverse();
       const Eigen::Matrix<double, 6, 3> Jw_pinv = Jw.transpose() * (Jw * Jw.transpose()).inverse();
       Vec6 My = Vec6::Zero();  // M^T y (k = 6 here)
-      for (int a = 0; a < k; ++a) My[a] = r[a];
-      dh.head<3>() -= R_og * (Jv_pinv.transpose() * My);
-      dh.tail<3>() -= R_og * (Jw_pinv.transpose() * My);
+      for (int a = 0; a < k_; ++a) My[a] = r_[a];
+      dh.head<3>() -= R_og_ * (Jv_pinv.transpose() * My);
+      dh.tail<3>() -= R_og_ * (Jw_pinv.transpose() * My);
     }
-    data.dh[i] = 2.0 * dh;
+    data_.dh[i] = 2.0 * dh;
   }
 
-  data.prev_evaluated = data.evaluated;
-  data.prev_feasible = data.feasible;
-  if (opt.report_min_singular_value && data.jacobians_evaluated > 0) findMinSingularValue(data);
-
-  data.H = 0.0;
-  data.grad.setZero();
-  data.mean_radius = 0.0;
-  data.joint_velocity_integral = 0.0;
-  data.limit_penalty = 0.0;
-  data.limit_grad.setZero();
-  if (!data.feasible) return;
-  for (int i = 0; i < N; ++i) {
-    const double wq = model.weight[i];
-    data.limit_penalty += wq * data.psi[i];
-    data.limit_grad += wq * data.dpsi[i];
-    data.H += wq * data.h[i];
-    data.grad += wq * data.dh[i];
-    data.mean_radius += wq * data.radius[i];
-    data.joint_velocity_integral += wq * data.joint_speed[i];
+  /// H, its gradient and the path metrics: quadrature over the samples (zero if infeasible).
+  void integrate() {
+    data_.H = 0.0;
+    data_.grad.setZero();
+    data_.mean_radius = 0.0;
+    data_.joint_velocity_integral = 0.0;
+    data_.limit_penalty = 0.0;
+    data_.limit_grad.setZero();
+    if (!data_.feasible) return;
+    for (size_t i = 0; i < model_.s.size(); ++i) {
+      const double wq = model_.weight[i];
+      data_.limit_penalty += wq * data_.psi[i];
+      data_.limit_grad += wq * data_.dpsi[i];
+      data_.H += wq * data_.h[i];
+      data_.grad += wq * data_.dh[i];
+      data_.mean_radius += wq * data_.radius[i];
+      data_.joint_velocity_integral += wq * data_.joint_speed[i];
+    }
   }
-}
+
+  const Chain& chain_;
+  const TovModel& model_;
+  const TovOptions& opt_;
+  const TaskSpace& task_;
+  TovData& data_;
+  const Pose& T_og_;
+  const Vec3 t_og_;
+  const int k_;
+  const bool position_only_;
+  const bool limit_penalty_;
+  // Carried from sample to sample.
+  VecQ dq_ds_, g_limit_;
+  MatK J_, J_prev_, J_inv_, M_task_;
+  // The current sample's intermediates.
+  VecKf u_task_, u_bar_, w_, y_, z_, Py_, r_;
+  MatK6 du_dx_task_;
+  Mat6 du_dx_;
+  SmallLu<K> lu_;
+  Mat3 R_og_, R_go_;
+  Vec3 w_o_, v_go_;
+  Vec6 u_;
+  double u_norm_ = 0.0, h_ = 0.0;
+  bool regular_ = false;
+};
 
 }  // namespace
 
 void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og,
                  const VecQ& q_start, Seeding seeding) {
   switch (model.options.task.size) {
-    case 6: return evaluateTovImpl<6>(chain, model, data, T_og, q_start, seeding);
-    case 2: return evaluateTovImpl<2>(chain, model, data, T_og, q_start, seeding);
-    default: return evaluateTovImpl<Eigen::Dynamic>(chain, model, data, T_og, q_start, seeding);
+    case 6: return TovEvaluation<6>(chain, model, data, T_og).run(q_start, seeding);
+    case 2: return TovEvaluation<2>(chain, model, data, T_og).run(q_start, seeding);
+    default: return TovEvaluation<Eigen::Dynamic>(chain, model, data, T_og).run(q_start, seeding);
   }
 }
 
