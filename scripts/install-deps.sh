@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev                              # benchmark baseline only
   clang libclang-rt-14-dev                       # libFuzzer harnesses (scripts/fuzz.sh)
+  clang-format                                   # the format check (scripts/check_format.sh)
   python3 python3-matplotlib python3-numpy python3-scipy  # figures and the study statistics
 )
 
