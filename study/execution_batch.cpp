@@ -3,7 +3,6 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -11,76 +10,85 @@
 #include "config/scenario.hpp"
 #include "core/atomic_file.hpp"
 #include "renders/trial_render.hpp"
-#include "study/csv.hpp"
+#include "study/columns.hpp"
 #include "study/tov_report.hpp"
 
 namespace tov {
 
 namespace {
 
-const char* kTrialsHeader =
-    "trial,refused,grasped,arrived,reason,predicted_H,predicted_mean_joint_speed_rad_s,"
-    "mean_joint_speed_rad_s,joint_speed_integral_rad,peak_joint_speed_rad_s,max_tcp_error_m,"
-    "mean_tcp_error_m,max_slip_position_m,max_slip_angle_deg,final_position_error_m,"
-    "final_angle_error_deg,joint_limit_events,contact_loss_events,sim_time_s\n";
+/// One trial of trials.csv and summary.json: its index and its result.
+struct ExecutionTrial {
+  int trial = 0;
+  ExecutionResult result;
+};
 
-/// One row of trials.csv: results only (the wall time goes to summary.json), so that two runs
-/// write the same bytes.
-std::string trialRow(int k, const ExecutionResult& r) {
-  std::ostringstream out;
-  out.precision(10);
-  out << k << "," << r.refused << "," << r.grasped << "," << r.arrived << "," << csvQuote(r.reason) << ","
-      << r.predicted_H << "," << r.predicted_mean_joint_speed << "," << r.mean_joint_speed << ","
-      << r.joint_speed_integral << "," << r.peak_joint_speed << "," << r.max_tcp_error << "," << r.mean_tcp_error
-      << "," << r.max_slip_position << "," << r.max_slip_angle_deg << "," << r.final_position_error << ","
-      << r.final_angle_error_deg << "," << r.joint_limit_events << "," << r.contact_loss_events << ","
-      << r.sim_time << "\n";
-  return out.str();
+template <auto M>
+Column<ExecutionTrial> ofResult(const char* csv, const char* json) {
+  return field<&ExecutionTrial::result, M>(csv, json);
 }
 
-nlohmann::json resultJson(const ExecutionResult& r) {
-  return {{"refused", r.refused},
-          {"grasped", r.grasped},
-          {"arrived", r.arrived},
-          {"reason", r.reason},
-          {"predicted_H", r.predicted_H},
-          {"predicted_mean_joint_speed", r.predicted_mean_joint_speed},
-          {"mean_joint_speed", r.mean_joint_speed},
-          {"joint_speed_integral", r.joint_speed_integral},
-          {"peak_joint_speed", r.peak_joint_speed},
-          {"max_tcp_error", r.max_tcp_error},
-          {"mean_tcp_error", r.mean_tcp_error},
-          {"max_slip_position", r.max_slip_position},
-          {"max_slip_angle_deg", r.max_slip_angle_deg},
-          {"final_position_error", r.final_position_error},
-          {"final_angle_error_deg", r.final_angle_error_deg},
-          {"joint_limit_events", r.joint_limit_events},
-          {"contact_loss_events", r.contact_loss_events},
-          {"sim_time", r.sim_time}};
+const Columns<ExecutionTrial> kTrialColumns = {
+    field<&ExecutionTrial::trial>("trial", "trial"),
+    ofResult<&ExecutionResult::refused>("refused", "refused"),
+    ofResult<&ExecutionResult::grasped>("grasped", "grasped"),
+    ofResult<&ExecutionResult::arrived>("arrived", "arrived"),
+    ofResult<&ExecutionResult::reason>("reason", "reason").quote(),
+    ofResult<&ExecutionResult::predicted_H>("predicted_H", "predicted_H"),
+    ofResult<&ExecutionResult::predicted_mean_joint_speed>("predicted_mean_joint_speed_rad_s",
+                                                           "predicted_mean_joint_speed"),
+    ofResult<&ExecutionResult::mean_joint_speed>("mean_joint_speed_rad_s", "mean_joint_speed"),
+    ofResult<&ExecutionResult::joint_speed_integral>("joint_speed_integral_rad", "joint_speed_integral"),
+    ofResult<&ExecutionResult::peak_joint_speed>("peak_joint_speed_rad_s", "peak_joint_speed"),
+    ofResult<&ExecutionResult::max_tcp_error>("max_tcp_error_m", "max_tcp_error"),
+    ofResult<&ExecutionResult::mean_tcp_error>("mean_tcp_error_m", "mean_tcp_error"),
+    ofResult<&ExecutionResult::max_slip_position>("max_slip_position_m", "max_slip_position"),
+    ofResult<&ExecutionResult::max_slip_angle_deg>("max_slip_angle_deg", "max_slip_angle_deg"),
+    ofResult<&ExecutionResult::final_position_error>("final_position_error_m", "final_position_error"),
+    ofResult<&ExecutionResult::final_angle_error_deg>("final_angle_error_deg", "final_angle_error_deg"),
+    ofResult<&ExecutionResult::joint_limit_events>("joint_limit_events", "joint_limit_events"),
+    ofResult<&ExecutionResult::contact_loss_events>("contact_loss_events", "contact_loss_events"),
+    ofResult<&ExecutionResult::sim_time>("sim_time_s", "sim_time"),
+};
+
+std::vector<ExecutionTrial> numbered(const std::vector<ExecutionResult>& results) {
+  std::vector<ExecutionTrial> trials;
+  for (const ExecutionResult& r : results) trials.push_back({static_cast<int>(trials.size()), r});
+  return trials;
 }
+
+constexpr const char* kJointCells[] = {"1_rad", "2_rad", "3_rad", "4_rad", "5_rad", "6_rad"};
+constexpr const char* kJointSpeedCells[] = {"1_rad_s", "2_rad_s", "3_rad_s", "4_rad_s", "5_rad_s", "6_rad_s"};
+
+const Columns<TraceRow> kTraceColumns = {
+    field<&TraceRow::t>("t_s"),
+    field<&TraceRow::phase>("phase"),
+    field<&TraceRow::s>("s"),
+    field<&TraceRow::q>("q").run(kJointCells),
+    field<&TraceRow::qd>("qd").run(kJointSpeedCells),
+    field<&TraceRow::tcp>("tcp").run(kPoseCells),
+    field<&TraceRow::tcp_target>("tcp_target").run(kPoseCells),
+    field<&TraceRow::object>("object").run(kPoseCells),
+    field<&TraceRow::tcp_error>("tcp_error_m"),
+    field<&TraceRow::slip_position>("slip_position_m"),
+    field<&TraceRow::slip_angle_deg>("slip_angle_deg"),
+    field<&TraceRow::both_pads_in_contact>("both_pads_in_contact"),
+};
 
 }  // namespace
 
-std::string traceCsv(const std::vector<TraceRow>& rows) {
-  std::ostringstream out;
-  out.precision(10);
-  out << "t_s,phase,s";
-  for (int i = 1; i <= 6; ++i) out << ",q" << i << "_rad";
-  for (int i = 1; i <= 6; ++i) out << ",qd" << i << "_rad_s";
-  for (const char* p : {"tcp", "tcp_target", "object"})
-    for (const char* c : {"x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"}) out << "," << p << "_" << c;
-  out << ",tcp_error_m,slip_position_m,slip_angle_deg,both_pads_in_contact\n";
-  for (const TraceRow& r : rows) {
-    out << r.t << "," << r.phase << "," << r.s;
-    for (int i = 0; i < r.q.size(); ++i) out << "," << r.q[i];
-    for (int i = 0; i < r.qd.size(); ++i) out << "," << r.qd[i];
-    for (const Pose7* p : {&r.tcp, &r.tcp_target, &r.object})
-      for (double v : *p) out << "," << v;
-    out << "," << r.tcp_error << "," << r.slip_position << "," << r.slip_angle_deg << "," << r.both_pads_in_contact
-        << "\n";
-  }
-  return out.str();
+std::string executionTrialsCsv(const std::vector<ExecutionResult>& results) {
+  return csvTable(kTrialColumns, numbered(results));
 }
+
+nlohmann::json executionSummaryJson(const std::string& scenario, const Pose& T_og,
+                                    const std::vector<ExecutionResult>& results) {
+  nlohmann::json trials = nlohmann::json::array();
+  for (const ExecutionTrial& t : numbered(results)) trials.push_back(toJson(kTrialColumns, t));
+  return {{"scenario", scenario}, {"grasp", poseJson(T_og)}, {"trials", trials}};
+}
+
+std::string traceCsv(const std::vector<TraceRow>& rows) { return csvTable(kTraceColumns, rows); }
 
 std::vector<ExecutionResult> executeTrials(const ExecutionBatchArgs& args) {
   std::vector<ExecutionResult> results;
@@ -95,11 +103,8 @@ std::vector<ExecutionResult> executeTrials(const ExecutionBatchArgs& args) {
   TovData plan(setup.chain, setup.model);  // the planned joint path, for the render overlays
   evaluateTov(setup.chain, setup.model, plan, T_og, setup.seed_q);
 
-  std::string trials_csv = kTrialsHeader;
-  nlohmann::json summary;
-  summary["scenario"] = sc.name;
-  summary["grasp"] = poseJson(T_og);
-  summary["trials"] = nlohmann::json::array();
+  std::vector<double> wall;  // s per trial: timing.json, so that the other files are the same every run
+  const auto batch_start = std::chrono::steady_clock::now();
   for (int k = 0; k < args.trials; ++k) {
     std::vector<TraceRow> trace;
     std::unique_ptr<TrialRenderer> renderer;
@@ -111,20 +116,18 @@ std::vector<ExecutionResult> executeTrials(const ExecutionBatchArgs& args) {
                      sc.execution.controller, &trace,
                      renderer ? StepObserver([&](const mjData* d, double t) { renderer->observe(d, t); })
                               : StepObserver());
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (renderer) renderer->finish(data);
-    trials_csv += trialRow(k, r);
     results.push_back(r);
-    nlohmann::json j = resultJson(r);
-    j["trial"] = k;
-    j["wall_time"] = wall;
-    summary["trials"].push_back(j);
     writeFileAtomic(args.out_dir + "/trace_" + std::to_string(k) + ".csv", traceCsv(trace));
-    std::cerr << "trial " << k + 1 << "/" << args.trials << ": " << r.reason << " (" << wall << " s)\n";
+    std::cerr << "trial " << k + 1 << "/" << args.trials << ": " << r.reason << " (" << wall.back() << " s)\n";
   }
-  writeFileAtomic(args.out_dir + "/trials.csv", trials_csv);
-  writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
-  std::cerr << "wrote " << args.out_dir << "/{trials.csv,summary.json,trace_*.csv}\n";
+  const double batch_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - batch_start).count();
+  writeFileAtomic(args.out_dir + "/trials.csv", executionTrialsCsv(results));
+  writeFileAtomic(args.out_dir + "/summary.json", executionSummaryJson(sc.name, T_og, results).dump(2) + "\n");
+  const nlohmann::json timing = {{"wall_s", batch_wall}, {"trial_wall_s", wall}};
+  writeFileAtomic(args.out_dir + "/timing.json", timing.dump(2) + "\n");
+  std::cerr << "wrote " << args.out_dir << "/{trials.csv,summary.json,timing.json,trace_*.csv}\n";
   return results;
 }
 

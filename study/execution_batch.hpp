@@ -1,12 +1,15 @@
 // Execution trials of a scenario in MuJoCo (no operator: the slave alone carries out a given
 // grasp along the post-grasp path), with per-trial CSV, a JSON summary, a time trace per trial
 // and, optionally, a video and a still per trial:
-//   OUT/trials.csv, OUT/summary.json, OUT/trace_<k>.csv
+//   OUT/trials.csv, OUT/summary.json, OUT/trace_<k>.csv  the same bytes every run
+//   OUT/timing.json                                      the wall times of this run
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "sim/execution.hpp"
 
@@ -22,6 +25,14 @@ struct ExecutionBatchArgs {
 
 /// Runs the trials and writes their results; throws on bad input (ConfigError, ModelError).
 std::vector<ExecutionResult> executeTrials(const ExecutionBatchArgs& args);
+
+/// trials.csv: a row per trial (trial k is results[k]).
+std::string executionTrialsCsv(const std::vector<ExecutionResult>& results);
+
+/// summary.json: the scenario's name, the grasp, and per trial the quantities of trials.csv (keys
+/// without the unit suffixes).
+nlohmann::json executionSummaryJson(const std::string& scenario, const Pose& T_og,
+                                    const std::vector<ExecutionResult>& results);
 
 /// An execution trace as CSV (time, phase, s, joints, TCP / planned / object poses, errors).
 std::string traceCsv(const std::vector<TraceRow>& rows);

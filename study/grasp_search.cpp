@@ -12,7 +12,7 @@
 #include <Eigen/SVD>
 
 #include "core/units.hpp"
-#include "study/csv.hpp"
+#include "study/columns.hpp"
 
 namespace tov {
 
@@ -275,51 +275,67 @@ std::vector<SweepRow> runSweep(const SweepSpec& spec, const std::function<void(i
   return rows;
 }
 
-std::string sweepCsv(const std::vector<SweepRow>& rows) {
+namespace {
+
+bool intuitiveFeasible(const SweepRow& r) { return r.intuitive.feasible; }
+bool optimumScored(const SweepRow& r) { return r.optimum.feasible; }
+/// The optimum was found and its path is feasible.
+bool optimumFeasible(const SweepRow& r) { return r.optimum_found && r.optimum.feasible; }
+bool bothFeasible(const SweepRow& r) { return optimumFeasible(r) && r.intuitive.feasible; }
+bool seeded(const SweepRow& r) { return r.seeded; }
+
+/// Numbers in one cell, space-separated, with `precision` significant digits.
+template <class V>
+std::string spaced(const V& values, int precision) {
   std::ostringstream o;
-  o.precision(10);
-  o << "path,rotation_deg,x,y,yaw_deg,seeded,intuitive_admissible,intuitive_feasible,intuitive_reason,intuitive_H,"
-       "intuitive_jvi,intuitive_sigma_min,optimum_found,optimum_feasible,optimum_H,optimum_jvi,optimum_sigma_min,"
-       "optimum_grasp,reduction_H_pct,reduction_jvi_pct,evaluations,seed_q_deg,along_sigma_min,graspable_along\n";
-  auto metrics = [&](const GraspScore& s) {
-    if (s.feasible)
-      o << s.H << "," << s.joint_velocity_integral << "," << s.min_singular_value;
-    else
-      o << ",,";
-  };
-  for (const SweepRow& r : rows) {
-    o << csvQuote(r.label) << "," << r.rotation_deg << "," << r.x << "," << r.y << "," << r.yaw_deg << ","
-      << r.seeded << "," << r.intuitive.admissible << "," << r.intuitive.feasible << ","
-      << csvQuote(r.intuitive.reason) << ",";
-    metrics(r.intuitive);
-    const bool opt = r.optimum_found && r.optimum.feasible;
-    o << "," << r.optimum_found << "," << opt << ",";
-    metrics(r.optimum);
-    o << ",";
-    if (opt) {
-      const Pose7 g = poseToArray(r.T_og_optimum);
-      std::ostringstream gs;
-      gs.precision(6);
-      for (int i = 0; i < 7; ++i) gs << (i ? " " : "") << g[i];
-      o << csvQuote(gs.str());
-    }
-    o << ",";
-    if (opt && r.intuitive.feasible) {
-      o << 100.0 * (1.0 - r.optimum.H / r.intuitive.H) << ","
-        << 100.0 * (1.0 - r.optimum.joint_velocity_integral / r.intuitive.joint_velocity_integral);
-    } else {
-      o << ",";
-    }
-    o << "," << r.evaluations << ",";
-    if (r.seeded) {
-      std::ostringstream qs;
-      qs.precision(8);
-      for (int i = 0; i < r.q_seed.size(); ++i) qs << (i ? " " : "") << radToDeg(r.q_seed[i]);
-      o << csvQuote(qs.str());
-    }
-    o << "," << r.along_sigma_min << "," << r.graspable_along << "\n";
-  }
+  o.precision(precision);
+  for (int i = 0; i < static_cast<int>(values.size()); ++i) o << (i ? " " : "") << values[i];
   return o.str();
 }
+
+const Columns<SweepRow> kSweepColumns = {
+    field<&SweepRow::label>("path").quote(),
+    field<&SweepRow::rotation_deg>("rotation_deg"),
+    field<&SweepRow::x>("x"),
+    field<&SweepRow::y>("y"),
+    field<&SweepRow::yaw_deg>("yaw_deg"),
+    field<&SweepRow::seeded>("seeded"),
+    field<&SweepRow::intuitive, &GraspScore::admissible>("intuitive_admissible"),
+    field<&SweepRow::intuitive, &GraspScore::feasible>("intuitive_feasible"),
+    field<&SweepRow::intuitive, &GraspScore::reason>("intuitive_reason").quote(),
+    field<&SweepRow::intuitive, &GraspScore::H>("intuitive_H").when(intuitiveFeasible),
+    field<&SweepRow::intuitive, &GraspScore::joint_velocity_integral>("intuitive_jvi").when(intuitiveFeasible),
+    field<&SweepRow::intuitive, &GraspScore::min_singular_value>("intuitive_sigma_min").when(intuitiveFeasible),
+    field<&SweepRow::optimum_found>("optimum_found"),
+    {"optimum_feasible", nullptr, [](const SweepRow& r) -> Cell { return optimumFeasible(r); }},
+    field<&SweepRow::optimum, &GraspScore::H>("optimum_H").when(optimumScored),
+    field<&SweepRow::optimum, &GraspScore::joint_velocity_integral>("optimum_jvi").when(optimumScored),
+    field<&SweepRow::optimum, &GraspScore::min_singular_value>("optimum_sigma_min").when(optimumScored),
+    Column<SweepRow>{"optimum_grasp", nullptr,
+                     [](const SweepRow& r) -> Cell { return spaced(poseToArray(r.T_og_optimum), 6); }}
+        .when(optimumFeasible)
+        .quote(),
+    Column<SweepRow>{"reduction_H_pct", nullptr,
+                     [](const SweepRow& r) -> Cell { return 100.0 * (1.0 - r.optimum.H / r.intuitive.H); }}
+        .when(bothFeasible),
+    Column<SweepRow>{"reduction_jvi_pct", nullptr,
+                     [](const SweepRow& r) -> Cell {
+                       return 100.0 * (1.0 - r.optimum.joint_velocity_integral / r.intuitive.joint_velocity_integral);
+                     }}
+        .when(bothFeasible),
+    field<&SweepRow::evaluations>("evaluations"),
+    Column<SweepRow>{"seed_q_deg", nullptr,
+                     [](const SweepRow& r) -> Cell {
+                       return spaced(r.q_seed.unaryExpr([](double q) { return radToDeg(q); }), 8);
+                     }}
+        .when(seeded)
+        .quote(),
+    field<&SweepRow::along_sigma_min>("along_sigma_min"),
+    field<&SweepRow::graspable_along>("graspable_along"),
+};
+
+}  // namespace
+
+std::string sweepCsv(const std::vector<SweepRow>& rows) { return csvTable(kSweepColumns, rows); }
 
 }  // namespace tov

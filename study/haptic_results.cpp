@@ -1,24 +1,14 @@
 #include "study/haptic_results.hpp"
 
-#include "study/csv.hpp"
-
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <stdexcept>
+
+#include "study/columns.hpp"
 
 namespace tov {
 
 namespace {
-
-void poseColumns(std::ostream& out, const char* prefix) {
-  for (const char* c : {"x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"}) out << "," << prefix << "_" << c;
-}
-
-void sixColumns(std::ostream& out, const char* prefix, const char* const units[2]) {
-  const char* names[6] = {"x", "y", "z", "rx", "ry", "rz"};
-  for (int i = 0; i < 6; ++i) out << "," << prefix << "_" << names[i] << "_" << units[i < 3 ? 0 : 1];
-}
 
 nlohmann::json statsJson(const Stats& s) {
   if (s.n == 0) return {{"n", 0}, {"mean", nullptr}, {"std", nullptr}, {"ci95", nullptr}};
@@ -36,11 +26,69 @@ double t975(int dof) {
   return z + (z * z * z + z) / (4.0 * dof);
 }
 
-const char* kTrialsHeader =
-    "trial,condition,status,operator_closed,approach_time_s,admissible,admissibility,feasible,executed,grasped,"
-    "arrived,reason,H,joint_velocity_integral_rad,min_singular_value,cue_saturated_fraction,mean_joint_speed_rad_s,"
-    "peak_joint_speed_rad_s,max_tcp_error_m,max_slip_position_m,final_position_error_m,grasp_x_m,grasp_y_m,"
-    "grasp_z_m,grasp_qw,grasp_qx,grasp_qy,grasp_qz\n";
+Cell conditionCell(const TrialRecord& r) { return std::string(conditionName(r.condition)); }
+
+void readCondition(TrialRecord& r, const nlohmann::json& j) {
+  const std::string c = j.get<std::string>();
+  if (c != "guided" && c != "unguided") throw std::runtime_error("bad condition '" + c + "'");
+  r.condition = c == "guided" ? CueCondition::kGuided : CueCondition::kUnguided;
+}
+
+bool feasible(const TrialRecord& r) { return r.feasible; }
+bool executed(const TrialRecord& r) { return r.executed; }
+
+/// trials.csv's columns, and the record file's keys but csv_row.
+const Columns<TrialRecord> kRecordColumns = {
+    field<&TrialRecord::trial>("trial", "trial"),
+    {"condition", "condition", conditionCell, readCondition},
+    field<&TrialRecord::status>("status", "status"),
+    field<&TrialRecord::operator_closed>("operator_closed", "operator_closed"),
+    field<&TrialRecord::approach_time>("approach_time_s", "approach_time"),
+    field<&TrialRecord::admissible>("admissible", "admissible"),
+    field<&TrialRecord::admissibility>("admissibility"),
+    field<&TrialRecord::feasible>("feasible", "feasible"),
+    field<&TrialRecord::executed>("executed", "executed"),
+    field<&TrialRecord::grasped>("grasped"),
+    field<&TrialRecord::arrived>("arrived", "arrived"),
+    field<&TrialRecord::reason>("reason", "reason").quote(),
+    field<&TrialRecord::H>("H", "H").when(feasible),
+    field<&TrialRecord::joint_velocity_integral>("joint_velocity_integral_rad", "joint_velocity_integral")
+        .when(feasible),
+    field<&TrialRecord::min_singular_value>("min_singular_value").when(feasible),
+    field<&TrialRecord::cue_saturated_fraction>("cue_saturated_fraction"),
+    field<&TrialRecord::mean_joint_speed>("mean_joint_speed_rad_s", "mean_joint_speed").when(executed),
+    field<&TrialRecord::peak_joint_speed>("peak_joint_speed_rad_s").when(executed),
+    field<&TrialRecord::max_tcp_error>("max_tcp_error_m").when(executed),
+    field<&TrialRecord::max_slip_position>("max_slip_position_m").when(executed),
+    field<&TrialRecord::final_position_error>("final_position_error_m").when(executed),
+    field<&TrialRecord::grasp>("grasp", "grasp").run(kPoseCells),
+};
+
+/// The record file's key of the trial's row: the values without a key of their own are in it.
+constexpr const char* kCsvRowKey = "csv_row";
+
+constexpr const char* kTwistCells[] = {"_x_m_s", "_y_m_s", "_z_m_s", "_rx_rad_s", "_ry_rad_s", "_rz_rad_s"};
+constexpr const char* kGradCells[] = {"_x_per_m", "_y_per_m", "_z_per_m", "_rx_per_rad", "_ry_per_rad", "_rz_per_rad"};
+constexpr const char* kWrenchCells[] = {"_x_N", "_y_N", "_z_N", "_rx_Nm", "_ry_Nm", "_rz_Nm"};
+
+bool cueFeasible(const HapticTraceRow& r) { return r.feasible; }
+
+const Columns<HapticTraceRow> kHapticTraceColumns = {
+    field<&HapticTraceRow::t>("t_s"),
+    field<&HapticTraceRow::master>("master").run(kPoseCells),
+    field<&HapticTraceRow::master_twist>("master_twist").run(kTwistCells),
+    field<&HapticTraceRow::tcp>("tcp").run(kPoseCells),
+    field<&HapticTraceRow::grasp>("grasp").run(kPoseCells),
+    field<&HapticTraceRow::feasible>("feasible"),
+    field<&HapticTraceRow::H>("H").when(cueFeasible),
+    field<&HapticTraceRow::joint_velocity_integral>("joint_velocity_integral_rad").when(cueFeasible),
+    field<&HapticTraceRow::limit_penalty>("limit_penalty").when(cueFeasible),
+    field<&HapticTraceRow::grad>("grad").run(kGradCells),
+    field<&HapticTraceRow::cue>("cue").run(kWrenchCells),
+    field<&HapticTraceRow::saturated>("cue_saturated"),
+    field<&HapticTraceRow::operator_phase>("operator_phase"),
+    field<&HapticTraceRow::target>("target").run(kPoseCells),
+};
 
 }  // namespace
 
@@ -60,127 +108,54 @@ Stats stats(const std::vector<double>& v) {
 }
 
 TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& r, bool executes) {
+  const ExecutionResult& e = r.execution;
   TrialRecord rec;
   rec.trial = job.trial;
   rec.condition = job.condition;
-  rec.reason = r.reason;
   rec.operator_closed = r.operator_closed;
+  rec.approach_time = r.approach_time;
   rec.admissible = r.admissibility.admissible();
+  rec.admissibility = graspFaultName(r.admissibility.fault);
   rec.feasible = r.feasible;
   rec.executed = r.executed;
-  rec.arrived = r.execution.arrived;
+  rec.grasped = e.grasped;
+  rec.arrived = e.arrived;
+  rec.reason = r.reason;
   rec.H = r.H;
   rec.joint_velocity_integral = r.joint_velocity_integral;
-  rec.mean_joint_speed = r.execution.mean_joint_speed;
-  rec.approach_time = r.approach_time;
+  rec.min_singular_value = r.min_singular_value;
+  rec.cue_saturated_fraction = r.cue_ticks > 0 ? static_cast<double>(r.saturated_ticks) / r.cue_ticks : 0.0;
+  rec.mean_joint_speed = e.mean_joint_speed;
+  rec.peak_joint_speed = e.peak_joint_speed;
+  rec.max_tcp_error = e.max_tcp_error;
+  rec.max_slip_position = e.max_slip_position;
+  rec.final_position_error = e.final_position_error;
   rec.grasp = poseToArray(r.T_og);
   const bool error = r.reason.rfind("error:", 0) == 0;
-  const bool ok = executes ? (r.executed && r.execution.arrived) : (rec.admissible && r.feasible);
+  const bool ok = executes ? (r.executed && e.arrived) : (rec.admissible && r.feasible);
   rec.status = error ? "error" : ok ? "ok" : "failed";
-
-  const ExecutionResult& e = r.execution;
-  std::ostringstream out;
-  out.precision(10);
-  out << job.trial << "," << conditionName(job.condition) << "," << rec.status << "," << r.operator_closed << ","
-      << r.approach_time << "," << rec.admissible << "," << graspFaultName(r.admissibility.fault) << "," << r.feasible
-      << "," << r.executed << "," << e.grasped << "," << e.arrived << "," << csvQuote(r.reason) << ",";
-  if (r.feasible) out << r.H << "," << r.joint_velocity_integral << "," << r.min_singular_value;
-  else out << ",,";
-  out << "," << (r.cue_ticks > 0 ? static_cast<double>(r.saturated_ticks) / r.cue_ticks : 0.0) << ",";
-  if (r.executed)
-    out << e.mean_joint_speed << "," << e.peak_joint_speed << "," << e.max_tcp_error << "," << e.max_slip_position
-        << "," << e.final_position_error;
-  else out << ",,,,";
-  for (double v : rec.grasp) out << "," << v;
-  out << "\n";
-  rec.csv_row = out.str();
   return rec;
 }
 
 nlohmann::json recordJson(const TrialRecord& r) {
-  return {{"trial", r.trial},
-          {"condition", conditionName(r.condition)},
-          {"status", r.status},
-          {"reason", r.reason},
-          {"operator_closed", r.operator_closed},
-          {"admissible", r.admissible},
-          {"feasible", r.feasible},
-          {"executed", r.executed},
-          {"arrived", r.arrived},
-          {"H", r.H},
-          {"joint_velocity_integral", r.joint_velocity_integral},
-          {"mean_joint_speed", r.mean_joint_speed},
-          {"approach_time", r.approach_time},
-          {"grasp", r.grasp},
-          {"csv_row", r.csv_row}};
+  nlohmann::json j = toJson(kRecordColumns, r);
+  j[kCsvRowKey] = csvRow(kRecordColumns, r);
+  return j;
 }
 
 TrialRecord recordFromJson(const nlohmann::json& j) {
   try {
-    TrialRecord r;
-    r.trial = j.at("trial").get<int>();
-    const std::string c = j.at("condition").get<std::string>();
-    if (c != "guided" && c != "unguided") throw std::runtime_error("bad condition '" + c + "'");
-    r.condition = c == "guided" ? CueCondition::kGuided : CueCondition::kUnguided;
-    r.status = j.at("status").get<std::string>();
-    r.reason = j.at("reason").get<std::string>();
-    r.operator_closed = j.at("operator_closed").get<bool>();
-    r.admissible = j.at("admissible").get<bool>();
-    r.feasible = j.at("feasible").get<bool>();
-    r.executed = j.at("executed").get<bool>();
-    r.arrived = j.at("arrived").get<bool>();
-    r.H = j.at("H").get<double>();
-    r.joint_velocity_integral = j.at("joint_velocity_integral").get<double>();
-    r.mean_joint_speed = j.at("mean_joint_speed").get<double>();
-    r.approach_time = j.at("approach_time").get<double>();
-    r.grasp = j.at("grasp").get<Pose7>();
-    r.csv_row = j.at("csv_row").get<std::string>();
+    TrialRecord r = fromJson(kRecordColumns, j);
+    readCsvOnly(kRecordColumns, j.at(kCsvRowKey).get<std::string>(), r);
     return r;
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const std::exception& e) {
     throw std::runtime_error(std::string("malformed trial record: ") + e.what());
   }
 }
 
-std::string trialsCsv(const std::vector<TrialRecord>& records) {
-  std::string out = kTrialsHeader;
-  for (const TrialRecord& r : records) out += r.csv_row;
-  return out;
-}
+std::string trialsCsv(const std::vector<TrialRecord>& records) { return csvTable(kRecordColumns, records); }
 
-std::string hapticTraceCsv(const std::vector<HapticTraceRow>& rows) {
-  static const char* const kTwist[2] = {"m_s", "rad_s"};
-  static const char* const kGrad[2] = {"per_m", "per_rad"};
-  static const char* const kWrench[2] = {"N", "Nm"};
-  std::ostringstream out;
-  out.precision(10);
-  out << "t_s";
-  poseColumns(out, "master");
-  sixColumns(out, "master_twist", kTwist);
-  poseColumns(out, "tcp");
-  poseColumns(out, "grasp");
-  out << ",feasible,H,joint_velocity_integral_rad,limit_penalty";
-  sixColumns(out, "grad", kGrad);
-  sixColumns(out, "cue", kWrench);
-  out << ",cue_saturated,operator_phase";
-  poseColumns(out, "target");
-  out << "\n";
-  for (const HapticTraceRow& r : rows) {
-    out << r.t;
-    for (double v : r.master) out << "," << v;
-    for (int i = 0; i < 6; ++i) out << "," << r.master_twist[i];
-    for (double v : r.tcp) out << "," << v;
-    for (double v : r.grasp) out << "," << v;
-    out << "," << r.feasible << ",";
-    if (r.feasible) out << r.H << "," << r.joint_velocity_integral << "," << r.limit_penalty;
-    else out << ",,";
-    for (int i = 0; i < 6; ++i) out << "," << r.grad[i];
-    for (int i = 0; i < 6; ++i) out << "," << r.cue[i];
-    out << "," << r.saturated << "," << r.operator_phase;
-    for (double v : r.target) out << "," << v;
-    out << "\n";
-  }
-  return out.str();
-}
+std::string hapticTraceCsv(const std::vector<HapticTraceRow>& rows) { return csvTable(kHapticTraceColumns, rows); }
 
 nlohmann::json hapticSummaryJson(const std::vector<TrialRecord>& records) {
   nlohmann::json conditions = nlohmann::json::object();

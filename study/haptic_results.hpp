@@ -17,6 +17,10 @@
 
 namespace tov {
 
+/// What trials.csv shows of a trial; the JSON record holds the fields with a JSON key
+/// (haptic_results.cpp lists them) and the trial's row of trials.csv, which keeps the others (to its
+/// 10 significant digits). A value that does not exist is 0 here (the trial leaves it so) and an
+/// empty cell in trials.csv.
 struct TrialRecord {
   int trial = 0;
   CueCondition condition = CueCondition::kGuided;
@@ -24,16 +28,26 @@ struct TrialRecord {
   /// trial ran; the grasp was inadmissible, infeasible, not grasped or did not arrive), "error"
   /// (the trial could not run; reason says why).
   std::string status;
+  bool operator_closed = false;
+  double approach_time = 0.0;  ///< s
+  bool admissible = false;
+  std::string admissibility;  ///< the grasp's fault (graspFaultName)
+  bool feasible = false, executed = false, grasped = false, arrived = false;
   std::string reason;
-  bool operator_closed = false, admissible = false, feasible = false, executed = false, arrived = false;
-  double H = 0.0, joint_velocity_integral = 0.0, mean_joint_speed = 0.0, approach_time = 0.0;
+  /// The chosen grasp's TOV: H, the joint-velocity integral (rad) and the smallest singular value.
+  double H = 0.0, joint_velocity_integral = 0.0, min_singular_value = 0.0;
+  double cue_saturated_fraction = 0.0;  ///< of the ticks with a cue
+  /// Measured in the execution: mean and peak joint speed (rad/s), the largest TCP error and
+  /// object slip, and the object's final position error (m).
+  double mean_joint_speed = 0.0, peak_joint_speed = 0.0, max_tcp_error = 0.0, max_slip_position = 0.0,
+         final_position_error = 0.0;
   Pose7 grasp{};
-  std::string csv_row;  ///< this trial's row of trials.csv (with its newline)
 };
 
 TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& result, bool executes);
+/// The job's record file (jobs/<trial>_<condition>.json).
 nlohmann::json recordJson(const TrialRecord& r);
-/// Throws std::runtime_error on a malformed record.
+/// Throws std::runtime_error on a malformed record, or one whose row is not its fields'.
 TrialRecord recordFromJson(const nlohmann::json& j);
 
 /// The header and the records' rows, in the records' order.

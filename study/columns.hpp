@@ -1,0 +1,260 @@
+// The column table of a result record: a record type lists its columns once, and its CSV header,
+// its CSV rows, its JSON object and the JSON's read-back (resume, merge) are all made from that
+// list, so a quantity cannot be in one file and missing from the other, nor in one place in a
+// header and in another in its rows.
+//
+// A column has a CSV name with the unit suffix ("max_tcp_error_m") and a JSON key without it
+// ("max_tcp_error"), either null where the quantity is not in that file, and reads its value from
+// a record. A run of numbers (a pose, joint angles, a twist) is one column: CSV cells named by the
+// column's name and one suffix each, one JSON array. The CSV writes numbers as a stream with
+// precision(10) does, booleans as 1 / 0, and text as it is or quoted; the JSON is nlohmann's.
+// Where a value does not exist (H of an infeasible grasp), the column's `exists` says so and its
+// CSV cells are empty; the JSON keeps the record's field as it is (never NaN), so a record reads
+// back exactly.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "study/csv.hpp"
+
+namespace tov {
+
+/// A run of numbers inside a record (a pose, a joint vector), read in place.
+struct Numbers {
+  const double* data = nullptr;
+  int size = 0;
+};
+
+/// One column's value in one record.
+using Cell = std::variant<bool, int, double, std::string, Numbers>;
+
+/// The name suffixes of a pose's seven cells: the position (m), then the unit quaternion.
+inline constexpr const char* kPoseCells[] = {"_x_m", "_y_m", "_z_m", "_qw", "_qx", "_qy", "_qz"};
+
+template <class R>
+struct Column {
+  const char* csv = nullptr;   ///< header name; of a run, its cells' prefix; null: not in the CSV
+  const char* json = nullptr;  ///< key; null: not in the JSON
+  Cell (*get)(const R&) = nullptr;
+  /// Sets the record's field from its JSON value; null: a computed column, never read back.
+  void (*read)(R&, const nlohmann::json&) = nullptr;
+  bool (*exists)(const R&) = nullptr;     ///< false: empty CSV cells; null: the value always exists
+  const char* const* suffixes = nullptr;  ///< a run's cell names, csv + suffix; null: one cell
+  int cells = 1;                          ///< CSV cells of an empty value (a run: its suffixes)
+  bool quoted = false;                    ///< text CSV-quoted (free text may hold commas)
+
+  /// This column, its CSV cells empty where `e` is false.
+  Column when(bool (*e)(const R&)) const {
+    Column c = *this;
+    c.exists = e;
+    return c;
+  }
+  /// This column as a run of CSV cells named csv + suffix, one per number.
+  template <size_t N>
+  Column run(const char* const (&names)[N]) const {
+    Column c = *this;
+    c.suffixes = names;
+    c.cells = static_cast<int>(N);
+    return c;
+  }
+  /// This text column, CSV-quoted.
+  Column quote() const {
+    Column c = *this;
+    c.quoted = true;
+    return c;
+  }
+};
+
+template <class R>
+using Columns = std::vector<Column<R>>;
+
+namespace columns_detail {
+
+template <class M>
+struct MemberOf;
+template <class R, class T>
+struct MemberOf<T R::*> {
+  using Record = R;
+};
+
+inline Cell cellOf(bool v) { return v; }
+inline Cell cellOf(int v) { return v; }
+inline Cell cellOf(double v) { return v; }
+inline Cell cellOf(const std::string& v) { return v; }
+template <size_t N>
+Cell cellOf(const std::array<double, N>& v) {
+  return Numbers{v.data(), static_cast<int>(N)};
+}
+template <class D>
+Cell cellOf(const Eigen::PlainObjectBase<D>& v) {
+  return Numbers{v.data(), static_cast<int>(v.size())};
+}
+
+template <class R>
+void writeRow(std::ostream& out, const Columns<R>& columns, const R& r) {
+  bool first = true;
+  auto cell = [&]() -> std::ostream& {
+    if (!first) out << ',';
+    first = false;
+    return out;
+  };
+  for (const Column<R>& c : columns) {
+    if (!c.csv) continue;
+    if (c.exists && !c.exists(r)) {
+      for (int i = 0; i < c.cells; ++i) cell();
+      continue;
+    }
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, Numbers>) {
+            for (int i = 0; i < v.size; ++i) cell() << v.data[i];
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            cell() << (c.quoted ? csvQuote(v) : v);
+          } else {
+            cell() << v;
+          }
+        },
+        c.get(r));
+  }
+  out << '\n';
+}
+
+inline double csvNumber(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+    throw std::runtime_error("'" + text + "' is not a finite number");
+  return v;
+}
+
+/// The JSON value of a column's `n` CSV cells from fields[at], of the kind `like` is.
+inline nlohmann::json cellsJson(const std::vector<std::string>& fields, size_t at, int n, const Cell& like,
+                                bool quoted) {
+  const std::string& f = fields[at];
+  return std::visit(
+      [&](const auto& v) -> nlohmann::json {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, Numbers>) {
+          nlohmann::json a = nlohmann::json::array();
+          for (int i = 0; i < n; ++i) a.push_back(csvNumber(fields[at + i]));
+          return a;
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          return quoted ? csvUnquote(f) : f;
+        } else if constexpr (std::is_same_v<T, bool>) {
+          return f == "1";
+        } else {
+          return static_cast<T>(csvNumber(f));
+        }
+      },
+      like);
+}
+
+}  // namespace columns_detail
+
+/// The column of the field r.*First.*Rest... (a member, or a member's member) with CSV name `csv`
+/// and JSON key `json`, read back from the JSON (but for Eigen vectors, which only traces hold).
+template <auto First, auto... Rest>
+Column<typename columns_detail::MemberOf<decltype(First)>::Record> field(const char* csv,
+                                                                        const char* json = nullptr) {
+  using R = typename columns_detail::MemberOf<decltype(First)>::Record;
+  using T = std::decay_t<decltype(((std::declval<R&>().*First) .* ... .* Rest))>;
+  Column<R> c;
+  c.csv = csv;
+  c.json = json;
+  c.get = [](const R& r) { return columns_detail::cellOf(((r.*First) .* ... .* Rest)); };
+  if constexpr (!std::is_base_of_v<Eigen::EigenBase<T>, T>)
+    c.read = [](R& r, const nlohmann::json& j) { ((r.*First) .* ... .* Rest) = j.get<T>(); };
+  return c;
+}
+
+/// The header line (with its newline).
+template <class R>
+std::string csvHeader(const Columns<R>& columns) {
+  std::string header;
+  for (const Column<R>& c : columns) {
+    if (!c.csv) continue;
+    for (int i = 0; i < c.cells; ++i)
+      header += (header.empty() ? "" : ",") + std::string(c.csv) + (c.suffixes ? c.suffixes[i] : "");
+  }
+  return header + "\n";
+}
+
+/// One record's row (with its newline).
+template <class R>
+std::string csvRow(const Columns<R>& columns, const R& r) {
+  std::ostringstream out;
+  out.precision(10);
+  columns_detail::writeRow(out, columns, r);
+  return out.str();
+}
+
+/// The header and a row per record.
+template <class R>
+std::string csvTable(const Columns<R>& columns, const std::vector<R>& records) {
+  std::ostringstream out;
+  out.precision(10);
+  out << csvHeader(columns);
+  for (const R& r : records) columns_detail::writeRow(out, columns, r);
+  return out.str();
+}
+
+/// The record as a JSON object: every column with a key.
+template <class R>
+nlohmann::json toJson(const Columns<R>& columns, const R& r) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const Column<R>& c : columns) {
+    if (!c.json) continue;
+    j[c.json] = std::visit(
+        [](const auto& v) -> nlohmann::json {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Numbers>)
+            return std::vector<double>(v.data, v.data + v.size);
+          else
+            return v;
+        },
+        c.get(r));
+  }
+  return j;
+}
+
+/// The record a JSON object holds: every column with a key and a reader; the others keep R's
+/// defaults. Throws nlohmann::json::exception on a missing key or a value of the wrong type.
+template <class R>
+R fromJson(const Columns<R>& columns, const nlohmann::json& j) {
+  R r;
+  for (const Column<R>& c : columns)
+    if (c.json && c.read) c.read(r, j.at(c.json));
+  return r;
+}
+
+/// Reads into `r`, from the row `row` csvRow wrote, the columns without a JSON key; `r` must hold
+/// the others already (`exists` may depend on them). Throws std::runtime_error unless `row` is
+/// the row `r` then writes.
+template <class R>
+void readCsvOnly(const Columns<R>& columns, const std::string& row, R& r) {
+  const bool newline = !row.empty() && row.back() == '\n';
+  const std::vector<std::string> fields = csvSplit(row.substr(0, row.size() - newline));
+  size_t at = 0;
+  for (const Column<R>& c : columns) {
+    if (!c.csv) continue;
+    if (at + c.cells > fields.size()) throw std::runtime_error("too few cells in the row");
+    if (!c.json && c.read && !(c.exists && !c.exists(r)))
+      c.read(r, columns_detail::cellsJson(fields, at, c.cells, c.get(r), c.quoted));
+    at += c.cells;
+  }
+  if (csvRow(columns, r) != row) throw std::runtime_error("the row is not the record's");
+}
+
+}  // namespace tov
