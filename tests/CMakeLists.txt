@@ -22,7 +22,7 @@ tov_layer_tests(tov_config_tests tov_config
 tov_layer_tests(tov_render_tests tov_render test_render.cpp)
 tov_layer_tests(tov_study_tests tov_study
   test_tov_feasibility.cpp test_haptic_trial.cpp test_scenarios_smoke.cpp test_mujoco_errors.cpp
-  test_grasp_optimizer.cpp)
+  test_grasp_optimizer.cpp test_records.cpp)
 
 # Allocation test in its own binary: it replaces the global operator new.
 tov_layer_tests(tov_alloc_tests tov_study test_no_allocation.cpp)

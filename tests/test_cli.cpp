@@ -299,6 +299,29 @@ TEST(CliRun, HapticTrialsGiveByteIdenticalCsvsWithOneAndTwoThreads) {
   EXPECT_EQ(summary["conditions"]["unguided"]["trials"], 1);
 }
 
+TEST(CliRun, ExecutionTwiceWritesTheSameFilesWithTheWallTimesInTiming) {
+  // Per process: another checkout's tests may run this test at the same time.
+  const auto base = std::filesystem::temp_directory_path() / ("tov_cli_run_twice_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(base);
+  for (const char* run : {"a", "b"}) {
+    const CliRun r = tovsim("run " + scenario("execute_T1.yaml") + " --trials 2 --out " + (base / run).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (const char* f : {"trials.csv", "summary.json", "trace_0.csv", "trace_1.csv"})
+    EXPECT_EQ(fileBytes(base / "a" / f), fileBytes(base / "b" / f)) << f;
+  const nlohmann::json summary = nlohmann::json::parse(fileBytes(base / "a" / "summary.json"));
+  ASSERT_EQ(summary["trials"].size(), 2u);
+  for (const nlohmann::json& t : summary["trials"]) EXPECT_FALSE(t.contains("wall_time")) << t.dump();
+  const nlohmann::json timing = nlohmann::json::parse(fileBytes(base / "a" / "timing.json"));
+  EXPECT_GT(timing["wall_s"].get<double>(), 0.0);
+  ASSERT_EQ(timing["trial_wall_s"].size(), 2u);
+  for (const nlohmann::json& w : timing["trial_wall_s"]) {
+    EXPECT_GT(w.get<double>(), 0.0);
+    EXPECT_LE(w.get<double>(), timing["wall_s"].get<double>());
+  }
+  std::filesystem::remove_all(base);
+}
+
 
 /// Runs `tovsim run` and fails the test on a non-zero exit.
 void runOk(const std::string& args) {
