@@ -1,7 +1,6 @@
 // `tovsim run SCENARIO`: haptic trials (study/haptic_study.hpp: resumable, shardable) if the
 // scenario has a `haptic` section and no --grasp is given, execution trials otherwise
 // (study/execution_batch.hpp).
-#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <optional>
@@ -17,15 +16,11 @@ namespace tov {
 namespace {
 
 struct RunArgs {
-  std::string scenario;
+  /// Haptic trials: the batch, but for its shard (below). Execution trials: its scenario, out_dir,
+  /// trials and render.
+  StudyArgs study;
   std::optional<std::string> grasp;  ///< "x y z qw qx qy qz"; default: the scenario's grasp
-  std::string out_dir = "out/run";
-  int trials = 1;
-  std::uint64_t seed = 1;  ///< haptic trials: operator k is seeded from (seed, k)
-  int threads = 0;         ///< haptic trials: 0 = all cores
   std::optional<std::string> shard;  ///< haptic trials: "K/N" (default: Slurm's array task, or all)
-  bool render = false;
-  bool traces = true;  ///< haptic trials: write the per-trial traces
 };
 
 /// The shard of this run: --shard K/N, else a Slurm job array's task (SLURM_ARRAY_TASK_ID among
@@ -51,20 +46,14 @@ void shardFromArgs(const RunArgs& args, int& index, int& count) {
 
 int runRun(const RunArgs& args) {
   return guardedCommand([&] {
-    const Scenario sc = loadScenario(args.scenario);
+    const StudyArgs& s = args.study;
+    const Scenario sc = loadScenario(s.scenario);
     if (sc.haptic.present && !args.grasp) {
-      StudyArgs study;
-      study.scenario = args.scenario;
-      study.out_dir = args.out_dir;
-      study.trials = args.trials;
-      study.seed = args.seed;
-      study.threads = args.threads;
-      study.render = args.render;
-      study.traces = args.traces;
+      StudyArgs study = s;
       shardFromArgs(args, study.shard_index, study.shard_count);
       runStudy(study);
     } else
-      executeTrials({args.scenario, args.grasp, args.out_dir, args.trials, args.render});
+      executeTrials({s.scenario, args.grasp, s.out_dir, s.trials, s.render});
     return kExitOk;
   });
 }
@@ -76,23 +65,24 @@ Command addRunCommand(CLI::App& app) {
   auto no_traces = std::make_shared<bool>(false);
   CLI::App* cmd =
       app.add_subcommand("run", "trials in MuJoCo: haptic approach (if the scenario has one), grasp, post-grasp path");
-  cmd->add_option("scenario", args->scenario, "scenario YAML file with an 'execution' (and optionally 'haptic') section")
+  cmd->add_option("scenario", args->study.scenario,
+                  "scenario YAML file with an 'execution' (and optionally 'haptic') section")
       ->required();
   cmd->add_option("--grasp", args->grasp, "grasp T_og as \"x y z qw qx qy qz\" (m; default: the scenario's)");
-  cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();
-  cmd->add_option("--trials", args->trials, "number of trials")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "haptic trials: batch seed (operator k is seeded from it and k)")
+  cmd->add_option("--out", args->study.out_dir, "output folder")->capture_default_str();
+  cmd->add_option("--trials", args->study.trials, "number of trials")->capture_default_str();
+  cmd->add_option("--seed", args->study.seed, "haptic trials: batch seed (operator k is seeded from it and k)")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "haptic trials: worker threads (0: all cores)")
+  cmd->add_option("--threads", args->study.threads, "haptic trials: worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--shard", args->shard,
                   "haptic trials: run shard K of N (0 <= K < N: trials k with k % N == K); default: "
                   "SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT if set, else all");
-  cmd->add_flag("--render", args->render, "write a video and a still per trial");
+  cmd->add_flag("--render", args->study.render, "write a video and a still per trial");
   cmd->add_flag("--no-traces", *no_traces, "haptic trials: skip the per-trial trace files (large batches)");
   return {cmd, [args, no_traces] {
-            args->traces = !*no_traces;
+            args->study.traces = !*no_traces;
             return runRun(*args);
           }};
 }

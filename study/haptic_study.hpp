@@ -18,9 +18,9 @@ namespace tov {
 
 struct StudyArgs {
   std::string scenario;
-  std::string out_dir;
+  std::string out_dir = "out/run";  ///< `tovsim run`'s default
   int trials = 1;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;   ///< operator k is seeded from (seed, k)
   int threads = 0;          ///< 0: all cores
   int shard_index = 0;      ///< K of K/N, 0-based
   int shard_count = 1;      ///< N

@@ -155,17 +155,25 @@ nlohmann::json figure3(const std::string& dir, const std::string& out) {
           {"positions", kPositions}};
 }
 
+/// The batch of scenario i of experiment `name` into out/<name>/<label> (out/<name> for an
+/// experiment of one scenario); quiet, as reproduce reports each part itself.
+StudyArgs experimentBatch(const std::string& dir, const std::string& out, const std::string& name, size_t i = 0) {
+  StudyArgs args;
+  args.scenario = scenarioFile(dir, name, i);
+  const std::string label(experiment(name).scenarios.at(i).label);
+  args.out_dir = out + "/" + name + (label.empty() ? "" : "/" + label);
+  args.quiet = true;
+  return args;
+}
+
 /// Experiment 1 and the gradient ablation: the passive follower with the exact gradient's cue (the
 /// run of Fig. 4) and with the eq. (16) gradient's, for the same time; along the exact run, the
 /// angle between the two gradients at each traced grasp.
 nlohmann::json experiment1(const std::string& dir, const std::string& out, int threads) {
-  const std::string file = scenarioFile(dir, "exp1");
-  StudyArgs args;
-  args.scenario = file;
-  args.out_dir = out + "/exp1";
+  StudyArgs args = experimentBatch(dir, out, "exp1");
   args.threads = threads;
-  args.quiet = true;
   runStudy(args);
+  const std::string& file = args.scenario;
 
   Scenario paper_sc = loadScenario(file);
   paper_sc.haptic.cue_tov.gradient = GradientMethod::kPaper;
@@ -224,14 +232,10 @@ nlohmann::json experiment1(const std::string& dir, const std::string& out, int t
 std::vector<StudyArgs> experiment2Batches(const std::string& dir, const std::string& out, const std::string& sub,
                                           int trials, std::uint64_t seed, bool traces, bool render = false) {
   std::vector<StudyArgs> batches;
-  const Experiment& e = experiment(sub);
-  for (size_t i = 0; i < e.scenarios.size(); ++i) {
-    StudyArgs args;
-    args.scenario = scenarioFile(dir, sub, i);
-    args.out_dir = out + "/" + sub + "/" + std::string(e.scenarios[i].label);
+  for (size_t i = 0; i < experiment(sub).scenarios.size(); ++i) {
+    StudyArgs args = experimentBatch(dir, out, sub, i);
     args.trials = trials;
     args.seed = seed;
-    args.quiet = true;
     args.traces = traces;
     args.render = render;
     batches.push_back(args);

@@ -217,7 +217,8 @@ TEST(Records, TrialsCsvHasEveryColumnAndEmptyCellsForValuesThatDoNotExist) {
                {"grasp_z_m", "0.03"}, {"grasp_qw", "0.5"}, {"grasp_qx", "0.5"}, {"grasp_qy", "-0.5"},
                {"grasp_qz", "0.5"}});
   expectCells(row(csv, 1), 28,
-              {{"condition", "unguided"}, {"feasible", "0"}, {"executed", "0"}, {"admissibility", "collides_with_table"},
+              {{"condition", "unguided"}, {"feasible", "0"}, {"executed", "0"},
+               {"admissibility", "collides_with_table"},
                {"H", ""}, {"joint_velocity_integral_rad", ""}, {"min_singular_value", ""},
                {"cue_saturated_fraction", "0"}, {"mean_joint_speed_rad_s", ""}, {"peak_joint_speed_rad_s", ""},
                {"max_tcp_error_m", ""}, {"max_slip_position_m", ""}, {"final_position_error_m", ""},
