@@ -132,8 +132,8 @@ struct Batch {
   std::chrono::steady_clock::time_point start;
 };
 
-/// Loads the scenario, claims (or resumes) the folder and lists the jobs still to run.
-std::unique_ptr<Batch> prepareBatch(const StudyArgs& args) {
+/// Loads the batch's scenario (without traces if it skips them) and the cue's TOV model.
+std::unique_ptr<Batch> loadBatch(const StudyArgs& args) {
   if (args.trials < 1) throw ConfigError("--trials must be at least 1");
   Scenario loaded = loadScenario(args.scenario);
   if (!args.traces) {
@@ -147,55 +147,59 @@ std::unique_ptr<Batch> prepareBatch(const StudyArgs& args) {
   if (!sc.haptic.present) throw ConfigError(sc.file + ": no 'haptic' section: no haptic trials to run");
   b->cue_model = makeTovModel(*b->ex->path, sc.haptic.cue_tov);
   b->start = std::chrono::steady_clock::now();
-
-  // The batch this folder holds: a new one, or the same one to resume.
   b->batch = batchJson(sc, args);
   b->out = args.out_dir;
-  const fs::path& out = b->out;
-  const fs::path batch_file = out / "batch.json", jobs_dir = out / "jobs";
+  return b;
+}
+
+/// Claims the folder for the batch b.batch describes, or checks that it holds that batch already
+/// (a rerun resumes it). Throws ConfigError if it holds another.
+void claimFolder(const Batch& b) {
+  const fs::path batch_file = b.out / "batch.json";
   // Claimed exclusively (a temporary hard-linked into place: link() fails if the name exists), so
   // two runs started into one folder at once cannot both take it for a new batch.
-  fs::create_directories(out);
-  const fs::path claim = out / ("batch.json." + std::to_string(::getpid()) + ".tmp");
-  writeFileAtomic(claim.string(), b->batch.dump(2) + "\n");
+  fs::create_directories(b.out);
+  const fs::path claim = b.out / ("batch.json." + std::to_string(::getpid()) + ".tmp");
+  writeFileAtomic(claim.string(), b.batch.dump(2) + "\n");
   const bool claimed = ::link(claim.c_str(), batch_file.c_str()) == 0;
   const int link_error = errno;
   fs::remove(claim);
-  if (!claimed) {
-    if (link_error != EEXIST)
-      throw std::runtime_error(batch_file.string() + ": cannot create (" + std::strerror(link_error) + ")");
-    nlohmann::json existing;
-    try {
-      existing = nlohmann::json::parse(readText(batch_file));
-    } catch (const std::exception&) {
-      throw ConfigError(batch_file.string() + ": unreadable; remove it or choose another --out");
-    }
-    if (existing != b->batch)
-      throw ConfigError(args.out_dir + " holds another batch (" + existing.dump() +
-                        "); choose another --out or remove it");
+  if (claimed) return;
+  if (link_error != EEXIST)
+    throw std::runtime_error(batch_file.string() + ": cannot create (" + std::strerror(link_error) + ")");
+  nlohmann::json existing;
+  try {
+    existing = nlohmann::json::parse(readText(batch_file));
+  } catch (const std::exception&) {
+    throw ConfigError(batch_file.string() + ": unreadable; remove it or choose another --out");
   }
+  if (existing != b.batch)
+    throw ConfigError(b.args.out_dir + " holds another batch (" + existing.dump() +
+                      "); choose another --out or remove it");
+}
 
+/// This shard's jobs: those with a record in jobs/ are loaded (resumed), the others are to run.
+void planJobs(Batch& b) {
   std::vector<HapticJob> mine;
-  for (const HapticJob& job : hapticJobs(sc, args.trials))
-    if (job.trial % args.shard_count == args.shard_index) mine.push_back(job);
-  b->records.resize(mine.size());
+  for (const HapticJob& job : hapticJobs(b.ex->scenario(), b.args.trials))
+    if (job.trial % b.args.shard_count == b.args.shard_index) mine.push_back(job);
+  b.records.resize(mine.size());
   for (size_t i = 0; i < mine.size(); ++i) {
-    const fs::path f = jobs_dir / (jobStem(mine[i]) + ".json");
+    const fs::path f = b.out / "jobs" / (jobStem(mine[i]) + ".json");
     if (fs::exists(f)) {
       try {
-        b->records[i] = recordFromJson(nlohmann::json::parse(readText(f)));
-        ++b->outcome.resumed;
+        b.records[i] = recordFromJson(nlohmann::json::parse(readText(f)));
+        ++b.outcome.resumed;
         continue;
       } catch (const std::exception&) {
         // A damaged record (cannot happen with atomic writes, but a disk can fill): redo it.
       }
     }
-    b->todo.push_back(mine[i]);
-    b->todo_slot.push_back(i);
+    b.todo.push_back(mine[i]);
+    b.todo_slot.push_back(i);
   }
-  if (b->outcome.resumed > 0 && !args.quiet)
-    std::cerr << "resuming: " << b->outcome.resumed << " of " << mine.size() << " trials already done\n";
-  return b;
+  if (b.outcome.resumed > 0 && !b.args.quiet)
+    std::cerr << "resuming: " << b.outcome.resumed << " of " << mine.size() << " trials already done\n";
 }
 
 /// Runs job t of the batch in `d` (with its video, for a rendered batch); never throws.
@@ -238,34 +242,30 @@ void recordJob(Batch& b, size_t t, HapticTrialResult& r, double seconds) {
   }
 }
 
-/// Writes the batch's trials.csv, summary.json and timing.json from its records.
-StudyOutcome closeBatch(Batch& b, int threads) {
-  StudyOutcome& outcome = b.outcome;
-  outcome.ran = static_cast<int>(b.todo.size());
-  outcome.records = b.records;
-  writeFileAtomic((b.out / "trials.csv").string(), trialsCsv(b.records));
-  writeFileAtomic((b.out / "summary.json").string(), summaryFor(b.records, b.batch).dump(2) + "\n");
-  double simulated = 0.0;
-  for (const TrialRecord& r : b.records) simulated += r.approach_time;
-  const nlohmann::json timing = {{"wall_s", outcome.wall_seconds},
-                                 {"threads", threads},
-                                 {"ran", outcome.ran},
-                                 {"resumed", outcome.resumed},
-                                 {"approach_simulated_s", simulated}};
-  writeFileAtomic((b.out / "timing.json").string(), timing.dump(2) + "\n");
-  if (!b.args.quiet)
-    std::cerr << "wrote " << b.args.out_dir << "/{trials.csv,summary.json,trace_*,jobs/} (" << outcome.ran << " run, "
-              << outcome.resumed << " resumed) in " << outcome.wall_seconds << " s\n";
-  return outcome;
+/// trials.csv and summary.json of a batch (`batch`: its batch.json) from its records.
+void writeTables(const fs::path& out, const std::vector<TrialRecord>& records, const nlohmann::json& batch) {
+  writeFileAtomic((out / "trials.csv").string(), trialsCsv(records));
+  writeFileAtomic((out / "summary.json").string(), summaryFor(records, batch).dump(2) + "\n");
 }
 
-}  // namespace
+/// timing.json: this run's wall time on `threads` threads, the trials run and resumed, and the
+/// approach time simulated in all the records.
+void writeTiming(const Batch& b, int threads) {
+  double simulated = 0.0;
+  for (const TrialRecord& r : b.records) simulated += r.approach_time;
+  const nlohmann::json timing = {{"wall_s", b.outcome.wall_seconds},
+                                 {"threads", threads},
+                                 {"ran", b.outcome.ran},
+                                 {"resumed", b.outcome.resumed},
+                                 {"approach_simulated_s", simulated}};
+  writeFileAtomic((b.out / "timing.json").string(), timing.dump(2) + "\n");
+}
 
-std::vector<StudyOutcome> runStudies(const std::vector<StudyArgs>& studies, int threads) {
-  std::vector<std::unique_ptr<Batch>> batches;
-  for (const StudyArgs& args : studies) batches.push_back(prepareBatch(args));
-  // One list of (batch, job): rendered jobs first (the longest), then the others in order.
-  std::vector<std::pair<size_t, size_t>> jobs;
+/// Runs the batches' jobs through one pool of `threads` threads (0: all cores), rendered jobs
+/// first (the longest), then the others in order; returns the threads used. On SIGINT / SIGTERM
+/// the trials under way finish, no new one starts, and Interrupted is thrown.
+int runJobs(const std::vector<std::unique_ptr<Batch>>& batches, int threads) {
+  std::vector<std::pair<size_t, size_t>> jobs;  // (batch, job)
   for (int rendered = 1; rendered >= 0; --rendered)
     for (size_t b = 0; b < batches.size(); ++b)
       if (batches[b]->args.render == (rendered == 1))
@@ -296,6 +296,32 @@ std::vector<StudyOutcome> runStudies(const std::vector<StudyArgs>& studies, int 
                                  " trials, each kept in its folder's jobs/ (" + folders +
                                  "); run the same command again to resume");
   }
+  return n;
+}
+
+/// The finished batch's tables and timing, reported on stderr unless quiet.
+StudyOutcome closeBatch(Batch& b, int threads) {
+  StudyOutcome& outcome = b.outcome;
+  outcome.ran = static_cast<int>(b.todo.size());
+  outcome.records = b.records;
+  writeTables(b.out, b.records, b.batch);
+  writeTiming(b, threads);
+  if (!b.args.quiet)
+    std::cerr << "wrote " << b.args.out_dir << "/{trials.csv,summary.json,trace_*,jobs/} (" << outcome.ran << " run, "
+              << outcome.resumed << " resumed) in " << outcome.wall_seconds << " s\n";
+  return outcome;
+}
+
+}  // namespace
+
+std::vector<StudyOutcome> runStudies(const std::vector<StudyArgs>& studies, int threads) {
+  std::vector<std::unique_ptr<Batch>> batches;
+  for (const StudyArgs& args : studies) {
+    batches.push_back(loadBatch(args));
+    claimFolder(*batches.back());
+    planJobs(*batches.back());
+  }
+  const int n = runJobs(batches, threads);
   std::vector<StudyOutcome> outcomes;
   for (auto& b : batches) outcomes.push_back(closeBatch(*b, n));
   return outcomes;
@@ -370,8 +396,7 @@ void mergeStudies(const std::string& out_dir, const std::vector<std::string>& sh
   nlohmann::json batch = common;
   batch["shard"] = {0, 1};
   writeFileAtomic((out / "batch.json").string(), batch.dump(2) + "\n");
-  writeFileAtomic((out / "trials.csv").string(), trialsCsv(records));
-  writeFileAtomic((out / "summary.json").string(), summaryFor(records, batch).dump(2) + "\n");
+  writeTables(out, records, batch);
 }
 
 }  // namespace tov
