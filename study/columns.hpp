@@ -10,7 +10,8 @@
 // precision(10) does, booleans as 1 / 0, and text as it is or quoted; the JSON is nlohmann's.
 // Where a value does not exist (H of an infeasible grasp), the column's `exists` says so and its
 // CSV cells are empty; the JSON keeps the record's field as it is (never NaN), so a record reads
-// back exactly.
+// back exactly. A JSON record that holds its CSV row (jobs/*.json) reads the columns without a
+// JSON key back from that row (readCsvOnly).
 #pragma once
 
 #include <array>
@@ -48,11 +49,12 @@ struct Column {
   const char* csv = nullptr;   ///< header name; of a run, its cells' prefix; null: not in the CSV
   const char* json = nullptr;  ///< key; null: not in the JSON
   Cell (*get)(const R&) = nullptr;
-  /// Sets the record's field from its JSON value; null: a computed column, never read back.
+  /// Sets the record's field from its JSON value (or from its CSV cells, as JSON); null: never read
+  /// back (a computed column, or a trace's Eigen vector).
   void (*read)(R&, const nlohmann::json&) = nullptr;
   bool (*exists)(const R&) = nullptr;     ///< false: empty CSV cells; null: the value always exists
   const char* const* suffixes = nullptr;  ///< a run's cell names, csv + suffix; null: one cell
-  int cells = 1;                          ///< CSV cells of an empty value (a run: its suffixes)
+  int cells = 1;                          ///< CSV cells in the header (a run: one per suffix)
   bool quoted = false;                    ///< text CSV-quoted (free text may hold commas)
 
   /// This column, its CSV cells empty where `e` is false.
@@ -61,7 +63,8 @@ struct Column {
     c.exists = e;
     return c;
   }
-  /// This column as a run of CSV cells named csv + suffix, one per number.
+  /// This column as a run of CSV cells named csv + suffix. A row holds the record's numbers, an
+  /// empty value `N` empty cells.
   template <size_t N>
   Column run(const char* const (&names)[N]) const {
     Column c = *this;
@@ -140,7 +143,9 @@ inline double csvNumber(const std::string& text) {
   return v;
 }
 
-/// The JSON value of a column's `n` CSV cells from fields[at], of the kind `like` is.
+/// The JSON value of a column's `n` CSV cells from fields[at], of the kind `like` is. Throws on a
+/// cell that is not a finite number where one is due; other malformed text (a boolean "2") reads
+/// as some value, and readCsvOnly's check of the whole row refuses it.
 inline nlohmann::json cellsJson(const std::vector<std::string>& fields, size_t at, int n, const Cell& like,
                                 bool quoted) {
   const std::string& f = fields[at];
@@ -201,7 +206,7 @@ std::string csvRow(const Columns<R>& columns, const R& r) {
   return out.str();
 }
 
-/// The header and a row per record.
+/// The header and a row per record, numbers with 10 significant digits.
 template <class R>
 std::string csvTable(const Columns<R>& columns, const std::vector<R>& records) {
   std::ostringstream out;
