@@ -74,6 +74,7 @@ target_link_libraries(tov_sim PUBLIC tov_core tov_operators mujoco::mujoco)
 # ---- config: strict YAML, the scenario schemas, the setups built from a scenario. ----
 add_library(tov_config STATIC
   config/yaml_strict.cpp
+  config/yaml_read_archive.cpp
   config/scenario.cpp
   config/tov_setup.cpp
   config/execution_setup.cpp

@@ -1,4 +1,5 @@
-// Scenario files: every number an experiment uses (docs/design.md section 8), loaded strictly.
+// Scenario files (docs/design.md section 7, "Scenario files"): the schema of each section, declared
+// once in its struct's Serialize, and the loader that reads a file (and its bases) strictly.
 #pragma once
 
 #include <array>
@@ -6,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "core/object_path.hpp"
+#include "core/schema.hpp"
 #include "core/tov.hpp"
 #include "sim/execution.hpp"
 #include "sim/haptic_trial.hpp"
@@ -15,26 +18,49 @@
 namespace tov {
 
 struct RobotConfig {
-  /// MJCF file (absolute, resolved against the scenario's folder).
+  /// MJCF file (resolved against the file stating it). Required.
   std::string model;
   std::string tcp_site = "tcp";
-  std::string flange_site = "flange";
-  /// IK seed at s = 0 (rad): selects the IK branch of the arm holding the object.
+  std::string flange_site = "flange";  ///< "" for a bare arm
+  /// IK seed at s = 0 (rad; key seed_q_deg, required): selects the IK branch of the arm holding
+  /// the object.
   std::vector<double> seed_q;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(model), Required().file());
+    a->Visit(TOV_NVP(tcp_site));
+    a->Visit(TOV_NVP(flange_site));
+    a->Visit("seed_q_deg", seed_q, Required().degrees());
+  }
 };
 
+/// The object is a box (core/grasp_admissibility.hpp works on box extents); the scene's MJCF
+/// gives its collision shape.
 struct ObjectConfig {
-  std::string shape = "box";
-  /// Full extents along the object's x, y, z axes (m).
-  std::array<double, 3> size{0.20, 0.05, 0.05};
-  /// Initial object pose T_ro(0) in the world frame.
-  Pose7 pose{0.60, -0.10, 0.025, 1.0, 0.0, 0.0, 0.0};
+  /// Full extents along the object's x, y, z axes (m). Required.
+  std::array<double, 3> size{};
+  /// Initial object pose T_ro(0) in the world frame. Required.
+  Pose7 pose{};
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(size), Unit("m").positive().required());
+    a->Visit(TOV_NVP(pose), Unit("m").pose().required());
+  }
 };
+
+enum class PathType {
+  kScrew,      ///< straight translation + rotation about a world axis through the object centre
+  kPiecewise,  ///< screw segments through waypoints
+  kArc,        ///< the centre on a circular arc, the orientation fixed
+};
+inline constexpr Named<PathType> kPathTypeNames[] = {
+    {PathType::kScrew, "screw"}, {PathType::kPiecewise, "piecewise"}, {PathType::kArc, "arc"}};
 
 struct PathConfig {
-  /// "screw": straight translation + rotation about a world axis through the object centre;
-  /// "piecewise": screw segments through waypoints; "arc": the centre on a circular arc.
-  std::string type = "screw";
+  /// Required: it decides which other keys the section takes.
+  PathType type = PathType::kScrew;
   std::array<double, 3> translation{0.0, 0.0, 0.0};  ///< m, world frame
   std::array<double, 3> rotation_axis{0.0, 0.0, 1.0};
   double rotation_deg = 0.0;
@@ -45,34 +71,86 @@ struct PathConfig {
   /// arc: the object's centre turns by rotation_deg about rotation_axis through `centre` (world,
   /// m), the object keeping its orientation.
   std::array<double, 3> centre{0.0, 0.0, 0.0};
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(type), kPathTypeNames, Required());
+    const KeySpec angle = Unit("deg").range(-3600.0, 3600.0);  // kept in degrees: makeObjectPath converts
+    if (type == PathType::kArc) {
+      a->Visit(TOV_NVP(centre), Unit("m").required());
+      a->Visit(TOV_NVP(rotation_axis), KeySpec().direction().required());
+      a->Visit(TOV_NVP(rotation_deg), angle.required());
+    } else if (type == PathType::kScrew) {
+      a->Visit(TOV_NVP(translation), Unit("m").required());
+      a->Visit(TOV_NVP(rotation_deg), angle);
+      a->Visit(TOV_NVP(rotation_axis), KeySpec().direction().required(rotation_deg != 0.0));
+    } else {
+      a->Visit(TOV_NVP(waypoints), Unit("m").pose().required());
+      a->Visit(TOV_NVP(knots));
+      a->Require(knots.empty() || knots.size() == waypoints.size() + 1, "knots",
+                 "needs one knot per pose, the initial one included");
+      bool increasing = true;
+      for (size_t i = 1; i < knots.size(); ++i) increasing = increasing && knots[i] > knots[i - 1];
+      a->Require(increasing, "knots", "knots must increase strictly");
+      a->Require(knots.empty() || (knots.front() == 0.0 && knots.back() == 1.0), "knots",
+                 "knots must start at 0 and end at 1");
+    }
+  }
 };
 
 /// Post-grasp execution in MuJoCo (optional `execution:` section; `tovsim run` needs it).
 struct ExecutionScenario {
   bool present = false;
-  /// Scene MJCF (absolute, resolved against the scenario's folder) and the object's body name.
+  /// Scene MJCF (resolved against the file stating it; required) and the object's body name.
   std::string scene;
   std::string object_body = "box";
   ExecutionConfig config;
   SlaveControllerConfig controller;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Present(present);
+    a->Visit(TOV_NVP(scene), Required().file());
+    a->Visit(TOV_NVP(object_body));
+    config.Serialize(a);  // the trial's and the controller's keys are the section's own
+    controller.Serialize(a);
+  }
 };
 
 struct Scenario {
+  /// The file loaded, and every file read for it: this one, its bases (nearest first), then the
+  /// device and operator files it names. Not keys.
   std::string file;
+  std::vector<std::string> files;
   std::string name;
   std::string description;
   RobotConfig robot;
   ObjectConfig object;
   PathConfig path;
-  /// Default grasp T_og (gripper pose in the object frame).
-  Pose7 grasp{0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+  /// Default grasp T_og (gripper pose in the object frame). Required.
+  Pose7 grasp{};
   TovOptions tov;
   ExecutionScenario execution;
   /// Closed-loop haptic trials (optional `haptic:` section; needs `execution:` too).
   HapticScenario haptic;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(name), Required());
+    a->Visit(TOV_NVP(description));
+    a->Visit(TOV_NVP(robot), Required());
+    a->Visit(TOV_NVP(object), Required());
+    a->Visit(TOV_NVP(path), Required());
+    a->Visit(TOV_NVP(grasp), Unit("m").pose().required());
+    a->Visit(TOV_NVP(tov));
+    a->Visit(TOV_NVP(execution));
+    a->Visit(TOV_NVP(haptic));
+    a->Require(execution.present || !haptic.present, "haptic",
+               "a 'haptic' section needs an 'execution' section (the scene)");
+  }
 };
 
-/// Loads and validates a scenario. Throws ConfigError ("file:line:column: message").
+/// Loads and validates a scenario and its bases. Throws ConfigError ("file:line:column: message").
 Scenario loadScenario(const std::string& file);
 
 /// The object path of a scenario, starting at object.pose.

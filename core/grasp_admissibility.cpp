@@ -77,18 +77,7 @@ GraspAdmissibility makeGraspAdmissibility(const Vec3& size, const Pose& T_ro, do
   return p;
 }
 
-const char* graspFaultName(GraspFault fault) {
-  switch (fault) {
-    case GraspFault::kNotChecked: return "not_checked";
-    case GraspFault::kNone: return "ok";
-    case GraspFault::kNoGraspableFaces: return "no_graspable_faces";
-    case GraspFault::kOpening: return "opening";
-    case GraspFault::kOutsideExtent: return "outside_extent";
-    case GraspFault::kApproachTilt: return "approach_tilt";
-    case GraspFault::kTableCollision: return "table_collision";
-  }
-  return "unknown";
-}
+const char* graspFaultName(GraspFault fault) { return nameIn(kGraspFaultNames, fault); }
 
 GraspCheck checkGrasp(const GraspAdmissibility& p, const Pose& T_og) {
   GraspCheck check;

@@ -13,6 +13,8 @@
 // Frames: everything in the object frame o at the grasp (T_ro(0)); lengths in m, angles in rad.
 #pragma once
 
+#include "core/enum_names.hpp"
+#include "core/schema.hpp"
 #include "core/se3.hpp"
 
 namespace tov {
@@ -23,6 +25,14 @@ struct ParallelGripper {
   double tip_extension = 0.02;      ///< m: the fingertips reach this far past the TCP along z_g
   double finger_half_width = 0.012; ///< m, along x_g
   double finger_thickness = 0.012;  ///< m, from the pad face outwards along y_g
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(max_opening), Unit("m").range(1e-3, 1.0));
+    a->Visit(TOV_NVP(tip_extension), Unit("m").range(-0.5, 0.5));
+    a->Visit(TOV_NVP(finger_half_width), Unit("m").range(0.0, 0.5));
+    a->Visit(TOV_NVP(finger_thickness), Unit("m").range(0.0, 0.5));
+  }
 };
 
 struct AdmissibilityLimits {
@@ -34,6 +44,15 @@ struct AdmissibilityLimits {
   /// the load's gravity torque: in MuJoCo the 0.3 kg box held at 20 N per pad turns by 3 deg in
   /// the grip along T1 when held 5.5 cm off centre and by 10 deg at 8.3 cm.
   double max_centre_offset = 0.05;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(clearance), Unit("m").range(0.0, 0.5));
+    a->Visit(TOV_NVP(contact_margin), Unit("m").range(0.0, 0.5));
+    a->Visit("closing_axis_tolerance_deg", closing_axis_tolerance, KeySpec().degrees().range(0.0, 90.0));
+    a->Visit("max_approach_tilt_deg", max_approach_tilt, KeySpec().degrees().range(0.0, 180.0));
+    a->Visit(TOV_NVP(max_centre_offset), Unit("m").range(0.0, 10.0));
+  }
 };
 
 /// Everything admissibility needs about one grasp problem.
@@ -59,6 +78,16 @@ enum class GraspFault {
   kOutsideExtent,     ///< the pads would miss the faces
   kApproachTilt,      ///< the approach is too far from straight down
   kTableCollision,    ///< a fingertip would hit the table
+};
+
+inline constexpr Named<GraspFault> kGraspFaultNames[] = {
+    {GraspFault::kNotChecked, "not_checked"},
+    {GraspFault::kNone, "ok"},
+    {GraspFault::kNoGraspableFaces, "no_graspable_faces"},
+    {GraspFault::kOpening, "opening"},
+    {GraspFault::kOutsideExtent, "outside_extent"},
+    {GraspFault::kApproachTilt, "approach_tilt"},
+    {GraspFault::kTableCollision, "table_collision"},
 };
 
 /// Stable lowercase name ("ok", "no_graspable_faces", ...).

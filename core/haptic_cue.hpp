@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/master_device.hpp"
+#include "core/schema.hpp"
 #include "core/se3.hpp"
 
 namespace tov {
@@ -17,11 +18,23 @@ struct Coupling {
     V.tail<3>() = scale_rotation * master_twist.tail<3>();
     return V;
   }
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("translation", scale_translation, KeySpec().range(1e-3, 100.0));
+    a->Visit("rotation", scale_rotation, KeySpec().range(1e-3, 100.0));
+  }
 };
 
 struct CueGains {
   double translation = 0.02;  ///< K_m for the force: N per (unit of H per m)
   double rotation = 0.002;    ///< K_m for the torque: N m per (unit of H per rad)
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(translation), Unit("N per (H per m)").range(0.0, 1e3));
+    a->Visit(TOV_NVP(rotation), Unit("N m per (H per rad)").range(0.0, 1e3));
+  }
 };
 
 struct Cue {

@@ -6,6 +6,7 @@
 // twist (v, w) in frame m. Forces are wrenches (force N, torque N m) in frame m.
 #pragma once
 
+#include "core/schema.hpp"
 #include "core/se3.hpp"
 
 namespace tov {
@@ -24,6 +25,20 @@ struct MasterDeviceParams {
   /// Continuous force (N) and torque (N m) the device can render: cue saturation.
   double max_force = 10.0;
   double max_torque = 1.0;
+
+  /// A device file (scenarios/devices/) describes one device completely: every key is required.
+  /// The initializers serve code that builds a device without a file.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(mass), Unit("kg").range(1e-3, 100.0).required());
+    a->Visit(TOV_NVP(inertia), Unit("kg m^2").range(1e-6, 10.0).required());
+    a->Visit(TOV_NVP(damping_translation), Unit("N s/m").range(0.0, 1e4).required());
+    a->Visit(TOV_NVP(damping_rotation), Unit("N m s/rad").range(0.0, 1e3).required());
+    a->Visit(TOV_NVP(workspace_half_extent), Unit("m").positive().required());
+    a->Visit("workspace_angle_deg", workspace_angle, KeySpec().degrees().range(1.0, 180.0).required());
+    a->Visit(TOV_NVP(max_force), Unit("N").range(0.0, 1e3).required());
+    a->Visit(TOV_NVP(max_torque), Unit("N m").range(0.0, 1e2).required());
+  }
 };
 
 struct MasterDeviceState {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/chain.hpp"
+#include "core/enum_names.hpp"
 
 namespace tov {
 
@@ -25,11 +26,16 @@ struct TaskSpace {
   /// Linear velocity in the TCP frame's x-z plane: a planar arm moving in the world x-z plane.
   static TaskSpace planarXZ() { return TaskSpace{2, {0, 2, 0, 0, 0, 0}}; }
   bool isSpatial() const { return size == 6; }
+  bool operator==(const TaskSpace& other) const { return size == other.size && rows == other.rows; }
   /// True if the selection touches only linear components.
   bool positionOnly() const {
     for (int i = 0; i < size; ++i) if (rows[i] >= 3) return false;
     return true;
   }
 };
+
+/// The selections a file (tov.task) names.
+inline const Named<TaskSpace> kTaskSpaceNames[] = {{TaskSpace::spatial(), "spatial"},
+                                                   {TaskSpace::planarXZ(), "planar_xz"}};
 
 }  // namespace tov

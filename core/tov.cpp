@@ -11,16 +11,9 @@
 
 namespace tov {
 
-const char* infeasibilityName(Infeasibility reason) {
-  switch (reason) {
-    case Infeasibility::kNone: return "ok";
-    case Infeasibility::kIkFailed: return "ik_failed";
-    case Infeasibility::kJointLimit: return "joint_limit";
-    case Infeasibility::kSingular: return "singular";
-    case Infeasibility::kBranchJump: return "ik_branch_jump";
-  }
-  return "unknown";
-}
+const char* quadratureName(Quadrature q) { return nameIn(kQuadratureNames, q); }
+const char* gradientName(GradientMethod g) { return nameIn(kGradientMethodNames, g); }
+const char* infeasibilityName(Infeasibility reason) { return nameIn(kInfeasibilityNames, reason); }
 
 TovModel makeTovModel(const ObjectPath& path, const TovOptions& options) {
   const int n = options.samples;

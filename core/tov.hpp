@@ -17,8 +17,10 @@
 #include <Eigen/SVD>
 
 #include "core/chain.hpp"
+#include "core/enum_names.hpp"
 #include "core/ik.hpp"
 #include "core/object_path.hpp"
+#include "core/schema.hpp"
 #include "core/task_space.hpp"
 
 namespace tov {
@@ -28,11 +30,21 @@ enum class Quadrature {
   kSimpson,    ///< composite Simpson, odd sample count >= 3
 };
 
+inline constexpr Named<Quadrature> kQuadratureNames[] = {{Quadrature::kTrapezoid, "trapezoid"},
+                                                         {Quadrature::kSimpson, "simpson"}};
+/// The name files use ("trapezoid", "simpson").
+const char* quadratureName(Quadrature q);
+
 enum class GradientMethod {
   kExact,  ///< docs/design.md section 3: exact derivative of the discretised H
   kPaper,  ///< the paper's eq. (16): separate pseudo-inverses of J's linear and angular blocks
   kNone,   ///< H only
 };
+
+inline constexpr Named<GradientMethod> kGradientMethodNames[] = {
+    {GradientMethod::kExact, "exact"}, {GradientMethod::kPaper, "paper"}, {GradientMethod::kNone, "none"}};
+/// The name files use ("exact", "paper", "none").
+const char* gradientName(GradientMethod g);
 
 /// Why a grasp is infeasible (docs/design.md section 2).
 enum class Infeasibility {
@@ -43,8 +55,19 @@ enum class Infeasibility {
   kBranchJump,    ///< consecutive samples more than max_joint_step apart (IK branch change)
 };
 
+inline constexpr Named<Infeasibility> kInfeasibilityNames[] = {
+    {Infeasibility::kNone, "ok"},
+    {Infeasibility::kIkFailed, "ik_failed"},
+    {Infeasibility::kJointLimit, "joint_limit"},
+    {Infeasibility::kSingular, "singular"},
+    {Infeasibility::kBranchJump, "ik_branch_jump"},
+};
+
 /// Stable lowercase identifier of a reason ("ok", "ik_failed", "joint_limit", ...).
 const char* infeasibilityName(Infeasibility reason);
+
+/// TovOptions::joint_limits as files name it.
+inline constexpr Named<bool> kJointLimitNames[] = {{true, "hard"}, {false, "soft"}};
 
 struct TovOptions {
   /// Number of samples N of s in [0, 1], endpoints included.
@@ -72,6 +95,27 @@ struct TovOptions {
   /// Compute the exact minimum singular value along the path (costs a few SVDs).
   bool report_min_singular_value = true;
   IkOptions ik;
+
+  /// The keys of a scenario's `tov` section (and of `haptic.cue_tov`).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(samples), Unit("samples").range(2, 100000));
+    a->Visit(TOV_NVP(quadrature), kQuadratureNames);
+    a->Require(quadrature != Quadrature::kSimpson || samples % 2 == 1, "samples",
+               "Simpson quadrature needs an odd number of samples");
+    a->Visit(TOV_NVP(gradient), kGradientMethodNames);
+    a->Visit(TOV_NVP(task), kTaskSpaceNames);
+    a->Require(gradient != GradientMethod::kPaper || task.isSpatial(), "gradient",
+               "the paper's gradient is defined for the spatial task only");
+    // sigma_min and the IK error mix m and rad (J's rows): no one unit.
+    a->Visit(TOV_NVP(singular_threshold), KeySpec().range(0.0, 1e3));
+    a->Visit(TOV_NVP(near_singular_threshold), KeySpec().range(0.0, 1e3));
+    a->Visit(TOV_NVP(max_joint_step), Unit("rad").range(1e-6, 10.0));
+    a->Visit("ik_tolerance", ik.tolerance, KeySpec().range(1e-15, 1e-3));
+    a->Visit(TOV_NVP(joint_limits), kJointLimitNames);
+    a->Visit("joint_limit_margin_deg", joint_limit_margin, Unit("deg").degrees().range(0.0, 90.0));
+    a->Visit(TOV_NVP(joint_limit_weight), KeySpec().range(0.0, 1e9));
+  }
 };
 
 /// Everything about an evaluation that does not depend on the grasp.

@@ -11,12 +11,14 @@
 // from the operator input. Lengths m, angles rad, forces N, torques N m, times s.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "core/grasp_admissibility.hpp"
 #include "core/haptic_cue.hpp"
 #include "core/random.hpp"
+#include "core/schema.hpp"
 #include "operators/operator.hpp"
 
 namespace tov {
@@ -34,6 +36,15 @@ struct HandImpedance {
   double stiffness_rotation = 1.0;       ///< N m/rad
   double damping_rotation = 0.06;        ///< N m s/rad
   double visual_gain = 2.0;              ///< 1/s
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(stiffness_translation), Unit("N/m").range(0.0, 1e5).required());
+    a->Visit(TOV_NVP(damping_translation), Unit("N s/m").range(0.0, 1e4).required());
+    a->Visit(TOV_NVP(stiffness_rotation), Unit("N m/rad").range(0.0, 1e3).required());
+    a->Visit(TOV_NVP(damping_rotation), Unit("N m s/rad").range(0.0, 1e2).required());
+    a->Visit(TOV_NVP(visual_gain), Unit("1/s").range(0.0, 100.0).required());
+  }
 };
 
 /// The reach: minimum-jerk from the start to a pre-grasp pose back along the approach axis, then
@@ -48,6 +59,18 @@ struct ReachPlan {
   double settle_speed = 0.005;       ///< m/s: the handle counts as still below this
   double settle_time = 0.3;          ///< s every settle condition has held before closing
   double max_time = 12.0;            ///< s: the person closes at this time whatever the state
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(pre_grasp_distance), Unit("m").range(0.0, 1.0).required());
+    a->Visit(TOV_NVP(reach_time), Unit("s").range(0.05, 60.0).required());
+    a->Visit(TOV_NVP(descend_time), Unit("s").range(0.05, 60.0).required());
+    a->Visit(TOV_NVP(position_tolerance), Unit("m").range(1e-5, 1.0).required());
+    a->Visit("angle_tolerance_deg", angle_tolerance, KeySpec().degrees().range(1e-3, 90.0).required());
+    a->Visit(TOV_NVP(settle_speed), Unit("m/s").range(1e-5, 10.0).required());
+    a->Visit(TOV_NVP(settle_time), Unit("s").range(0.0, 60.0).required());
+    a->Visit(TOV_NVP(max_time), Unit("s").range(0.1, 600.0).required());
+  }
 };
 
 /// The noise of a person (all zero: the scripted operator).
@@ -73,6 +96,26 @@ struct HumanNoise {
   /// box people vary by centimetres, across it by millimetres (paper Fig. 6 spreads).
   Vec3 grasp_spread_position{0.02, 0.002, 0.004};  ///< m, object x y z
   Vec3 grasp_spread_angle{0.03, 0.05, 0.05};       ///< rad, about object x y z
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(reaction_delay), Unit("s").range(0.0, 2.0).required());
+    a->Visit(TOV_NVP(tremor_amplitude), Unit("m").range(0.0, 0.05).required());
+    std::array<double, 2> band{tremor_low_hz, tremor_high_hz};  // one key for both ends
+    a->Visit("tremor_band_hz", band, Unit("Hz").positive().required());
+    a->Require(band[0] <= band[1], "tremor_band_hz", "need low <= high (Hz)");
+    tremor_low_hz = band[0];
+    tremor_high_hz = band[1];
+    a->Visit(TOV_NVP(drift_std), Unit("m").range(0.0, 0.1).required());
+    a->Visit("drift_angle_std_deg", drift_angle_std, KeySpec().degrees().range(0.0, 30.0).required());
+    a->Visit(TOV_NVP(drift_time_constant), Unit("s").range(1e-3, 1e3).required());
+    a->Visit(TOV_NVP(force_threshold), Unit("N").range(0.0, 100.0).required());
+    a->Visit(TOV_NVP(torque_threshold), Unit("N m").range(0.0, 10.0).required());
+    // Spreads are standard deviations.
+    a->Visit(TOV_NVP(grasp_spread_position), Unit("m").min(0.0).required());
+    a->Visit("grasp_spread_angle_deg", grasp_spread_angle,
+             Unit("deg").convertedBy(&degToRadByFactor).min(0.0).required());
+  }
 };
 
 /// With cues on: the person lets the cue move the grasp they head for (an admittance from the
@@ -83,6 +126,14 @@ struct YieldPolicy {
   double rate_rotation = 1.0;         ///< rad/s per N m
   double target_still_speed = 0.003;  ///< m/s
   double target_still_rate = 0.05;    ///< rad/s (3 deg/s)
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(rate_translation), Unit("m/s per N").range(0.0, 10.0).required());
+    a->Visit(TOV_NVP(rate_rotation), Unit("rad/s per N m").range(0.0, 100.0).required());
+    a->Visit(TOV_NVP(target_still_speed), Unit("m/s").range(0.0, 1.0).required());
+    a->Visit(TOV_NVP(target_still_rate), Unit("rad/s").range(0.0, 10.0).required());
+  }
 };
 
 struct HumanParams {
@@ -90,6 +141,16 @@ struct HumanParams {
   ReachPlan reach;
   HumanNoise noise;
   YieldPolicy yield;
+
+  /// An operator file (scenarios/operators/) describes one person completely: every key is
+  /// required. The initializers serve code that builds a person without a file.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(hand), Required());
+    a->Visit(TOV_NVP(reach), Required());
+    a->Visit(TOV_NVP(noise), Required());
+    a->Visit(TOV_NVP(yield), Required());
+  }
 };
 
 /// HumanParams with every noise term zero and no yielding: the scripted operator.

@@ -12,7 +12,6 @@ robot:
   seed_q_deg: [-74.4, 95.7]
 
 object:
-  shape: box
   size: [0.02, 0.02, 0.02]           # a point-like object held at the end effector
   pose: [1.2, 0.0, -0.6, 1, 0, 0, 0]
 

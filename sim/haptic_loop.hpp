@@ -9,6 +9,7 @@
 #include "core/haptic_cue.hpp"
 #include "core/master_device.hpp"
 #include "core/object_path.hpp"
+#include "core/schema.hpp"
 #include "core/tov.hpp"
 #include "operators/operator.hpp"
 #include "sim/scene.hpp"
@@ -29,6 +30,21 @@ struct HapticLoopConfig {
   /// step), the paper's law. Lower rates evaluate the TOV at the first slave step at or after
   /// each 1 / cue_rate and hold the cue's gradient between evaluations (beyond the paper).
   double cue_rate = 0.0;
+
+  /// Keys of a scenario's `haptic` section (cues is not one: the condition sets it).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rate_hz", rate, Unit("Hz").range(100.0, 10000.0));
+    // Required: the right limit depends on the operator (past a person's own closing time; the
+    // whole experiment for a follower that never closes), so no one default fits.
+    a->Visit("max_approach_time", duration, Unit("s").range(0.01, 600.0).required());
+    a->Visit(TOV_NVP(trace_every), Unit("haptic ticks").range(0, 1000000));
+    a->Visit("cue_rate_hz", cue_rate, Unit("Hz").min(0.0));
+    a->Require(cue_rate <= rate, "cue_rate_hz", "must not exceed rate_hz");
+    a->Visit(TOV_NVP(device), KeySpec().file());
+    a->Visit(TOV_NVP(coupling));
+    a->Visit("cue_gains", gains);
+  }
 };
 
 /// One row of the haptic trace (master frame m parallel to the world; grasps in the object frame).

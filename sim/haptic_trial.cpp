@@ -4,7 +4,7 @@
 
 namespace tov {
 
-const char* conditionName(CueCondition c) { return c == CueCondition::kGuided ? "guided" : "unguided"; }
+const char* conditionName(CueCondition c) { return nameIn(kCueConditionNames, c); }
 
 HapticTrialResult runHapticTrial(const HapticTrialSetup& ex, mjData* d, const TovModel& cue_model, Operator& op,
                                  CueCondition condition, const HapticObserver& observer, TrialProfile* profile) {

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "core/grasp_admissibility.hpp"
+#include "core/schema.hpp"
 #include "operators/human_operator.hpp"
 #include "sim/execution.hpp"
 #include "sim/haptic_loop.hpp"
@@ -17,14 +19,17 @@
 namespace tov {
 
 enum class OperatorKind { kPassive, kScripted, kHuman };
+inline constexpr Named<OperatorKind> kOperatorKindNames[] = {
+    {OperatorKind::kPassive, "passive"}, {OperatorKind::kScripted, "scripted"}, {OperatorKind::kHuman, "human"}};
+
 enum class CueCondition { kUnguided, kGuided };
+inline constexpr Named<CueCondition> kCueConditionNames[] = {{CueCondition::kUnguided, "unguided"},
+                                                             {CueCondition::kGuided, "guided"}};
 const char* conditionName(CueCondition c);
 
 /// The `haptic:` section of a scenario.
 struct HapticScenario {
   bool present = false;
-  /// The device and operator files read (absolute; empty if none), part of a batch's identity.
-  std::string device_file, human_file;
   /// Haptic rate, coupling, cue gains, device; loop.duration is the longest approach (s).
   HapticLoopConfig loop;
   OperatorKind op = OperatorKind::kHuman;
@@ -42,6 +47,26 @@ struct HapticScenario {
   ParallelGripper gripper;
   AdmissibilityLimits admissibility;
   double table_z = 0.0;  ///< m, world height of the table top
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Present(present);
+    loop.Serialize(a);  // the loop's keys are the section's own
+    a->Visit("operator", op, kOperatorKindNames);
+    a->Visit(TOV_NVP(human), KeySpec().file());
+    a->Section("passive", [this](auto* s) {
+      s->Visit("damping_translation", passive_damping_translation, Unit("N s/m").range(0.0, 1e4));
+      s->Visit("damping_rotation", passive_damping_rotation, Unit("N m s/rad").range(0.0, 1e3));
+    });
+    a->Visit(TOV_NVP(conditions), kCueConditionNames, KeySpec().nonEmpty());
+    a->Visit(TOV_NVP(cue_tov), KeySpec().extends("tov"));  // any tov key, overriding the scenario's
+    a->Visit(TOV_NVP(start_grasp), Unit("m").pose());
+    a->Visit(TOV_NVP(intended_grasp), Unit("m").pose());
+    a->Visit(TOV_NVP(execute));
+    a->Visit(TOV_NVP(table_z), Unit("m").range(-10.0, 10.0));
+    a->Visit(TOV_NVP(gripper));
+    a->Visit(TOV_NVP(admissibility));
+  }
 };
 
 struct HapticTrialResult {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/chain.hpp"
+#include "core/schema.hpp"
 #include "sim/scene.hpp"
 
 namespace tov {
@@ -25,6 +26,16 @@ struct SlaveControllerConfig {
   std::array<double, 6> max_joint_speed{3.0, 3.0, 3.0, 5.0, 5.0, 7.0};
   /// Gripper closing force per finger (N).
   double grip_force = 20.0;
+
+  /// Keys of a scenario's `execution` section (next to ExecutionConfig's).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(kp), Unit("1/s^2").range(0.0, 1e6));
+    a->Visit(TOV_NVP(kd), Unit("1/s").range(0.0, 1e5));
+    a->Visit(TOV_NVP(damping), KeySpec().range(0.0, 1.0));
+    a->Visit(TOV_NVP(grip_force), Unit("N").range(0.0, 40.0));
+    a->Visit(TOV_NVP(max_joint_speed), Unit("rad/s").positive());
+  }
 };
 
 class SlaveController {

@@ -39,12 +39,11 @@ std::string readText(const fs::path& p) {
   return s.str();
 }
 
-/// FNV-1a 64 of the bytes of the files a batch reads (scenario, device, operator), as hex: an edit
-/// of any of them makes a different batch.
+/// FNV-1a 64 of the bytes of the files a batch reads (the scenario, its bases, its device and
+/// operator files: Scenario::files), as hex: an edit of any of them makes a different batch.
 std::string contentHash(const Scenario& sc) {
   std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const std::string& f : {sc.file, sc.haptic.device_file, sc.haptic.human_file}) {
-    if (f.empty()) continue;
+  for (const std::string& f : sc.files) {
     for (unsigned char c : readText(f)) h = (h ^ c) * 0x100000001b3ull;
     h = (h ^ 0xff) * 0x100000001b3ull;  // file separator
   }

@@ -25,11 +25,6 @@ json vectorJson(const Vector& v) {
   return out;
 }
 
-const char* quadratureName(Quadrature q) { return q == Quadrature::kSimpson ? "simpson" : "trapezoid"; }
-const char* gradientName(GradientMethod g) {
-  return g == GradientMethod::kExact ? "exact" : g == GradientMethod::kPaper ? "paper" : "none";
-}
-
 std::string reasonText(const TovSetup& setup, const TovData& d) {
   if (d.feasible) return "feasible";
   std::ostringstream out;

@@ -125,23 +125,11 @@ TEST(Cli, MalformedInputIsOneLineAndExitTwo) {
   expectOneLineError(tovsim("eval " + scenario("exp2_T1.yaml") + " --no-such-flag"));
 }
 
-/// A copy of a scenario in the temporary folder (model paths made absolute), cut before `cut_at`
-/// if given, with `extra` appended. Returns its path.
-std::string scenarioCopy(const std::string& name, const std::string& copy, const std::string& extra,
-                         const std::string& cut_at = "") {
-  std::ifstream in(scenario(name));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  if (!cut_at.empty()) yaml = yaml.substr(0, yaml.find(cut_at));
-  for (size_t pos; (pos = yaml.find("../models/")) != std::string::npos;)
-    yaml.replace(pos, 10, std::string(TOV_SOURCE_DIR) + "/models/");
-  for (const std::string key : {"human: ", "device: "}) {
-    const size_t pos = yaml.find(key);
-    if (pos != std::string::npos) yaml.insert(pos + key.size(), std::string(TOV_SOURCE_DIR) + "/scenarios/");
-  }
+/// A scenario in the temporary folder that is the shipped scenario `name` (its base) with `extra`
+/// added. Returns its path.
+std::string scenarioCopy(const std::string& name, const std::string& copy, const std::string& extra) {
   const std::string file = (std::filesystem::temp_directory_path() / copy).string();
-  std::ofstream(file) << yaml << extra;
+  std::ofstream(file) << "base: " << scenario(name) << "\n" << extra;
   return file;
 }
 
@@ -260,8 +248,7 @@ TEST(CliRun, InfeasibleGraspIsRefusedWithTheReason) {
 }
 
 TEST(CliRun, ScenarioWithoutExecutionIsAnError) {
-  const std::string file = scenarioCopy("execute_T1.yaml", "tov_cli_no_execution.yaml", "", "execution:");
-  expectOneLineError(tovsim("run " + file + " --out /tmp/tov_cli_run_bad"));
+  expectOneLineError(tovsim("run " + scenario("fig2_planar_line.yaml") + " --out /tmp/tov_cli_run_bad"));
 }
 
 }  // namespace
@@ -355,17 +342,9 @@ TEST(CliBatch, AnInterruptedBatchResumesWithoutRedoingFinishedTrials) {
 TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
   // T2 with the box where docs/design.md puts it (x = 0.60): the unguided person's top-down grasp
   // takes q5 past its limit, so the robot cannot execute it.
-  std::string extra;
-  const std::string file = scenarioCopy("exp2_handpicked_T2.yaml", "tov_cli_t2_far.yaml", "");
-  {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string yaml = text.str();
-    yaml.replace(yaml.find("pose: [0.45"), 11, "pose: [0.60");
-    yaml.replace(yaml.find("conditions: [unguided, guided]"), 30, "conditions: [unguided]");
-    std::ofstream(file) << yaml;
-  }
+  const std::string file = scenarioCopy("exp2_handpicked_T2.yaml", "tov_cli_t2_far.yaml",
+                                        "object:\n  pose: [0.60, -0.10, 0.025, 1, 0, 0, 0]\n"
+                                        "haptic:\n  conditions: [unguided]\n");
   const auto out = std::filesystem::temp_directory_path() / "tov_cli_failed";
   std::filesystem::remove_all(out);
   runOk(file + " --trials 2 --out " + out.string());

@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <utility>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -68,13 +67,8 @@ TEST_F(MujocoErrors, InABatchEachTrialFailsWithTheMessageAndTheBatchFinishes) {
     } catch (const ModelError&) {
     }
   }
-  std::string scenario = fileText(test::sourcePath("scenarios/exp2_T3.yaml"));
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{R"(\.\./models/scene_tabletop\.xml)", (dir / "scene.xml").string()},
-                                 {R"(\.\./models/viper_s850\.xml)", test::sourcePath("models/viper_s850.xml")},
-                                 {R"(operators/noise_human\.yaml)", test::sourcePath("scenarios/operators/noise_human.yaml")},
-                                 {R"(devices/virtuose_6d\.yaml)", test::sourcePath("scenarios/devices/virtuose_6d.yaml")}})
-    scenario = std::regex_replace(scenario, std::regex(from), to);
-  std::ofstream(dir / "scenario.yaml") << scenario;
+  std::ofstream(dir / "scenario.yaml") << "base: " << test::sourcePath("scenarios/exp2_T3.yaml") << "\n"
+                                        << "execution:\n  scene: scene.xml\n";
 
   const ExecutionSetup ex = makeExecutionSetup(loadScenario((dir / "scenario.yaml").string()));
   const std::vector<HapticTrialResult> results = runHapticBatch(ex, hapticJobs(ex.scenario(), 2), 1, 2);

@@ -2,6 +2,9 @@
 // evaluation of its grasp, and, shortened, its MuJoCo execution or haptic trial.
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +13,7 @@
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
 #include "study/experiments.hpp"
+#include "study/haptic_study.hpp"
 #include "mujoco_test.hpp"
 
 namespace tov {
@@ -62,6 +66,30 @@ TEST_F(ScenarioSmoke, EveryScenarioLoadsAndRuns) {
       expectNoDataWarnings(ex.data.get());
     }
   }
+}
+
+TEST_F(ScenarioSmoke, EditingABaseMakesADifferentBatch) {
+  // A batch's identity covers every file its scenario read: resuming after a base changed would
+  // mix trials of two scenarios.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("tov_base_batch_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path base = dir / "base.yaml";
+  std::ofstream(base) << "base: " << test::sourcePath("scenarios/exp2_T1.yaml") << "\n"
+                      << "haptic:\n  max_approach_time: 0.3\n  execute: false\n";
+  std::ofstream(dir / "derived.yaml") << "base: base.yaml\nname: derived\n";
+  StudyArgs args;
+  args.scenario = (dir / "derived.yaml").string();
+  args.out_dir = (dir / "out").string();
+  args.threads = 1;
+  args.quiet = true;
+  args.traces = false;
+  EXPECT_EQ(runStudy(args).ran, 2);
+  EXPECT_EQ(runStudy(args).resumed, 2);
+  std::ofstream(base, std::ios::app) << "# an edit\n";
+  EXPECT_THROW(runStudy(args), ConfigError);
+  fs::remove_all(dir);
 }
 
 TEST(ExperimentRegistry, NamesAreUniqueAndLookupsFailClearly) {

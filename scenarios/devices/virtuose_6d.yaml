@@ -5,6 +5,7 @@
 # peak torque ~3 N m and continuous ~1 N m. The cue saturates at the continuous values.
 # Handle mass and inertia: the apparent mass at the handle of such a cable-driven arm is of the
 # order of 1 kg (gravity pre-compensated, paper eq. 17); inertia of a ~15 cm handle of that mass.
+# A device file describes one device completely: every key is required.
 mass: 1.0                 # kg, effective translational mass at the handle
 inertia: 0.004            # kg m^2, effective rotational inertia (isotropic: no Coriolis term)
 damping_translation: 8.0  # N s/m, B_m of eq. (19): the controller's damping

@@ -1,5 +1,7 @@
-# The noise-modelled human (docs/design.md section 6). Every default and its source; the code's
-# defaults (operators/human_operator.hpp) are the same values.
+# The noise-modelled human (docs/design.md section 6): every parameter and its source. An operator
+# file describes one person completely, so every key is required; the code's initializers
+# (operators/human_operator.hpp) are what a scenario naming no operator file gets. A variant may
+# say `base: noise_human.yaml` and give only what it changes.
 hand:
   # Endpoint stiffness of the arm in posture is of the order of 100-1000 N/m (Mussa-Ivaldi,
   # Hogan & Bizzi, J. Neurosci. 1985), damping 5-30 N s/m (Tsuji et al., Biol. Cybern. 1995);

@@ -1,0 +1,34 @@
+// Value <-> name tables. Every enum that a file spells (a scenario key, a CSV or JSON column) has
+// one table of {value, name} next to its definition; the parser and the name function both read
+// that table, so a name is written once.
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+
+namespace tov {
+
+/// One value and how files spell it.
+template <typename T>
+struct Named {
+  T value;
+  const char* name;
+};
+
+/// The name of `value` in `table`, "unknown" if the table has none.
+template <typename T, std::size_t N>
+constexpr const char* nameIn(const Named<T> (&table)[N], const T& value) {
+  for (const Named<T>& entry : table)
+    if (entry.value == value) return entry.name;
+  return "unknown";
+}
+
+/// The value spelled `name` in `table`, null if none is.
+template <typename T, std::size_t N>
+constexpr const T* valueIn(const Named<T> (&table)[N], std::string_view name) {
+  for (const Named<T>& entry : table)
+    if (name == entry.name) return &entry.value;
+  return nullptr;
+}
+
+}  // namespace tov
