@@ -269,7 +269,7 @@ haptic:
 }
 
 TEST_F(ScenarioFile, ABaseMayHaveABase) {
-  writeAt("a.yaml", kBase);
+  writeAt("a.yaml", replaced(kBase, "  device: ../../devices/virtuose_6d.yaml\n", ""));
   writeAt("sub/b.yaml", "base: ../a.yaml\ntov:\n  samples: 41\n");
   const std::string file = writeAt("c.yaml", "base: sub/b.yaml\nname: c\n");
   const Scenario sc = loadScenario(file);
