@@ -28,10 +28,10 @@ struct RobotConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(model), Required().file());
+    a->Visit(TOV_NVP(model), required().file());
     a->Visit(TOV_NVP(tcp_site));
     a->Visit(TOV_NVP(flange_site));
-    a->Visit("seed_q_deg", seed_q, Required().degrees());
+    a->Visit("seed_q_deg", seed_q, required().degrees());
   }
 };
 
@@ -45,8 +45,8 @@ struct ObjectConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(size), Unit("m").positive().required());
-    a->Visit(TOV_NVP(pose), Unit("m").pose().required());
+    a->Visit(TOV_NVP(size), unit("m").positive().required());
+    a->Visit(TOV_NVP(pose), unit("m").pose().required());
   }
 };
 
@@ -74,18 +74,18 @@ struct PathConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(type), kPathTypeNames, Required());
-    const KeySpec angle = Unit("deg").range(-3600.0, 3600.0);  // kept in degrees: makeObjectPath converts
+    a->Visit(TOV_NVP(type), kPathTypeNames, required());
+    const KeySpec angle = unit("deg").range(-3600.0, 3600.0);  // kept in degrees: makeObjectPath converts
     if (type == PathType::kArc) {
-      a->Visit(TOV_NVP(centre), Unit("m").required());
+      a->Visit(TOV_NVP(centre), unit("m").required());
       a->Visit(TOV_NVP(rotation_axis), KeySpec().direction().required());
       a->Visit(TOV_NVP(rotation_deg), angle.required());
     } else if (type == PathType::kScrew) {
-      a->Visit(TOV_NVP(translation), Unit("m").required());
+      a->Visit(TOV_NVP(translation), unit("m").required());
       a->Visit(TOV_NVP(rotation_deg), angle);
       a->Visit(TOV_NVP(rotation_axis), KeySpec().direction().required(rotation_deg != 0.0));
     } else {
-      a->Visit(TOV_NVP(waypoints), Unit("m").pose().required());
+      a->Visit(TOV_NVP(waypoints), unit("m").pose().required());
       a->Visit(TOV_NVP(knots));
       a->Require(knots.empty() || knots.size() == waypoints.size() + 1, "knots",
                  "needs one knot per pose, the initial one included");
@@ -110,7 +110,7 @@ struct ExecutionScenario {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Present(present);
-    a->Visit(TOV_NVP(scene), Required().file());
+    a->Visit(TOV_NVP(scene), required().file());
     a->Visit(TOV_NVP(object_body));
     config.Serialize(a);  // the trial's and the controller's keys are the section's own
     controller.Serialize(a);
@@ -136,12 +136,12 @@ struct Scenario {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(name), Required());
+    a->Visit(TOV_NVP(name), required());
     a->Visit(TOV_NVP(description));
-    a->Visit(TOV_NVP(robot), Required());
-    a->Visit(TOV_NVP(object), Required());
-    a->Visit(TOV_NVP(path), Required());
-    a->Visit(TOV_NVP(grasp), Unit("m").pose().required());
+    a->Visit(TOV_NVP(robot), required());
+    a->Visit(TOV_NVP(object), required());
+    a->Visit(TOV_NVP(path), required());
+    a->Visit(TOV_NVP(grasp), unit("m").pose().required());
     a->Visit(TOV_NVP(tov));
     a->Visit(TOV_NVP(execution));
     a->Visit(TOV_NVP(haptic));

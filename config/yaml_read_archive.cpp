@@ -53,10 +53,8 @@ std::string YamlReadArchive::qualified(const std::string& key) const {
 }
 
 void YamlReadArchive::fail(const std::string& key, const std::string& message) const {
-  for (const YamlLayer& layer : layers_) {
-    const YAML::Node n = layer.node[key];
-    if (n) failAt(layer, n, "'" + qualified(key) + "': " + message);
-  }
+  const std::optional<Found> f = lookup(key);
+  if (f) failAt(*f->layer, f->node, "'" + f->what + "': " + message);
   failAt(layers_.front(), layers_.front().node, "'" + qualified(key) + "': " + message);
 }
 
@@ -64,14 +62,19 @@ void YamlReadArchive::failAtValue(const Found& f, const YAML::Node& n, const std
   failAt(*f.layer, n, "'" + f.what + "'" + message);
 }
 
-std::optional<YamlReadArchive::Found> YamlReadArchive::find(const std::string& key, const KeySpec& spec) {
-  used_.insert(key);
+std::optional<YamlReadArchive::Found> YamlReadArchive::lookup(const std::string& key) const {
   for (const YamlLayer& layer : layers_) {
     const YAML::Node n = layer.node[key];
     if (n) return Found{n, &layer, qualified(key)};
   }
-  if (spec.is_required) failAt(layers_.front(), layers_.front().node, "missing key '" + qualified(key) + "'");
   return std::nullopt;
+}
+
+std::optional<YamlReadArchive::Found> YamlReadArchive::find(const std::string& key, const KeySpec& spec) {
+  used_.insert(key);
+  std::optional<Found> f = lookup(key);
+  if (!f && spec.is_required) failAt(layers_.front(), layers_.front().node, "missing key '" + qualified(key) + "'");
+  return f;
 }
 
 std::optional<YamlReadArchive> YamlReadArchive::section(const std::string& key, const KeySpec& spec) {

@@ -110,7 +110,9 @@ class YamlReadArchive {
   }
 
   std::string qualified(const std::string& key) const;
-  /// The first layer's value of `key`, marking it read; none if absent (an error if required).
+  /// The value of `key` in the first layer that gives it.
+  std::optional<Found> lookup(const std::string& key) const;
+  /// lookup, marking the key read; none if absent (an error if required).
   std::optional<Found> find(const std::string& key, const KeySpec& spec);
   /// The mapping `key` merged over the layers (or the file it names); none if absent.
   std::optional<YamlReadArchive> section(const std::string& key, const KeySpec& spec);

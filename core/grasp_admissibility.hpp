@@ -28,10 +28,10 @@ struct ParallelGripper {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(max_opening), Unit("m").range(1e-3, 1.0));
-    a->Visit(TOV_NVP(tip_extension), Unit("m").range(-0.5, 0.5));
-    a->Visit(TOV_NVP(finger_half_width), Unit("m").range(0.0, 0.5));
-    a->Visit(TOV_NVP(finger_thickness), Unit("m").range(0.0, 0.5));
+    a->Visit(TOV_NVP(max_opening), unit("m").range(1e-3, 1.0));
+    a->Visit(TOV_NVP(tip_extension), unit("m").range(-0.5, 0.5));
+    a->Visit(TOV_NVP(finger_half_width), unit("m").range(0.0, 0.5));
+    a->Visit(TOV_NVP(finger_thickness), unit("m").range(0.0, 0.5));
   }
 };
 
@@ -47,11 +47,11 @@ struct AdmissibilityLimits {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(clearance), Unit("m").range(0.0, 0.5));
-    a->Visit(TOV_NVP(contact_margin), Unit("m").range(0.0, 0.5));
+    a->Visit(TOV_NVP(clearance), unit("m").range(0.0, 0.5));
+    a->Visit(TOV_NVP(contact_margin), unit("m").range(0.0, 0.5));
     a->Visit("closing_axis_tolerance_deg", closing_axis_tolerance, KeySpec().degrees().range(0.0, 90.0));
     a->Visit("max_approach_tilt_deg", max_approach_tilt, KeySpec().degrees().range(0.0, 180.0));
-    a->Visit(TOV_NVP(max_centre_offset), Unit("m").range(0.0, 10.0));
+    a->Visit(TOV_NVP(max_centre_offset), unit("m").range(0.0, 10.0));
   }
 };
 

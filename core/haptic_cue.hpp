@@ -32,8 +32,8 @@ struct CueGains {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(translation), Unit("N per (H per m)").range(0.0, 1e3));
-    a->Visit(TOV_NVP(rotation), Unit("N m per (H per rad)").range(0.0, 1e3));
+    a->Visit(TOV_NVP(translation), unit("N per (H per m)").range(0.0, 1e3));
+    a->Visit(TOV_NVP(rotation), unit("N m per (H per rad)").range(0.0, 1e3));
   }
 };
 

@@ -30,14 +30,14 @@ struct MasterDeviceParams {
   /// The initializers serve code that builds a device without a file.
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(mass), Unit("kg").range(1e-3, 100.0).required());
-    a->Visit(TOV_NVP(inertia), Unit("kg m^2").range(1e-6, 10.0).required());
-    a->Visit(TOV_NVP(damping_translation), Unit("N s/m").range(0.0, 1e4).required());
-    a->Visit(TOV_NVP(damping_rotation), Unit("N m s/rad").range(0.0, 1e3).required());
-    a->Visit(TOV_NVP(workspace_half_extent), Unit("m").positive().required());
+    a->Visit(TOV_NVP(mass), unit("kg").range(1e-3, 100.0).required());
+    a->Visit(TOV_NVP(inertia), unit("kg m^2").range(1e-6, 10.0).required());
+    a->Visit(TOV_NVP(damping_translation), unit("N s/m").range(0.0, 1e4).required());
+    a->Visit(TOV_NVP(damping_rotation), unit("N m s/rad").range(0.0, 1e3).required());
+    a->Visit(TOV_NVP(workspace_half_extent), unit("m").positive().required());
     a->Visit("workspace_angle_deg", workspace_angle, KeySpec().degrees().range(1.0, 180.0).required());
-    a->Visit(TOV_NVP(max_force), Unit("N").range(0.0, 1e3).required());
-    a->Visit(TOV_NVP(max_torque), Unit("N m").range(0.0, 1e2).required());
+    a->Visit(TOV_NVP(max_force), unit("N").range(0.0, 1e3).required());
+    a->Visit(TOV_NVP(max_torque), unit("N m").range(0.0, 1e2).required());
   }
 };
 

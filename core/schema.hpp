@@ -3,8 +3,8 @@
 //
 //   template <typename Archive>
 //   void Serialize(Archive* a) {
-//     a->Visit(TOV_NVP(duration), Unit("s").range(0.1, 600.0));     // key "duration"
-//     a->Visit("rate_hz", rate, Unit("Hz").range(100.0, 10000.0));  // key and member named apart
+//     a->Visit(TOV_NVP(duration), unit("s").range(0.1, 600.0));     // key "duration"
+//     a->Visit("rate_hz", rate, unit("Hz").range(100.0, 10000.0));  // key and member named apart
 //     a->Visit(TOV_NVP(quadrature), kQuadratureNames);              // an enum, by its name table
 //     a->Require(samples % 2 == 1, "samples", "needs an odd number of samples");  // across keys
 //   }
@@ -99,15 +99,15 @@ struct KeySpec {
   }
 };
 
-/// A key in `unit`: Unit("s").range(0.1, 600.0).
-constexpr KeySpec Unit(const char* unit) {
+/// A key in `name` (the file's unit): unit("s").range(0.1, 600.0).
+constexpr KeySpec unit(const char* name) {
   KeySpec s;
-  s.unit = unit;
+  s.unit = name;
   return s;
 }
 
 /// A key without a unit that every file must give.
-constexpr KeySpec Required() { return KeySpec().required(); }
+constexpr KeySpec required() { return KeySpec().required(); }
 
 /// Degrees to radians as deg * (pi / 180): the operator file's grasp-spread angles have always
 /// been scaled by that factor, which may differ from degToRad in the last bit.

@@ -99,7 +99,7 @@ struct TovOptions {
   /// The keys of a scenario's `tov` section (and of `haptic.cue_tov`).
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(samples), Unit("samples").range(2, 100000));
+    a->Visit(TOV_NVP(samples), unit("samples").range(2, 100000));
     a->Visit(TOV_NVP(quadrature), kQuadratureNames);
     a->Require(quadrature != Quadrature::kSimpson || samples % 2 == 1, "samples",
                "Simpson quadrature needs an odd number of samples");
@@ -110,10 +110,10 @@ struct TovOptions {
     // sigma_min and the IK error mix m and rad (J's rows): no one unit.
     a->Visit(TOV_NVP(singular_threshold), KeySpec().range(0.0, 1e3));
     a->Visit(TOV_NVP(near_singular_threshold), KeySpec().range(0.0, 1e3));
-    a->Visit(TOV_NVP(max_joint_step), Unit("rad").range(1e-6, 10.0));
+    a->Visit(TOV_NVP(max_joint_step), unit("rad").range(1e-6, 10.0));
     a->Visit("ik_tolerance", ik.tolerance, KeySpec().range(1e-15, 1e-3));
     a->Visit(TOV_NVP(joint_limits), kJointLimitNames);
-    a->Visit("joint_limit_margin_deg", joint_limit_margin, Unit("deg").degrees().range(0.0, 90.0));
+    a->Visit("joint_limit_margin_deg", joint_limit_margin, unit("deg").degrees().range(0.0, 90.0));
     a->Visit(TOV_NVP(joint_limit_weight), KeySpec().range(0.0, 1e9));
   }
 };

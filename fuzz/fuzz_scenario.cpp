@@ -1,6 +1,6 @@
 // libFuzzer harness of the strict scenario loader: YAML text in, a scenario or one ConfigError /
 // ModelError out. The text is written as scenarios/input.yaml of a private folder that mirrors the
-// source tree's (devices/, operators/, ../models), so that the seeds' relative paths resolve.
+// source tree's (bases/, devices/, operators/, ../models), so that the seeds' relative paths resolve.
 #include <unistd.h>
 
 #include <filesystem>
@@ -22,6 +22,7 @@ std::string inputPath() {
     fs::create_directory_symlink(src / "models", root / "models", ec);
     fs::create_directory_symlink(src / "scenarios" / "devices", root / "scenarios" / "devices", ec);
     fs::create_directory_symlink(src / "scenarios" / "operators", root / "scenarios" / "operators", ec);
+    fs::create_directory_symlink(src / "scenarios" / "bases", root / "scenarios" / "bases", ec);
     return (root / "scenarios" / "input.yaml").string();
   }();
   return path;

@@ -39,11 +39,11 @@ struct HandImpedance {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(stiffness_translation), Unit("N/m").range(0.0, 1e5).required());
-    a->Visit(TOV_NVP(damping_translation), Unit("N s/m").range(0.0, 1e4).required());
-    a->Visit(TOV_NVP(stiffness_rotation), Unit("N m/rad").range(0.0, 1e3).required());
-    a->Visit(TOV_NVP(damping_rotation), Unit("N m s/rad").range(0.0, 1e2).required());
-    a->Visit(TOV_NVP(visual_gain), Unit("1/s").range(0.0, 100.0).required());
+    a->Visit(TOV_NVP(stiffness_translation), unit("N/m").range(0.0, 1e5).required());
+    a->Visit(TOV_NVP(damping_translation), unit("N s/m").range(0.0, 1e4).required());
+    a->Visit(TOV_NVP(stiffness_rotation), unit("N m/rad").range(0.0, 1e3).required());
+    a->Visit(TOV_NVP(damping_rotation), unit("N m s/rad").range(0.0, 1e2).required());
+    a->Visit(TOV_NVP(visual_gain), unit("1/s").range(0.0, 100.0).required());
   }
 };
 
@@ -62,14 +62,14 @@ struct ReachPlan {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(pre_grasp_distance), Unit("m").range(0.0, 1.0).required());
-    a->Visit(TOV_NVP(reach_time), Unit("s").range(0.05, 60.0).required());
-    a->Visit(TOV_NVP(descend_time), Unit("s").range(0.05, 60.0).required());
-    a->Visit(TOV_NVP(position_tolerance), Unit("m").range(1e-5, 1.0).required());
+    a->Visit(TOV_NVP(pre_grasp_distance), unit("m").range(0.0, 1.0).required());
+    a->Visit(TOV_NVP(reach_time), unit("s").range(0.05, 60.0).required());
+    a->Visit(TOV_NVP(descend_time), unit("s").range(0.05, 60.0).required());
+    a->Visit(TOV_NVP(position_tolerance), unit("m").range(1e-5, 1.0).required());
     a->Visit("angle_tolerance_deg", angle_tolerance, KeySpec().degrees().range(1e-3, 90.0).required());
-    a->Visit(TOV_NVP(settle_speed), Unit("m/s").range(1e-5, 10.0).required());
-    a->Visit(TOV_NVP(settle_time), Unit("s").range(0.0, 60.0).required());
-    a->Visit(TOV_NVP(max_time), Unit("s").range(0.1, 600.0).required());
+    a->Visit(TOV_NVP(settle_speed), unit("m/s").range(1e-5, 10.0).required());
+    a->Visit(TOV_NVP(settle_time), unit("s").range(0.0, 60.0).required());
+    a->Visit(TOV_NVP(max_time), unit("s").range(0.1, 600.0).required());
   }
 };
 
@@ -99,22 +99,22 @@ struct HumanNoise {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(reaction_delay), Unit("s").range(0.0, 2.0).required());
-    a->Visit(TOV_NVP(tremor_amplitude), Unit("m").range(0.0, 0.05).required());
+    a->Visit(TOV_NVP(reaction_delay), unit("s").range(0.0, 2.0).required());
+    a->Visit(TOV_NVP(tremor_amplitude), unit("m").range(0.0, 0.05).required());
     std::array<double, 2> band{tremor_low_hz, tremor_high_hz};  // one key for both ends
-    a->Visit("tremor_band_hz", band, Unit("Hz").positive().required());
+    a->Visit("tremor_band_hz", band, unit("Hz").positive().required());
     a->Require(band[0] <= band[1], "tremor_band_hz", "need low <= high (Hz)");
     tremor_low_hz = band[0];
     tremor_high_hz = band[1];
-    a->Visit(TOV_NVP(drift_std), Unit("m").range(0.0, 0.1).required());
+    a->Visit(TOV_NVP(drift_std), unit("m").range(0.0, 0.1).required());
     a->Visit("drift_angle_std_deg", drift_angle_std, KeySpec().degrees().range(0.0, 30.0).required());
-    a->Visit(TOV_NVP(drift_time_constant), Unit("s").range(1e-3, 1e3).required());
-    a->Visit(TOV_NVP(force_threshold), Unit("N").range(0.0, 100.0).required());
-    a->Visit(TOV_NVP(torque_threshold), Unit("N m").range(0.0, 10.0).required());
+    a->Visit(TOV_NVP(drift_time_constant), unit("s").range(1e-3, 1e3).required());
+    a->Visit(TOV_NVP(force_threshold), unit("N").range(0.0, 100.0).required());
+    a->Visit(TOV_NVP(torque_threshold), unit("N m").range(0.0, 10.0).required());
     // Spreads are standard deviations.
-    a->Visit(TOV_NVP(grasp_spread_position), Unit("m").min(0.0).required());
+    a->Visit(TOV_NVP(grasp_spread_position), unit("m").min(0.0).required());
     a->Visit("grasp_spread_angle_deg", grasp_spread_angle,
-             Unit("deg").convertedBy(&degToRadByFactor).min(0.0).required());
+             unit("deg").convertedBy(&degToRadByFactor).min(0.0).required());
   }
 };
 
@@ -129,10 +129,10 @@ struct YieldPolicy {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(rate_translation), Unit("m/s per N").range(0.0, 10.0).required());
-    a->Visit(TOV_NVP(rate_rotation), Unit("rad/s per N m").range(0.0, 100.0).required());
-    a->Visit(TOV_NVP(target_still_speed), Unit("m/s").range(0.0, 1.0).required());
-    a->Visit(TOV_NVP(target_still_rate), Unit("rad/s").range(0.0, 10.0).required());
+    a->Visit(TOV_NVP(rate_translation), unit("m/s per N").range(0.0, 10.0).required());
+    a->Visit(TOV_NVP(rate_rotation), unit("rad/s per N m").range(0.0, 100.0).required());
+    a->Visit(TOV_NVP(target_still_speed), unit("m/s").range(0.0, 1.0).required());
+    a->Visit(TOV_NVP(target_still_rate), unit("rad/s").range(0.0, 10.0).required());
   }
 };
 
@@ -146,10 +146,10 @@ struct HumanParams {
   /// required. The initializers serve code that builds a person without a file.
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(hand), Required());
-    a->Visit(TOV_NVP(reach), Required());
-    a->Visit(TOV_NVP(noise), Required());
-    a->Visit(TOV_NVP(yield), Required());
+    a->Visit(TOV_NVP(hand), required());
+    a->Visit(TOV_NVP(reach), required());
+    a->Visit(TOV_NVP(noise), required());
+    a->Visit(TOV_NVP(yield), required());
   }
 };
 

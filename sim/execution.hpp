@@ -26,7 +26,7 @@ struct ExecutionConfig {
   double arrival_position_tolerance = 0.01;  ///< m
   double arrival_angle_tolerance_deg = 5.0;
   double limit_margin_deg = 0.5;  ///< a joint this close to a limit counts as a limit hit
-  int trace_every = 5;            ///< control ticks between trace rows (0: no trace): 20 ms
+  int trace_every = 5;            ///< control ticks between trace rows (0: no trace): 20 ms at 4 ms
   /// Start from the state already in mjData (the gripper at the grasp, fingers open: after a
   /// haptic approach) instead of resetting to the pre-grasp pose and approaching. Not a scenario
   /// key: the haptic trial sets it.
@@ -35,14 +35,14 @@ struct ExecutionConfig {
   /// Keys of a scenario's `execution` section (limit_margin_deg is not one).
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(duration), Unit("s").range(0.1, 600.0));
-    a->Visit(TOV_NVP(approach_height), Unit("m").range(0.0, 0.5));
-    a->Visit(TOV_NVP(approach_speed), Unit("m/s").range(1e-3, 1.0));
-    a->Visit(TOV_NVP(close_time), Unit("s").range(0.0, 10.0));
-    a->Visit(TOV_NVP(hold_time), Unit("s").range(0.0, 10.0));
-    a->Visit(TOV_NVP(arrival_position_tolerance), Unit("m").range(0.0, 1.0));
-    a->Visit(TOV_NVP(arrival_angle_tolerance_deg), Unit("deg").range(0.0, 180.0));
-    a->Visit(TOV_NVP(trace_every), Unit("control ticks").range(0, 100000));
+    a->Visit(TOV_NVP(duration), unit("s").range(0.1, 600.0));
+    a->Visit(TOV_NVP(approach_height), unit("m").range(0.0, 0.5));
+    a->Visit(TOV_NVP(approach_speed), unit("m/s").range(1e-3, 1.0));
+    a->Visit(TOV_NVP(close_time), unit("s").range(0.0, 10.0));
+    a->Visit(TOV_NVP(hold_time), unit("s").range(0.0, 10.0));
+    a->Visit(TOV_NVP(arrival_position_tolerance), unit("m").range(0.0, 1.0));
+    a->Visit(TOV_NVP(arrival_angle_tolerance_deg), unit("deg").range(0.0, 180.0));
+    a->Visit(TOV_NVP(trace_every), unit("control ticks").range(0, 100000));
   }
 };
 

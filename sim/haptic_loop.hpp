@@ -34,12 +34,12 @@ struct HapticLoopConfig {
   /// Keys of a scenario's `haptic` section (cues is not one: the condition sets it).
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("rate_hz", rate, Unit("Hz").range(100.0, 10000.0));
+    a->Visit("rate_hz", rate, unit("Hz").range(100.0, 10000.0));
     // Required: the right limit depends on the operator (past a person's own closing time; the
     // whole experiment for a follower that never closes), so no one default fits.
-    a->Visit("max_approach_time", duration, Unit("s").range(0.01, 600.0).required());
-    a->Visit(TOV_NVP(trace_every), Unit("haptic ticks").range(0, 1000000));
-    a->Visit("cue_rate_hz", cue_rate, Unit("Hz").min(0.0));
+    a->Visit("max_approach_time", duration, unit("s").range(0.01, 600.0).required());
+    a->Visit(TOV_NVP(trace_every), unit("haptic ticks").range(0, 1000000));
+    a->Visit("cue_rate_hz", cue_rate, unit("Hz").min(0.0));
     a->Require(cue_rate <= rate, "cue_rate_hz", "must not exceed rate_hz");
     a->Visit(TOV_NVP(device), KeySpec().file());
     a->Visit(TOV_NVP(coupling));

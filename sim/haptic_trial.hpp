@@ -55,15 +55,15 @@ struct HapticScenario {
     a->Visit("operator", op, kOperatorKindNames);
     a->Visit(TOV_NVP(human), KeySpec().file());
     a->Section("passive", [this](auto* s) {
-      s->Visit("damping_translation", passive_damping_translation, Unit("N s/m").range(0.0, 1e4));
-      s->Visit("damping_rotation", passive_damping_rotation, Unit("N m s/rad").range(0.0, 1e3));
+      s->Visit("damping_translation", passive_damping_translation, unit("N s/m").range(0.0, 1e4));
+      s->Visit("damping_rotation", passive_damping_rotation, unit("N m s/rad").range(0.0, 1e3));
     });
     a->Visit(TOV_NVP(conditions), kCueConditionNames, KeySpec().nonEmpty());
     a->Visit(TOV_NVP(cue_tov), KeySpec().extends("tov"));  // any tov key, overriding the scenario's
-    a->Visit(TOV_NVP(start_grasp), Unit("m").pose());
-    a->Visit(TOV_NVP(intended_grasp), Unit("m").pose());
+    a->Visit(TOV_NVP(start_grasp), unit("m").pose());
+    a->Visit(TOV_NVP(intended_grasp), unit("m").pose());
     a->Visit(TOV_NVP(execute));
-    a->Visit(TOV_NVP(table_z), Unit("m").range(-10.0, 10.0));
+    a->Visit(TOV_NVP(table_z), unit("m").range(-10.0, 10.0));
     a->Visit(TOV_NVP(gripper));
     a->Visit(TOV_NVP(admissibility));
   }

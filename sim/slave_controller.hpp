@@ -30,11 +30,11 @@ struct SlaveControllerConfig {
   /// Keys of a scenario's `execution` section (next to ExecutionConfig's).
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(kp), Unit("1/s^2").range(0.0, 1e6));
-    a->Visit(TOV_NVP(kd), Unit("1/s").range(0.0, 1e5));
+    a->Visit(TOV_NVP(kp), unit("1/s^2").range(0.0, 1e6));
+    a->Visit(TOV_NVP(kd), unit("1/s").range(0.0, 1e5));
     a->Visit(TOV_NVP(damping), KeySpec().range(0.0, 1.0));
-    a->Visit(TOV_NVP(grip_force), Unit("N").range(0.0, 40.0));
-    a->Visit(TOV_NVP(max_joint_speed), Unit("rad/s").positive());
+    a->Visit(TOV_NVP(grip_force), unit("N").range(0.0, 40.0));
+    a->Visit(TOV_NVP(max_joint_speed), unit("rad/s").positive());
   }
 };
 

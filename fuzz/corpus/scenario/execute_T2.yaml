@@ -11,7 +11,6 @@ robot:
   seed_q_deg: [-9.5, -40.5, 195.0, 0.0, 25.5, -9.5]
 
 object:
-  shape: box
   size: [0.20, 0.05, 0.05]              # elongated box lying along x
   pose: [0.60, -0.10, 0.025, 1, 0, 0, 0] # on the table (z = 0), centre of mass
 

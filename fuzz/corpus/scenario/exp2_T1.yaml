@@ -12,7 +12,6 @@ robot:
   seed_q_deg: [-9.5, -40.5, 195.0, 0.0, 25.5, -9.5]
 
 object:
-  shape: box
   size: [0.20, 0.05, 0.05]              # elongated box lying along x
   # On the table (z = 0), centre of mass. The paper reproduction places the box at x = 0.45, 15 cm
   # nearer the robot than docs/design.md's default 0.60 (execute_T*.yaml): at 0.60 the intuitive

@@ -13,7 +13,6 @@ robot:
   seed_q_deg: [-47.2, 98.8]
 
 object:
-  shape: box
   size: [0.40, 0.02, 0.10]           # the rectangle (x along it, z up; y is the plane no»»»rmal)
 ?  pose: [1.3, 0.0, 0.0, 1, 0, 0, 0]
 

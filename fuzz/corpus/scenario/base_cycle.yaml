@@ -1,0 +1,2 @@
+base: input.yaml
+name: a scenario that is its own base
