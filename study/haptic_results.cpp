@@ -30,8 +30,9 @@ Cell conditionCell(const TrialRecord& r) { return std::string(conditionName(r.co
 
 void readCondition(TrialRecord& r, const nlohmann::json& j) {
   const std::string c = j.get<std::string>();
-  if (c != "guided" && c != "unguided") throw std::runtime_error("bad condition '" + c + "'");
-  r.condition = c == "guided" ? CueCondition::kGuided : CueCondition::kUnguided;
+  const CueCondition* value = valueIn(kCueConditionNames, c);
+  if (!value) throw std::runtime_error("bad condition '" + c + "'");
+  r.condition = *value;
 }
 
 bool feasible(const TrialRecord& r) { return r.feasible; }
