@@ -5,8 +5,8 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <string>
 #include <sstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -71,9 +71,9 @@ int runOptimize(const OptimizeArgs& args) {
     if (!p.seeded) throw std::runtime_error("no IK solution for the intuitive grasp from robot.seed_q_deg");
     GraspOptimizerData data(setup.chain, p.model);
     const GraspScore start = scoreGrasp(setup.chain, p, data, T_start);
-    const GraspOptimum best = args.local ? optimizeGrasp(setup.chain, p.model, p.admissibility, data, {T_start},
-                                                         p.T_og_intuitive, p.q_seed)
-                                         : searchOptimum(setup.chain, p, data, T_start);
+    const GraspOptimum best =
+        args.local ? optimizeGrasp(setup.chain, p.model, p.admissibility, data, {T_start}, p.T_og_intuitive, p.q_seed)
+                   : searchOptimum(setup.chain, p, data, T_start);
     const GraspScore opt = optimumScore(p, best);
     const bool reduction = best.found && start.feasible;
     const double dH = reduction ? 100.0 * (1.0 - opt.H / start.H) : 0.0;
@@ -105,12 +105,14 @@ int runOptimize(const OptimizeArgs& args) {
                 << "start:    " << poseText(T_start) << "\n          " << scoreText(start) << "\n";
       if (best.found)
         std::cout << "optimum:  " << poseText(best.T_og) << "\n          " << scoreText(opt) << "\n"
-                  << (args.local ? std::string("          local descent from the start, ")
-                                 : "          from start " + std::to_string(best.start) + " of the start and its spread, ")
+                  << (args.local
+                          ? std::string("          local descent from the start, ")
+                          : "          from start " + std::to_string(best.start) + " of the start and its spread, ")
                   << best.evaluations << " TOV evaluations\n";
       else
         std::cout << "optimum:  no start reached a feasible admissible grasp\n";
-      if (reduction) std::cout << "reduction against the start: H " << dH << " %, joint-velocity integral " << dJ << " %\n";
+      if (reduction)
+        std::cout << "reduction against the start: H " << dH << " %, joint-velocity integral " << dJ << " %\n";
     }
     return best.found ? kExitOk : kExitFailure;
   });

@@ -3,8 +3,7 @@
 namespace tov {
 
 ExecutionSetup makeExecutionSetup(const Scenario& scenario) {
-  if (!scenario.execution.present)
-    throw ConfigError(scenario.file + ": no 'execution' section: nothing to execute");
+  if (!scenario.execution.present) throw ConfigError(scenario.file + ": no 'execution' section: nothing to execute");
   ExecutionSetup s;
   s.tov = makeTovSetup(scenario);
   s.scene = loadScene(scenario.execution.scene, scenario.execution.object_body, scenario.robot.tcp_site);
@@ -22,7 +21,13 @@ GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex) {
 
 HapticTrialSetup hapticTrialSetup(const ExecutionSetup& ex) {
   const Scenario& sc = ex.scenario();
-  return {ex.scene, *ex.path, ex.tov.model, ex.tov.seed_q, sc.haptic, sc.execution.config, sc.execution.controller,
+  return {ex.scene,
+          *ex.path,
+          ex.tov.model,
+          ex.tov.seed_q,
+          sc.haptic,
+          sc.execution.config,
+          sc.execution.controller,
           makeAdmissibility(ex)};
 }
 

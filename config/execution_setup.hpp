@@ -4,10 +4,10 @@
 
 #include <memory>
 
+#include "config/tov_setup.hpp"
 #include "core/object_path.hpp"
 #include "sim/haptic_trial.hpp"
 #include "sim/scene.hpp"
-#include "config/tov_setup.hpp"
 
 namespace tov {
 

@@ -45,7 +45,8 @@ std::unique_ptr<ObjectPath> makeObjectPath(const Scenario& sc) {
 
 Pose7 parsePose(const std::string& text, const std::string& what) {
   std::string cleaned = text;
-  for (char& c : cleaned) if (c == ',' || c == '[' || c == ']') c = ' ';
+  for (char& c : cleaned)
+    if (c == ',' || c == '[' || c == ']') c = ' ';
   std::istringstream in(cleaned);
   std::vector<double> v;
   std::string token;
@@ -59,7 +60,8 @@ Pose7 parsePose(const std::string& text, const std::string& what) {
       throw ConfigError(what + ": '" + token + "' is not a number");
     }
   }
-  if (v.size() != 7) throw ConfigError(what + ": expected 7 numbers \"x y z qw qx qy qz\", got " + std::to_string(v.size()));
+  if (v.size() != 7)
+    throw ConfigError(what + ": expected 7 numbers \"x y z qw qx qy qz\", got " + std::to_string(v.size()));
   const double norm = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
   if (std::abs(norm - 1.0) > 1e-6) {
     std::ostringstream msg;

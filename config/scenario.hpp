@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "config/yaml_strict.hpp"
 #include "core/enum_names.hpp"
 #include "core/object_path.hpp"
 #include "core/schema.hpp"
 #include "core/tov.hpp"
 #include "sim/execution.hpp"
 #include "sim/haptic_trial.hpp"
-#include "config/yaml_strict.hpp"
 
 namespace tov {
 

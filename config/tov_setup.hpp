@@ -2,10 +2,10 @@
 // it, the path-sampled TovModel and the IK seed.
 #pragma once
 
+#include "config/scenario.hpp"
 #include "core/chain.hpp"
 #include "core/tov.hpp"
 #include "sim/mujoco_model.hpp"
-#include "config/scenario.hpp"
 
 namespace tov {
 

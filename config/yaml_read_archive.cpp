@@ -217,7 +217,8 @@ std::vector<std::size_t> YamlReadArchive::chooseEach(const Found& f, const KeySp
 void YamlReadArchive::finish() const {
   for (const YamlLayer& layer : layers_)
     for (const auto& kv : layer.node) {  // plain keys only (checkMapping)
-      if (!used_.count(kv.first.Scalar())) failAt(layer, kv.first, "unknown key '" + qualified(kv.first.Scalar()) + "'");
+      if (!used_.count(kv.first.Scalar()))
+        failAt(layer, kv.first, "unknown key '" + qualified(kv.first.Scalar()) + "'");
     }
 }
 

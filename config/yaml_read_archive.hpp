@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
+#include "config/yaml_strict.hpp"
 #include "core/enum_names.hpp"
 #include "core/schema.hpp"
 #include "core/se3.hpp"
-#include "config/yaml_strict.hpp"
 
 namespace tov {
 

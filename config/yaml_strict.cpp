@@ -30,8 +30,8 @@ YAML::Node loadYamlFile(const std::string& file) {
   } catch (const std::ios_base::failure& e) {
     throw ConfigError(file + ": cannot read the file (" + e.what() + ")");
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": YAML syntax error: " + e.msg);
   }
 }
 

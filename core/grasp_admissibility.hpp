@@ -21,10 +21,10 @@ namespace tov {
 
 /// A parallel-jaw gripper, in its TCP frame g (z approach, y closing; TCP between the pads).
 struct ParallelGripper {
-  double max_opening = 0.08;        ///< m between the pad faces when fully open
-  double tip_extension = 0.02;      ///< m: the fingertips reach this far past the TCP along z_g
-  double finger_half_width = 0.012; ///< m, along x_g
-  double finger_thickness = 0.012;  ///< m, from the pad face outwards along y_g
+  double max_opening = 0.08;         ///< m between the pad faces when fully open
+  double tip_extension = 0.02;       ///< m: the fingertips reach this far past the TCP along z_g
+  double finger_half_width = 0.012;  ///< m, along x_g
+  double finger_thickness = 0.012;   ///< m, from the pad face outwards along y_g
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -36,10 +36,10 @@ struct ParallelGripper {
 };
 
 struct AdmissibilityLimits {
-  double clearance = 0.005;               ///< m: open pad to face, and fingertip to table
-  double contact_margin = 0.005;          ///< m: TCP inside the face edges
-  double closing_axis_tolerance = 0.2618; ///< rad (15 deg) between y_g and the face normal
-  double max_approach_tilt = 1.0472;      ///< rad (60 deg) between z_g and straight down
+  double clearance = 0.005;                ///< m: open pad to face, and fingertip to table
+  double contact_margin = 0.005;           ///< m: TCP inside the face edges
+  double closing_axis_tolerance = 0.2618;  ///< rad (15 deg) between y_g and the face normal
+  double max_approach_tilt = 1.0472;       ///< rad (60 deg) between z_g and straight down
   /// m: largest TCP offset from the object's centre along each axis other than the closing one. The grip must hold
   /// the load's gravity torque: in MuJoCo the 0.3 kg box held at 20 N per pad turns by 3 deg in
   /// the grip along T1 when held 5.5 cm off centre and by 10 deg at 8.3 cm.
@@ -67,11 +67,10 @@ struct GraspAdmissibility {
 /// Builds the problem for a box lying at T_ro (world frame, z up) on a table whose top is at
 /// world height `table_z`.
 GraspAdmissibility makeGraspAdmissibility(const Vec3& size, const Pose& T_ro, double table_z,
-                                          const ParallelGripper& gripper = {},
-                                          const AdmissibilityLimits& limits = {});
+                                          const ParallelGripper& gripper = {}, const AdmissibilityLimits& limits = {});
 
 enum class GraspFault {
-  kNotChecked,        ///< no grasp was chosen (the trial did not get that far)
+  kNotChecked,  ///< no grasp was chosen (the trial did not get that far)
   kNone,
   kNoGraspableFaces,  ///< the closing axis is near no box axis whose width fits the gripper
   kOpening,           ///< the open fingers would not clear the object
@@ -95,7 +94,7 @@ const char* graspFaultName(GraspFault fault);
 
 struct GraspCheck {
   GraspFault fault = GraspFault::kNotChecked;
-  int face_axis = -1;  ///< the box axis the fingers close across (0 x, 1 y, 2 z), -1 if none
+  int face_axis = -1;         ///< the box axis the fingers close across (0 x, 1 y, 2 z), -1 if none
   double table_height = 0.0;  ///< m, lowest fingertip corner above the table
   bool admissible() const { return fault == GraspFault::kNone; }
 };

@@ -32,8 +32,8 @@ void evaluateWarm(const Chain& chain, const TovModel& model, const TovData& cur,
 
 }  // namespace
 
-bool seedTowardGrasp(const Chain& chain, ChainData& cd, const TovOptions& options, const Pose& T_ro,
-                     const Pose& T_from, const Pose& T_to, VecQ& q, int steps) {
+bool seedTowardGrasp(const Chain& chain, ChainData& cd, const TovOptions& options, const Pose& T_ro, const Pose& T_from,
+                     const Pose& T_to, VecQ& q, int steps) {
   const Vec6 x = graspDisplacement(T_from, T_to);
   for (int k = 1; k <= steps; ++k) {
     const double alpha = static_cast<double>(k) / steps;
@@ -98,8 +98,8 @@ GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const
 
 std::vector<Pose> spreadOfStarts(const GraspAdmissibility& problem, const Pose& T_centre) {
   // Half-range of the TCP along the box's x (the long axis of the paper's box).
-  const double half = std::max(0.0, std::min(0.5 * problem.size[0] - problem.limits.contact_margin,
-                                             problem.limits.max_centre_offset));
+  const double half =
+      std::max(0.0, std::min(0.5 * problem.size[0] - problem.limits.contact_margin, problem.limits.max_centre_offset));
   std::vector<Pose> starts;
   for (double tilt_deg : {0.0, -40.0, 40.0})
     for (double f : {0.0, -0.6, 0.6}) {

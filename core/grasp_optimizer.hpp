@@ -27,25 +27,25 @@
 namespace tov {
 
 struct GraspOptimizerOptions {
-  int max_iterations = 60;        ///< accepted steps at most, per start
-  int max_backtracks = 10;        ///< step halvings per iteration before stopping
-  double length_scale = 0.1;      ///< m per rad in the step metric
-  double initial_step = 0.2;      ///< first trial step, scaled units (rad, or length_scale m)
-  double armijo = 1e-4;           ///< sufficient-decrease constant c in H_new <= H + c g.dx
+  int max_iterations = 60;           ///< accepted steps at most, per start
+  int max_backtracks = 10;           ///< step halvings per iteration before stopping
+  double length_scale = 0.1;         ///< m per rad in the step metric
+  double initial_step = 0.2;         ///< first trial step, scaled units (rad, or length_scale m)
+  double armijo = 1e-4;              ///< sufficient-decrease constant c in H_new <= H + c g.dx
   double relative_tolerance = 1e-5;  ///< stop when an accepted step lowers H by less than this fraction
 };
 
 /// The outcome of one optimisation (one start or the best of several).
 struct GraspOptimum {
-  bool found = false;           ///< a feasible admissible grasp was reached
-  Pose T_og = Pose::Identity(); ///< the best grasp (object frame)
-  VecQ q_start;                 ///< its arm configuration at s = 0 (rad)
+  bool found = false;            ///< a feasible admissible grasp was reached
+  Pose T_og = Pose::Identity();  ///< the best grasp (object frame)
+  VecQ q_start;                  ///< its arm configuration at s = 0 (rad)
   double H = 0.0;
   double joint_velocity_integral = 0.0;  ///< rad
   double min_singular_value = 0.0;
-  int start = -1;               ///< index of the start it came from
-  int iterations = 0;           ///< accepted steps (of that start)
-  int evaluations = 0;          ///< TOV evaluations, all starts together
+  int start = -1;       ///< index of the start it came from
+  int iterations = 0;   ///< accepted steps (of that start)
+  int evaluations = 0;  ///< TOV evaluations, all starts together
 };
 
 /// Two preallocated TOV workspaces (current and trial) for one thread.
@@ -58,8 +58,8 @@ struct GraspOptimizerData {
 /// Moves the arm configuration `q` (holding the object at T_ro with grasp T_from) to one holding
 /// it with T_to, by IK continuation along the geodesic between the grasps in `steps` steps.
 /// Returns false (q undefined) if an IK step fails. Allocates nothing.
-bool seedTowardGrasp(const Chain& chain, ChainData& cd, const TovOptions& options, const Pose& T_ro,
-                     const Pose& T_from, const Pose& T_to, VecQ& q, int steps = 8);
+bool seedTowardGrasp(const Chain& chain, ChainData& cd, const TovOptions& options, const Pose& T_ro, const Pose& T_from,
+                     const Pose& T_to, VecQ& q, int steps = 8);
 
 /// Local projected-gradient descent from T_start (projected first), the arm at q_start (rad,
 /// holding the object with T_start at s = 0). The result's H and metrics are those of the

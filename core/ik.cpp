@@ -56,9 +56,12 @@ IkResult solveIkImpl(const Chain& chain, ChainData& cd, const TaskSpace& task, c
 IkResult solveIk(const Chain& chain, ChainData& chain_data, const TaskSpace& task, const IkOptions& options,
                  const Pose& target, VecQ& q) {
   switch (task.size) {
-    case 6: return solveIkImpl<6>(chain, chain_data, task, options, target, q);
-    case 2: return solveIkImpl<2>(chain, chain_data, task, options, target, q);
-    default: return solveIkImpl<Eigen::Dynamic>(chain, chain_data, task, options, target, q);
+    case 6:
+      return solveIkImpl<6>(chain, chain_data, task, options, target, q);
+    case 2:
+      return solveIkImpl<2>(chain, chain_data, task, options, target, q);
+    default:
+      return solveIkImpl<Eigen::Dynamic>(chain, chain_data, task, options, target, q);
   }
 }
 

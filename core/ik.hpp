@@ -33,7 +33,7 @@ struct IkResult {
 /// task must have as many components as the chain has joints. `q` is the seed on input and the
 /// solution on output. On return, `chain_data` holds the FK and the body Jacobian at the returned
 /// q (whatever the status). Allocates nothing: the workspace is fixed-size on the stack.
-IkResult solveIk(const Chain& chain, ChainData& chain_data, const TaskSpace& task,
-                 const IkOptions& options, const Pose& T_w_tcp_target, VecQ& q);
+IkResult solveIk(const Chain& chain, ChainData& chain_data, const TaskSpace& task, const IkOptions& options,
+                 const Pose& T_w_tcp_target, VecQ& q);
 
 }  // namespace tov

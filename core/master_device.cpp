@@ -12,8 +12,8 @@ void stepMasterDevice(const MasterDeviceParams& p, double dt, const Vec6& wrench
   Vec6 v1;
   for (int part = 0; part < 2; ++part) {
     // Implicit in the damping: (M + dt B) v1 = M v0 + dt F.
-    v1.segment<3>(3 * part) = (m[part] * s.twist.segment<3>(3 * part) + dt * wrench.segment<3>(3 * part)) /
-                              (m[part] + dt * b[part]);
+    v1.segment<3>(3 * part) =
+        (m[part] * s.twist.segment<3>(3 * part) + dt * wrench.segment<3>(3 * part)) / (m[part] + dt * b[part]);
   }
   // Workspace: stop at the walls (removing velocity only ever removes kinetic energy).
   Vec3 p_next = s.T_mh.translation() + dt * v1.head<3>();

@@ -57,7 +57,7 @@ struct MasterEnergy {
 /// M (v1 - v0) = dt (wrench - B v1), then T_mh advances by v1 and exp(dt w1). The workspace
 /// limits stop the motion at the boundary (the velocity component into it is removed).
 /// Allocates nothing.
-void stepMasterDevice(const MasterDeviceParams& params, double dt, const Vec6& wrench,
-                      MasterDeviceState& state, MasterEnergy* energy = nullptr);
+void stepMasterDevice(const MasterDeviceParams& params, double dt, const Vec6& wrench, MasterDeviceState& state,
+                      MasterEnergy* energy = nullptr);
 
 }  // namespace tov

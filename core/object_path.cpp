@@ -10,8 +10,7 @@ namespace {
 constexpr double kMinMotion = 1e-12;
 
 /// Pose and object-frame twist (per unit of the local parameter) of a uniform screw from T0.
-PathSample screwSample(const Pose& T0, const Vec3& translation, const Vec3& rotation, double u,
-                       double du_ds) {
+PathSample screwSample(const Pose& T0, const Vec3& translation, const Vec3& rotation, double u, double du_ds) {
   PathSample out;
   const Mat3 R = so3Exp(u * rotation) * T0.linear();
   out.T_ro = makePose(T0.translation() + u * translation, R);
@@ -22,8 +21,7 @@ PathSample screwSample(const Pose& T0, const Vec3& translation, const Vec3& rota
 
 }  // namespace
 
-ScrewPath::ScrewPath(const Pose& T_ro_start, const Vec3& translation, const Vec3& axis,
-                     double angle)
+ScrewPath::ScrewPath(const Pose& T_ro_start, const Vec3& translation, const Vec3& axis, double angle)
     : T_ro_start_(T_ro_start), translation_(translation) {
   if (!(axis.norm() > 1e-9) && angle != 0.0) throw std::invalid_argument("rotation axis is zero");
   rotation_ = angle == 0.0 ? Vec3::Zero() : Vec3(axis.normalized() * angle);
@@ -61,12 +59,10 @@ PiecewisePath::PiecewisePath(std::vector<Pose> waypoints, std::vector<double> kn
     for (size_t i = 0; i < n; ++i) knots_.push_back(static_cast<double>(i) / (n - 1));
   }
   if (knots_.size() != n) throw std::invalid_argument("need one knot per waypoint");
-  if (knots_.front() != 0.0 || knots_.back() != 1.0)
-    throw std::invalid_argument("knots must start at 0 and end at 1");
+  if (knots_.front() != 0.0 || knots_.back() != 1.0) throw std::invalid_argument("knots must start at 0 and end at 1");
   for (size_t i = 0; i + 1 < n; ++i) {
     if (!(knots_[i + 1] > knots_[i])) throw std::invalid_argument("knots must increase strictly");
-    const Vec3 rotation =
-        so3Log(waypoints_[i + 1].linear() * waypoints_[i].linear().transpose());
+    const Vec3 rotation = so3Log(waypoints_[i + 1].linear() * waypoints_[i].linear().transpose());
     const Vec3 translation = waypoints_[i + 1].translation() - waypoints_[i].translation();
     if (translation.norm() < kMinMotion && rotation.norm() < kMinMotion)
       throw std::invalid_argument("segment " + std::to_string(i) + " does not move");
@@ -81,8 +77,7 @@ PathSample PiecewisePath::sample(double s) const {
   k = std::min(std::max<size_t>(k, 1), segments) - 1;
   const double length = knots_[k + 1] - knots_[k];
   const Vec3 translation = waypoints_[k + 1].translation() - waypoints_[k].translation();
-  return screwSample(waypoints_[k], translation, rotations_[k], (s - knots_[k]) / length,
-                     1.0 / length);
+  return screwSample(waypoints_[k], translation, rotations_[k], (s - knots_[k]) / length, 1.0 / length);
 }
 
 }  // namespace tov

@@ -6,9 +6,7 @@ namespace tov {
 
 Mat3 skew(const Vec3& a) {
   Mat3 S;
-  S << 0.0, -a.z(), a.y(),
-       a.z(), 0.0, -a.x(),
-       -a.y(), a.x(), 0.0;
+  S << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
   return S;
 }
 

@@ -29,7 +29,8 @@ struct TaskSpace {
   bool operator==(const TaskSpace& other) const { return size == other.size && rows == other.rows; }
   /// True if the selection touches only linear components.
   bool positionOnly() const {
-    for (int i = 0; i < size; ++i) if (rows[i] >= 3) return false;
+    for (int i = 0; i < size; ++i)
+      if (rows[i] >= 3) return false;
     return true;
   }
 };

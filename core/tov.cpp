@@ -65,9 +65,8 @@ TovData::TovData(const Chain& chain, const TovModel& model)
       svd(model.options.task.size, chain.dof()),
       q_prev(model.s.size(), VecQ::Zero(chain.dof())) {
   if (chain.dof() != model.options.task.size)
-    throw std::invalid_argument("TOV needs a square Jacobian: " + std::to_string(chain.dof()) +
-                                " joints for a " + std::to_string(model.options.task.size) +
-                                "-D task");
+    throw std::invalid_argument("TOV needs a square Jacobian: " + std::to_string(chain.dof()) + " joints for a " +
+                                std::to_string(model.options.task.size) + "-D task");
 }
 
 namespace {
@@ -270,8 +269,7 @@ class TovEvaluation {
   /// expressed in the actual TCP frame, which depends on q; a full task reaches R_og exactly.
   void taskDirection(int i) {
     const PathSample& path = model_.path[i];
-    R_og_ = position_only_ ? Mat3(path.T_ro.linear().transpose() * data_.chain.T_w_tcp.linear())
-                           : Mat3(T_og_.linear());
+    R_og_ = position_only_ ? Mat3(path.T_ro.linear().transpose() * data_.chain.T_w_tcp.linear()) : Mat3(T_og_.linear());
     R_go_ = R_og_.transpose();
     const Vec3 v_o = path.V_o.head<3>();
     w_o_ = path.V_o.tail<3>();
@@ -436,12 +434,15 @@ class TovEvaluation {
 
 }  // namespace
 
-void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og,
-                 const VecQ& q_start, Seeding seeding) {
+void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og, const VecQ& q_start,
+                 Seeding seeding) {
   switch (model.options.task.size) {
-    case 6: return TovEvaluation<6>(chain, model, data, T_og).run(q_start, seeding);
-    case 2: return TovEvaluation<2>(chain, model, data, T_og).run(q_start, seeding);
-    default: return TovEvaluation<Eigen::Dynamic>(chain, model, data, T_og).run(q_start, seeding);
+    case 6:
+      return TovEvaluation<6>(chain, model, data, T_og).run(q_start, seeding);
+    case 2:
+      return TovEvaluation<2>(chain, model, data, T_og).run(q_start, seeding);
+    default:
+      return TovEvaluation<Eigen::Dynamic>(chain, model, data, T_og).run(q_start, seeding);
   }
 }
 
@@ -449,9 +450,8 @@ Pose perturbGrasp(const Pose& T_og, const Vec6& x) {
   return makePose(T_og.translation() + x.head<3>(), so3Exp(x.tail<3>()) * T_og.linear());
 }
 
-bool finiteDifferenceGradient(const Chain& chain, const TovModel& model, const TovData& base,
-                              TovData& scratch, const Pose& T_og, const VecQ& q_start, double step,
-                              Vec6& grad) {
+bool finiteDifferenceGradient(const Chain& chain, const TovModel& model, const TovData& base, TovData& scratch,
+                              const Pose& T_og, const VecQ& q_start, double step, Vec6& grad) {
   for (int k = 0; k < 6; ++k) {
     double H[2];
     for (int side = 0; side < 2; ++side) {

@@ -48,11 +48,11 @@ const char* gradientName(GradientMethod g);
 
 /// Why a grasp is infeasible (docs/design.md section 2).
 enum class Infeasibility {
-  kNone,          ///< feasible
-  kIkFailed,      ///< IK did not converge at the failing sample (out of reach)
-  kJointLimit,    ///< the joint path leaves a joint's limits
-  kSingular,      ///< sigma_min(J) under the singular threshold
-  kBranchJump,    ///< consecutive samples more than max_joint_step apart (IK branch change)
+  kNone,        ///< feasible
+  kIkFailed,    ///< IK did not converge at the failing sample (out of reach)
+  kJointLimit,  ///< the joint path leaves a joint's limits
+  kSingular,    ///< sigma_min(J) under the singular threshold
+  kBranchJump,  ///< consecutive samples more than max_joint_step apart (IK branch change)
 };
 
 inline constexpr Named<Infeasibility> kInfeasibilityNames[] = {
@@ -121,9 +121,9 @@ struct TovOptions {
 /// Everything about an evaluation that does not depend on the grasp.
 struct TovModel {
   TovOptions options;
-  std::vector<double> s;        ///< sample parameters, s[0] = 0, s[N-1] = 1
-  std::vector<double> weight;   ///< quadrature weights, summing to 1
-  std::vector<PathSample> path; ///< T_ro(s_i) and V_o(s_i)
+  std::vector<double> s;         ///< sample parameters, s[0] = 0, s[N-1] = 1
+  std::vector<double> weight;    ///< quadrature weights, summing to 1
+  std::vector<PathSample> path;  ///< T_ro(s_i) and V_o(s_i)
 };
 
 /// Samples the path and builds the quadrature. Throws std::invalid_argument on bad options.
@@ -174,17 +174,17 @@ struct TovData {
   int ik_iterations = 0;
 
   // ---- per sample (size N; valid up to `evaluated`) ----
-  std::vector<VecQ> q;            ///< joint path q(s_i)
-  std::vector<Pose> T_rg;         ///< gripper (TCP) path
-  std::vector<double> h;          ///< integrand h(s_i)
-  std::vector<double> radius;     ///< a(s_i) = 1/sqrt(h)
-  std::vector<double> joint_speed;///< |dq/ds|(s_i)
-  std::vector<Vec6> dh;           ///< dh/dx at s_i (zero with GradientMethod::kNone)
-  std::vector<double> psi;        ///< joint-limit penalty integrand at s_i
-  std::vector<Vec6> dpsi;         ///< its gradient d psi/dx at s_i
-  std::vector<double> sigma_lower;///< lower bound 1/|J^-1|_F of sigma_min at s_i
-  std::vector<double> sigma;      ///< exact sigma_min where computed, else -1
-  std::vector<MatKQ> J_task;      ///< selected Jacobian at s_i
+  std::vector<VecQ> q;              ///< joint path q(s_i)
+  std::vector<Pose> T_rg;           ///< gripper (TCP) path
+  std::vector<double> h;            ///< integrand h(s_i)
+  std::vector<double> radius;       ///< a(s_i) = 1/sqrt(h)
+  std::vector<double> joint_speed;  ///< |dq/ds|(s_i)
+  std::vector<Vec6> dh;             ///< dh/dx at s_i (zero with GradientMethod::kNone)
+  std::vector<double> psi;          ///< joint-limit penalty integrand at s_i
+  std::vector<Vec6> dpsi;           ///< its gradient d psi/dx at s_i
+  std::vector<double> sigma_lower;  ///< lower bound 1/|J^-1|_F of sigma_min at s_i
+  std::vector<double> sigma;        ///< exact sigma_min where computed, else -1
+  std::vector<MatKQ> J_task;        ///< selected Jacobian at s_i
 
   // ---- workspace ----
   ChainData chain;
@@ -197,8 +197,8 @@ struct TovData {
 /// Evaluates H, its gradient and the companion metrics for grasp T_og (gripper pose in the object
 /// frame). q_start seeds the IK at s = 0 and so selects the IK branch (the configuration of the
 /// arm holding the object at s = 0). Allocates nothing.
-void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og,
-                 const VecQ& q_start, Seeding seeding = Seeding::kContinuation);
+void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og, const VecQ& q_start,
+                 Seeding seeding = Seeding::kContinuation);
 
 /// The grasp perturbed by x = (dt, dtheta) as docs/design.md section 3 defines it:
 /// t_og += dt, R_og <- exp([dtheta]x) R_og.
@@ -208,8 +208,7 @@ Pose perturbGrasp(const Pose& T_og, const Vec6& x);
 /// Each perturbed evaluation is warm-seeded from `base` (a feasible evaluation at T_og), so all
 /// stay on its IK branch; `scratch` is a second workspace for the same chain and model. Returns
 /// false if any perturbed grasp is infeasible.
-bool finiteDifferenceGradient(const Chain& chain, const TovModel& model, const TovData& base,
-                              TovData& scratch, const Pose& T_og, const VecQ& q_start, double step,
-                              Vec6& grad);
+bool finiteDifferenceGradient(const Chain& chain, const TovModel& model, const TovData& base, TovData& scratch,
+                              const Pose& T_og, const VecQ& q_start, double step, Vec6& grad);
 
 }  // namespace tov

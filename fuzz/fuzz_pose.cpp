@@ -2,8 +2,8 @@
 // or a ConfigError out.
 #include <string>
 
-#include "fuzz/fuzz_support.hpp"
 #include "config/scenario.hpp"
+#include "fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
     return 0;  // resume redoes the trial; merge reports the file
   }
   tov::fuzz::requireFinite(record.grasp, "a record with a non-finite grasp");
-  if (!std::isfinite(record.H) || !std::isfinite(record.mean_joint_speed)) tov::fuzz::finding("a non-finite record value");
+  if (!std::isfinite(record.H) || !std::isfinite(record.mean_joint_speed))
+    tov::fuzz::finding("a non-finite record value");
   const tov::TrialRecord again = tov::recordFromJson(tov::recordJson(record));
   if (tov::recordJson(again) != tov::recordJson(record)) tov::fuzz::finding("a record does not read back as written");
   return 0;

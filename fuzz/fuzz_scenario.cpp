@@ -7,8 +7,8 @@
 #include <fstream>
 #include <string>
 
-#include "fuzz/fuzz_support.hpp"
 #include "config/scenario.hpp"
+#include "fuzz/fuzz_support.hpp"
 
 namespace {
 

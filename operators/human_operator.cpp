@@ -56,8 +56,8 @@ HumanOperator::HumanOperator(const HumanParams& params, const Pose& intended, co
   Vec6 x;
   for (int i = 0; i < 3; ++i) x[i] = n.grasp_spread_position[i] * rng_.normal();
   for (int i = 0; i < 3; ++i) x[3 + i] = n.grasp_spread_angle[i] * rng_.normal();
-  initial_target_ = projectGrasp(admissibility_, makePose(intended.translation() + x.head<3>(),
-                                                           so3Exp(x.tail<3>()) * intended.linear()));
+  initial_target_ = projectGrasp(
+      admissibility_, makePose(intended.translation() + x.head<3>(), so3Exp(x.tail<3>()) * intended.linear()));
   target_ = initial_target_;
   for (int axis = 0; axis < 3; ++axis)
     for (int k = 0; k < 3; ++k) {
@@ -70,7 +70,8 @@ HumanOperator::HumanOperator(const HumanParams& params, const Pose& intended, co
 
 Pose HumanOperator::referenceAt(double t) const {
   const ReachPlan& r = p_.reach;
-  if (t < r.reach_time) return interpolate(start_, preGrasp(target_, r.pre_grasp_distance), minimumJerk(t, r.reach_time).s);
+  if (t < r.reach_time)
+    return interpolate(start_, preGrasp(target_, r.pre_grasp_distance), minimumJerk(t, r.reach_time).s);
   if (t < r.reach_time + r.descend_time)
     return interpolate(preGrasp(target_, r.pre_grasp_distance), target_,
                        minimumJerk(t - r.reach_time, r.descend_time).s);
@@ -104,8 +105,8 @@ void HumanOperator::updateSettle(const OperatorInput& in, const Percept& seen) {
   const bool near = slow_error_.norm() < r.position_tolerance &&
                     so3Log(seen.seen.linear() * target_.linear().transpose()).norm() < r.angle_tolerance;
   const bool still = slow_velocity_.norm() < r.settle_speed;
-  const bool target_still = !p_.yield.enabled ||
-                            (target_speed_ < p_.yield.target_still_speed && target_rate_ < p_.yield.target_still_rate);
+  const bool target_still =
+      !p_.yield.enabled || (target_speed_ < p_.yield.target_still_speed && target_rate_ < p_.yield.target_still_rate);
   settled_for_ = near && still && target_still ? settled_for_ + in.dt : 0.0;
   if (settled_for_ >= r.settle_time || in.t >= r.max_time) phase_ = kClose;
 }

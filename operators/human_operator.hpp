@@ -51,14 +51,14 @@ struct HandImpedance {
 /// the same law down onto the grasp, then settle and close. Durations are those of deliberate
 /// human reaches of 10-30 cm (about 1-2 s; Flash & Hogan, J. Neurosci. 1985).
 struct ReachPlan {
-  double pre_grasp_distance = 0.08;  ///< m back along the approach axis z_g
-  double reach_time = 2.0;           ///< s, start -> pre-grasp
-  double descend_time = 1.5;         ///< s, pre-grasp -> grasp
-  double position_tolerance = 0.005; ///< m: close enough to the target to close
-  double angle_tolerance = 0.052;    ///< rad (3 deg)
-  double settle_speed = 0.005;       ///< m/s: the handle counts as still below this
-  double settle_time = 0.3;          ///< s every settle condition has held before closing
-  double max_time = 12.0;            ///< s: the person closes at this time whatever the state
+  double pre_grasp_distance = 0.08;   ///< m back along the approach axis z_g
+  double reach_time = 2.0;            ///< s, start -> pre-grasp
+  double descend_time = 1.5;          ///< s, pre-grasp -> grasp
+  double position_tolerance = 0.005;  ///< m: close enough to the target to close
+  double angle_tolerance = 0.052;     ///< rad (3 deg)
+  double settle_speed = 0.005;        ///< m/s: the handle counts as still below this
+  double settle_time = 0.3;           ///< s every settle condition has held before closing
+  double max_time = 12.0;             ///< s: the person closes at this time whatever the state
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -85,13 +85,13 @@ struct HumanNoise {
   double tremor_high_hz = 12.0;
   /// Slow drift of the hand without visual correction: a few mm over seconds (proprioceptive
   /// drift; Wann & Ibrahim, Exp. Brain Res. 1992). Ornstein-Uhlenbeck, stationary std per axis.
-  double drift_std = 0.002;         ///< m
-  double drift_angle_std = 0.017;   ///< rad (1 deg)
-  double drift_time_constant = 2.0; ///< s
+  double drift_std = 0.002;          ///< m
+  double drift_angle_std = 0.017;    ///< rad (1 deg)
+  double drift_time_constant = 2.0;  ///< s
   /// Smallest cue the person notices (absolute force detection at the hand, of the order of
   /// 0.1-0.5 N; Jones, "Kinesthetic sensing", 2000).
-  double force_threshold = 0.3;      ///< N
-  double torque_threshold = 0.015;   ///< N m
+  double force_threshold = 0.3;     ///< N
+  double torque_threshold = 0.015;  ///< N m
   /// Per-trial spread of the intended grasp about the nominal one, std per object axis: along the
   /// box people vary by centimetres, across it by millimetres (paper Fig. 6 spreads).
   Vec3 grasp_spread_position{0.02, 0.002, 0.004};  ///< m, object x y z
@@ -205,10 +205,10 @@ class HumanOperator : public Operator {
 /// The scripted operator: a noise-free HumanOperator (exact perception, no yielding).
 class ScriptedOperator final : public HumanOperator {
  public:
-  ScriptedOperator(const Pose& target, const GraspAdmissibility& admissibility, const Coupling& coupling,
-                   double dt, const ReachPlan& reach = {}, const HandImpedance& hand = {})
-      : HumanOperator(scriptedParams({hand, reach, HumanNoise{}, YieldPolicy{}}), target, admissibility, coupling,
-                      dt, 0) {}
+  ScriptedOperator(const Pose& target, const GraspAdmissibility& admissibility, const Coupling& coupling, double dt,
+                   const ReachPlan& reach = {}, const HandImpedance& hand = {})
+      : HumanOperator(scriptedParams({hand, reach, HumanNoise{}, YieldPolicy{}}), target, admissibility, coupling, dt,
+                      0) {}
 };
 
 }  // namespace tov

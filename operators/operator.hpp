@@ -9,19 +9,19 @@ namespace tov {
 
 /// What the operator perceives at a haptic tick.
 struct OperatorInput {
-  double t = 0.0;                 ///< s since the trial started
-  double dt = 0.001;              ///< s, the haptic period
+  double t = 0.0;     ///< s since the trial started
+  double dt = 0.001;  ///< s, the haptic period
   const MasterDeviceState* master = nullptr;
-  const Cue* cue = nullptr;       ///< the force cue felt at the handle (zero when cues are off)
-  Pose T_og = Pose::Identity();   ///< current gripper pose relative to the object (what they see)
-  Mat3 R_mo = Mat3::Identity();   ///< object frame (at the grasp) in the master frame
+  const Cue* cue = nullptr;      ///< the force cue felt at the handle (zero when cues are off)
+  Pose T_og = Pose::Identity();  ///< current gripper pose relative to the object (what they see)
+  Mat3 R_mo = Mat3::Identity();  ///< object frame (at the grasp) in the master frame
 };
 
 /// What the operator is doing, for the trace.
 struct OperatorState {
-  int phase = 0;                  ///< operator-specific (see each operator), -1 if none
+  int phase = 0;                        ///< operator-specific (see each operator), -1 if none
   Pose T_og_target = Pose::Identity();  ///< the grasp the operator is heading for
-  bool wants_to_close = false;    ///< settled: close the gripper now
+  bool wants_to_close = false;          ///< settled: close the gripper now
 };
 
 class Operator {

@@ -24,11 +24,11 @@ struct CameraPreset {
   enum class Kind { kFree, kFixed };
 
   Kind kind = Kind::kFree;
-  Vec3 lookat = objectArea();  ///< free camera target, world frame (m)
-  double distance = 1.8;        ///< free camera distance from `lookat` (m)
-  double azimuth_deg = 180.0;   ///< about world z (deg); 0 looks along +x
-  double elevation_deg = -25.0; ///< above the horizon (deg); negative looks down
-  std::string camera_name;      ///< the model camera, for kFixed
+  Vec3 lookat = objectArea();    ///< free camera target, world frame (m)
+  double distance = 1.8;         ///< free camera distance from `lookat` (m)
+  double azimuth_deg = 180.0;    ///< about world z (deg); 0 looks along +x
+  double elevation_deg = -25.0;  ///< above the horizon (deg); negative looks down
+  std::string camera_name;       ///< the model camera, for kFixed
 
   /// In front of the robot, past the object, looking back at it (along -x) and down 25 deg.
   static CameraPreset front(const Vec3& lookat = objectArea(), double distance = 1.8);

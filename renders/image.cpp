@@ -20,8 +20,7 @@ void RgbImage::resize(int w, int h) {
 void RgbImage::flipVertical() {
   const std::size_t row = static_cast<std::size_t>(width) * 3;
   for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom) {
-    std::swap_ranges(pixels.begin() + top * row, pixels.begin() + (top + 1) * row,
-                     pixels.begin() + bottom * row);
+    std::swap_ranges(pixels.begin() + top * row, pixels.begin() + (top + 1) * row, pixels.begin() + bottom * row);
   }
 }
 
@@ -42,8 +41,7 @@ void writePng(const std::string& path, const RgbImage& image) {
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGB;
   const png_int_32 stride = image.width * 3;
-  if (!png_image_write_to_file(&png, out.tempPath().c_str(), 0, image.pixels.data(), stride,
-                               nullptr)) {
+  if (!png_image_write_to_file(&png, out.tempPath().c_str(), 0, image.pixels.data(), stride, nullptr)) {
     const std::string message = png.message;
     png_image_free(&png);
     throw RenderError(path + ": PNG write failed: " + message);

@@ -20,9 +20,7 @@ struct RgbImage {
   /// Sets the size; reallocates only if the new size needs more bytes than held.
   void resize(int w, int h);
   /// The 3 bytes of pixel (x from the left, y from the top). No bounds check.
-  const std::uint8_t* at(int x, int y) const {
-    return pixels.data() + (static_cast<std::size_t>(y) * width + x) * 3;
-  }
+  const std::uint8_t* at(int x, int y) const { return pixels.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
   std::size_t byteSize() const { return static_cast<std::size_t>(width) * height * 3; }
   /// Reverses the row order in place (OpenGL reads rows bottom-up).
   void flipVertical();

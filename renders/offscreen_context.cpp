@@ -2,8 +2,8 @@
 
 #include <mutex>
 
-#include <dlfcn.h>
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include "renders/render_error.hpp"
 
@@ -43,16 +43,15 @@ OffscreenContext::OffscreenContext(const mjModel* model, int width, int height, 
     : width_(width), height_(height) {
   if (model == nullptr) throw RenderError("OffscreenContext: null model");
   if (width <= 0 || height <= 0) {
-    throw RenderError("OffscreenContext: frame size " + sizeText(width, height) +
-                      " must be positive");
+    throw RenderError("OffscreenContext: frame size " + sizeText(width, height) + " must be positive");
   }
   const int offw = model->vis.global.offwidth;
   const int offh = model->vis.global.offheight;
   if (width > offw || height > offh) {
     throw RenderError("OffscreenContext: requested frame " + sizeText(width, height) +
                       " is larger than the model's off-screen buffer " + sizeText(offw, offh) +
-                      "; raise <visual><global offwidth=\"" + std::to_string(width) +
-                      "\" offheight=\"" + std::to_string(height) + "\"/> in the MJCF");
+                      "; raise <visual><global offwidth=\"" + std::to_string(width) + "\" offheight=\"" +
+                      std::to_string(height) + "\"/> in the MJCF");
   }
   if (eglInGlobalScope()) {
     throw RenderError(
@@ -69,8 +68,7 @@ OffscreenContext::OffscreenContext(const mjModel* model, int width, int height, 
   bool made = false;
   try {
     if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-      throw RenderError("OffscreenContext: OSMesaMakeCurrent failed for " +
-                        sizeText(width, height));
+      throw RenderError("OffscreenContext: OSMesaMakeCurrent failed for " + sizeText(width, height));
     }
     gl_renderer_ = glString(GL_RENDERER);
     gl_version_ = glString(GL_VERSION);
@@ -80,13 +78,12 @@ OffscreenContext::OffscreenContext(const mjModel* model, int width, int height, 
     made = true;
     mjr_setBuffer(mjFB_OFFSCREEN, &con_);
     if (con_.currentBuffer != mjFB_OFFSCREEN) {
-      throw RenderError("OffscreenContext: MuJoCo has no off-screen framebuffer (GL " +
-                        gl_version_ + ", " + gl_renderer_ + ")");
+      throw RenderError("OffscreenContext: MuJoCo has no off-screen framebuffer (GL " + gl_version_ + ", " +
+                        gl_renderer_ + ")");
     }
     if (con_.offWidth < width || con_.offHeight < height) {
-      throw RenderError("OffscreenContext: MuJoCo's off-screen buffer is " +
-                        sizeText(con_.offWidth, con_.offHeight) + ", smaller than the frame " +
-                        sizeText(width, height));
+      throw RenderError("OffscreenContext: MuJoCo's off-screen buffer is " + sizeText(con_.offWidth, con_.offHeight) +
+                        ", smaller than the frame " + sizeText(width, height));
     }
   } catch (...) {
     if (made) mjr_freeContext(&con_);

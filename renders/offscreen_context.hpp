@@ -56,8 +56,8 @@ class OffscreenContext {
  private:
   bool bind() noexcept;  // makes the context current; false on failure
 
-  void* osmesa_ = nullptr;              // OSMesaContext (kept opaque: no GL headers here)
-  std::vector<unsigned char> buffer_;   // OSMesa's window buffer, width x height x RGBA8
+  void* osmesa_ = nullptr;             // OSMesaContext (kept opaque: no GL headers here)
+  std::vector<unsigned char> buffer_;  // OSMesa's window buffer, width x height x RGBA8
   mjrContext con_{};
   int width_ = 0;
   int height_ = 0;

@@ -8,8 +8,7 @@ namespace {
 
 /// The next free geom of the scene, initialised as a decor geom (null size, pos, mat: MuJoCo's
 /// defaults), or nullptr if the scene is full. The caller completes it and bumps scn->ngeom.
-mjvGeom* newGeom(mjvScene* scn, int type, const mjtNum* size, const mjtNum* pos,
-                 const mjtNum* mat, const Rgba& rgba) {
+mjvGeom* newGeom(mjvScene* scn, int type, const mjtNum* size, const mjtNum* pos, const mjtNum* mat, const Rgba& rgba) {
   if (scn == nullptr || scn->ngeom >= scn->maxgeom) return nullptr;
   mjvGeom* g = scn->geoms + scn->ngeom;
   mjv_initGeom(g, type, size, pos, mat, rgba.data());
@@ -34,8 +33,7 @@ int addSphere(mjvScene* scn, const Vec3& p, double radius, const Rgba& rgba) {
 }
 
 /// A connector geom (capsule, arrow) of `width` from a to b; 1 if added.
-int addConnector(mjvScene* scn, int type, double width, const Vec3& a, const Vec3& b,
-                 const Rgba& rgba) {
+int addConnector(mjvScene* scn, int type, double width, const Vec3& a, const Vec3& b, const Rgba& rgba) {
   mjvGeom* g = newGeom(scn, type, nullptr, nullptr, nullptr, rgba);
   if (g == nullptr) return 0;
   mjv_makeConnector(g, type, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
@@ -52,8 +50,8 @@ bool allFinite(const Vec3* points, std::size_t count) {
 
 }  // namespace
 
-int addDottedPolyline(mjvScene* scn, const Vec3* points, std::size_t count, double spacing,
-                      double radius, const Rgba& rgba) {
+int addDottedPolyline(mjvScene* scn, const Vec3* points, std::size_t count, double spacing, double radius,
+                      const Rgba& rgba) {
   if (count == 0 || !(spacing > 0.0) || !(radius > 0.0) || !allFinite(points, count)) return 0;
   int added = addSphere(scn, points[0], radius, rgba);
   // A dot that round-off puts a hair past a segment's end is still placed (at the end).
@@ -75,8 +73,7 @@ int addDottedPolyline(mjvScene* scn, const Vec3* points, std::size_t count, doub
   return added;
 }
 
-int addPolyline(mjvScene* scn, const Vec3* points, std::size_t count, double radius,
-                const Rgba& rgba) {
+int addPolyline(mjvScene* scn, const Vec3* points, std::size_t count, double radius, const Rgba& rgba) {
   if (count < 2 || !(radius > 0.0) || !allFinite(points, count)) return 0;
   int added = 0;
   for (std::size_t i = 1; i < count; ++i) {
@@ -87,8 +84,7 @@ int addPolyline(mjvScene* scn, const Vec3* points, std::size_t count, double rad
   return added;
 }
 
-int addLineStrip(mjvScene* scn, const Vec3* points, std::size_t count, double width_px,
-                 const Rgba& rgba) {
+int addLineStrip(mjvScene* scn, const Vec3* points, std::size_t count, double width_px, const Rgba& rgba) {
   if (count < 2 || !(width_px > 0.0) || !allFinite(points, count)) return 0;
   int added = 0;
   for (std::size_t i = 1; i < count; ++i) {
@@ -99,12 +95,10 @@ int addLineStrip(mjvScene* scn, const Vec3* points, std::size_t count, double wi
   return added;
 }
 
-int addEllipsoid(mjvScene* scn, const Vec3& centre, const Mat3& R, const Vec3& semi_axes,
-                 const Rgba& rgba) {
+int addEllipsoid(mjvScene* scn, const Vec3& centre, const Mat3& R, const Vec3& semi_axes, const Rgba& rgba) {
   if (!finite(centre) || !R.allFinite() || !finite(semi_axes)) return 0;
   constexpr double kMinAxis = 1e-5;  // m
-  const mjtNum size[3] = {std::max(std::abs(semi_axes.x()), kMinAxis),
-                          std::max(std::abs(semi_axes.y()), kMinAxis),
+  const mjtNum size[3] = {std::max(std::abs(semi_axes.x()), kMinAxis), std::max(std::abs(semi_axes.y()), kMinAxis),
                           std::max(std::abs(semi_axes.z()), kMinAxis)};
   const mjtNum pos[3] = {centre.x(), centre.y(), centre.z()};
   mjtNum mat[9];  // row-major, as MuJoCo stores rotations
@@ -116,8 +110,7 @@ int addEllipsoid(mjvScene* scn, const Vec3& centre, const Mat3& R, const Vec3& s
   return 1;
 }
 
-int addArrow(mjvScene* scn, const Vec3& from, const Vec3& vector, double scale, double width,
-             const Rgba& rgba) {
+int addArrow(mjvScene* scn, const Vec3& from, const Vec3& vector, double scale, double width, const Rgba& rgba) {
   const Vec3 to = from + scale * vector;
   if (!finite(from) || !finite(to) || !(width > 0.0) || (to - from).norm() <= 0.0) return 0;
   return addConnector(scn, mjGEOM_ARROW, width, from, to, rgba);
@@ -126,8 +119,7 @@ int addArrow(mjvScene* scn, const Vec3& from, const Vec3& vector, double scale, 
 int addFrame(mjvScene* scn, const Pose& pose, double length, double width) {
   const Vec3 origin = pose.translation();
   const Mat3 R = pose.linear();
-  const Rgba colours[3] = {Rgba{0.9f, 0.1f, 0.1f, 1.0f}, Rgba{0.1f, 0.8f, 0.1f, 1.0f},
-                           Rgba{0.1f, 0.2f, 0.95f, 1.0f}};
+  const Rgba colours[3] = {Rgba{0.9f, 0.1f, 0.1f, 1.0f}, Rgba{0.1f, 0.8f, 0.1f, 1.0f}, Rgba{0.1f, 0.2f, 0.95f, 1.0f}};
   int added = 0;
   for (int axis = 0; axis < 3; ++axis) {
     added += addArrow(scn, origin, R.col(axis), length, width, colours[axis]);

@@ -33,9 +33,8 @@ inline constexpr float kOverlayEmission = 0.3f;
 /// length along the polyline through `points[0..count)`, from the first point on.
 int addDottedPolyline(mjvScene* scn, const Vec3* points, std::size_t count, double spacing = 0.02,
                       double radius = 0.004, const Rgba& rgba = kOverlayRed);
-inline int addDottedPolyline(mjvScene* scn, const std::vector<Vec3>& points,
-                             double spacing = 0.02, double radius = 0.004,
-                             const Rgba& rgba = kOverlayRed) {
+inline int addDottedPolyline(mjvScene* scn, const std::vector<Vec3>& points, double spacing = 0.02,
+                             double radius = 0.004, const Rgba& rgba = kOverlayRed) {
   return addDottedPolyline(scn, points.data(), points.size(), spacing, radius, rgba);
 }
 
@@ -66,8 +65,8 @@ int addEllipsoid(mjvScene* scn, const Vec3& centre, const Mat3& R, const Vec3& s
 
 /// Arrow from `from` to `from + scale * vector` (scale in m per unit of `vector`, e.g. m/N for a
 /// force cue), shaft radius `width`. A zero-length arrow adds nothing.
-int addArrow(mjvScene* scn, const Vec3& from, const Vec3& vector, double scale = 1.0,
-             double width = 0.006, const Rgba& rgba = kOverlayOrange);
+int addArrow(mjvScene* scn, const Vec3& from, const Vec3& vector, double scale = 1.0, double width = 0.006,
+             const Rgba& rgba = kOverlayOrange);
 
 /// Frame triad at `pose` (world frame): arrows of `length` along its x, y, z axes in red, green,
 /// blue, shaft radius `width`.

@@ -15,7 +15,6 @@ namespace tov {
 /// frame, in pixels, pixel centres at +0.5. Uses the average of the scene's two GL cameras and
 /// MuJoCo's frustum (horizontal extent matched to the frame's aspect ratio); assumes the scene's
 /// model-to-room transform is off (the default). nullopt if `p` is not in front of the camera.
-std::optional<std::array<double, 2>> projectToPixel(const mjvScene& scn, int width, int height,
-                                                    const Vec3& p);
+std::optional<std::array<double, 2>> projectToPixel(const mjvScene& scn, int width, int height, const Vec3& p);
 
 }  // namespace tov

@@ -17,13 +17,11 @@ Renderer::Renderer(const mjModel* model, int width, int height, int maxgeom)
 
 Renderer::~Renderer() { mjv_freeScene(&scene_); }
 
-const RgbImage& Renderer::render(const mjData* data, const CameraPreset& camera,
-                                 OverlayFn overlay) {
+const RgbImage& Renderer::render(const mjData* data, const CameraPreset& camera, OverlayFn overlay) {
   context_.makeCurrent();
   applyCamera(model_, camera, &camera_);
   // mjv_updateScene reads the state; its signature is non-const only for scratch memory.
-  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL,
-                  &scene_);
+  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   if (overlay) overlay(&scene_);
   mjr_render(context_.viewport(), &scene_, context_.mjr());
   readFrame(context_, &image_);

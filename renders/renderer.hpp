@@ -22,15 +22,12 @@ namespace tov {
 class OverlayFn {
  public:
   OverlayFn() = default;
-  template <class F, class = std::enable_if_t<!std::is_same_v<std::decay_t<F>, OverlayFn> &&
-                                              std::is_invocable_v<F&, mjvScene*>>>
+  template <class F,
+            class = std::enable_if_t<!std::is_same_v<std::decay_t<F>, OverlayFn> && std::is_invocable_v<F&, mjvScene*>>>
   OverlayFn(F&& f)  // NOLINT(google-explicit-constructor): passed inline as a lambda
       : object_(const_cast<void*>(static_cast<const void*>(&f))),
-        call_([](void* object, mjvScene* scn) {
-          (*static_cast<std::remove_reference_t<F>*>(object))(scn);
-        }) {
-    static_assert(!std::is_function_v<std::remove_reference_t<F>>,
-                  "wrap a plain function in a lambda");
+        call_([](void* object, mjvScene* scn) { (*static_cast<std::remove_reference_t<F>*>(object))(scn); }) {
+    static_assert(!std::is_function_v<std::remove_reference_t<F>>, "wrap a plain function in a lambda");
   }
   explicit operator bool() const { return call_ != nullptr; }
   void operator()(mjvScene* scn) const { call_(object_, scn); }

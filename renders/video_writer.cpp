@@ -88,25 +88,22 @@ std::string fpsText(double fps) {
 
 }  // namespace
 
-VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps,
-                         const std::string& ffmpeg)
+VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps, const std::string& ffmpeg)
     : out_(path), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
-    throw RenderError(path + ": video frame size " + std::to_string(width) + "x" +
-                      std::to_string(height) + " must be positive and even (yuv420p)");
+    throw RenderError(path + ": video frame size " + std::to_string(width) + "x" + std::to_string(height) +
+                      " must be positive and even (yuv420p)");
   }
   if (!(fps > 0.0) || !std::isfinite(fps)) {
     throw RenderError(path + ": video frame rate must be positive");
   }
   if (!findExecutable(ffmpeg)) {
-    throw RenderError(path + ": cannot make a video: '" + ffmpeg +
-                      "' not found (install the Debian package ffmpeg)");
+    throw RenderError(path + ": cannot make a video: '" + ffmpeg + "' not found (install the Debian package ffmpeg)");
   }
-  const std::string command =
-      "exec " + shellQuote(ffmpeg) +
-      " -hide_banner -nostats -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
-      std::to_string(width) + "x" + std::to_string(height) + " -r " + fpsText(fps) +
-      " -i - -an -c:v libx264 -pix_fmt yuv420p -f mp4 -y " + shellQuote(out_.tempPath());
+  const std::string command = "exec " + shellQuote(ffmpeg) +
+                              " -hide_banner -nostats -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
+                              std::to_string(width) + "x" + std::to_string(height) + " -r " + fpsText(fps) +
+                              " -i - -an -c:v libx264 -pix_fmt yuv420p -f mp4 -y " + shellQuote(out_.tempPath());
   std::fflush(nullptr);  // the child must not inherit unflushed output of ours
   pipe_ = ::popen(command.c_str(), "we");
   if (pipe_ == nullptr) {
@@ -126,11 +123,9 @@ int VideoWriter::finishProcess() {
 }
 
 void VideoWriter::write(const RgbImage& frame) {
-  if (frame.width != width_ || frame.height != height_ ||
-      frame.pixels.size() < frame.byteSize()) {
-    throw RenderError(path() + ": frame is " + std::to_string(frame.width) + "x" +
-                      std::to_string(frame.height) + ", the video is " +
-                      std::to_string(width_) + "x" + std::to_string(height_));
+  if (frame.width != width_ || frame.height != height_ || frame.pixels.size() < frame.byteSize()) {
+    throw RenderError(path() + ": frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                      ", the video is " + std::to_string(width_) + "x" + std::to_string(height_));
   }
   write(frame.pixels.data());
 }
@@ -146,10 +141,8 @@ void VideoWriter::write(const unsigned char* rgb) {
   if (written != bytes) {
     const int status = finishProcess();
     state_ = State::kFailed;
-    throw RenderError(path() + ": ffmpeg stopped reading frames after " +
-                      std::to_string(frames_) + " (exit status " +
-                      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                      "; see its message above)");
+    throw RenderError(path() + ": ffmpeg stopped reading frames after " + std::to_string(frames_) + " (exit status " +
+                      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "; see its message above)");
   }
   ++frames_;
 }
@@ -166,13 +159,12 @@ void VideoWriter::close() {
   }
   if (WEXITSTATUS(status) == 127) throw RenderError(path() + ": ffmpeg could not be run");
   if (WEXITSTATUS(status) != 0) {
-    throw RenderError(path() + ": ffmpeg failed with exit status " +
-                      std::to_string(WEXITSTATUS(status)) + " (see its message above)");
+    throw RenderError(path() + ": ffmpeg failed with exit status " + std::to_string(WEXITSTATUS(status)) +
+                      " (see its message above)");
   }
   std::error_code ec;
   if (frames_ == 0 || std::filesystem::file_size(out_.tempPath(), ec) == 0 || ec) {
-    throw RenderError(path() + ": ffmpeg wrote no video (" + std::to_string(frames_) +
-                      " frames given)");
+    throw RenderError(path() + ": ffmpeg wrote no video (" + std::to_string(frames_) + " frames given)");
   }
   out_.commit();
   state_ = State::kClosed;

@@ -23,8 +23,7 @@ class VideoWriter {
   /// Starts ffmpeg (`ffmpeg` is looked up on PATH unless it contains a '/'). width and height
   /// must be even (yuv420p), fps positive. Throws RenderError if ffmpeg is not found, the
   /// arguments are invalid, or the process cannot be started.
-  VideoWriter(const std::string& path, int width, int height, double fps,
-              const std::string& ffmpeg = "ffmpeg");
+  VideoWriter(const std::string& path, int width, int height, double fps, const std::string& ffmpeg = "ffmpeg");
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;

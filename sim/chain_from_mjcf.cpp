@@ -60,9 +60,14 @@ Chain chainFromMjcf(const mjModel* m, const std::string& tcp_site, const std::st
                        "' has no name: chain joints must be named");
     joint.name = name;
     switch (m->jnt_type[j]) {
-      case mjJNT_HINGE: joint.type = JointType::kRevolute; break;
-      case mjJNT_SLIDE: joint.type = JointType::kPrismatic; break;
-      default: throw ModelError("joint '" + joint.name + "' is a free or ball joint: not supported in a chain");
+      case mjJNT_HINGE:
+        joint.type = JointType::kRevolute;
+        break;
+      case mjJNT_SLIDE:
+        joint.type = JointType::kPrismatic;
+        break;
+      default:
+        throw ModelError("joint '" + joint.name + "' is a free or ball joint: not supported in a chain");
     }
     const Pose T_prev_body = poseInAncestor(m, b, prev);
     joint.R_prev_body = T_prev_body.linear();
@@ -93,8 +98,7 @@ Chain chainFromMjcf(const mjModel* m, const std::string& tcp_site, const std::st
 
 std::vector<int> chainQposAddresses(const mjModel* m, const Chain& chain) {
   std::vector<int> adr;
-  for (const ChainJoint& joint : chain.joints)
-    adr.push_back(m->jnt_qposadr[requireId(m, mjOBJ_JOINT, joint.name)]);
+  for (const ChainJoint& joint : chain.joints) adr.push_back(m->jnt_qposadr[requireId(m, mjOBJ_JOINT, joint.name)]);
   return adr;
 }
 

@@ -15,8 +15,7 @@ namespace tov {
 /// without joints fold into fixed transforms. `flange_site` (optional, may be empty) must lie in
 /// the same body subtree; it gives Chain::T_flange_tcp. Throws ModelError on a free or ball joint,
 /// a body with more than one joint, or missing sites.
-Chain chainFromMjcf(const mjModel* model, const std::string& tcp_site,
-                    const std::string& flange_site = "");
+Chain chainFromMjcf(const mjModel* model, const std::string& tcp_site, const std::string& flange_site = "");
 
 /// The MuJoCo qpos addresses of the chain's joints, in chain order.
 std::vector<int> chainQposAddresses(const mjModel* model, const Chain& chain);

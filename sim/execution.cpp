@@ -42,17 +42,16 @@ double angleDeg(const Mat3& R) { return so3Log(R).norm() * kDegPerRad; }
 /// gripper's z, 1 settle and close, 2 the post-grasp path, 3 hold at its end.
 struct ExecutionSchedule {
   ExecutionSchedule(const ExecutionConfig& cfg, double dt)
-      : approach(cfg.start_from_current_state ? 0
-                                              : static_cast<int>(std::lround(cfg.approach_height / cfg.approach_speed / dt))),
+      : approach(cfg.start_from_current_state
+                     ? 0
+                     : static_cast<int>(std::lround(cfg.approach_height / cfg.approach_speed / dt))),
         settle(static_cast<int>(std::lround(0.1 / dt))),
         close(static_cast<int>(std::lround(cfg.close_time / dt))),
         path(static_cast<int>(std::lround(cfg.duration / dt))),
         hold(static_cast<int>(std::lround(cfg.hold_time / dt))),
         total(approach + settle + close + path + hold) {}
 
-  int phase(int k) const {
-    return k < approach ? 0 : k < pathStart() ? 1 : k < total - hold ? 2 : 3;
-  }
+  int phase(int k) const { return k < approach ? 0 : k < pathStart() ? 1 : k < total - hold ? 2 : 3; }
   int pathStart() const { return approach + settle + close; }
 
   int approach, settle, close, path, hold, total;
@@ -125,7 +124,10 @@ class ExecutionRun {
   /// evaluated path (or the state as it is, the gripper at the grasp). False if unreachable.
   bool placeAtStart(const VecQ& q0) {
     if (!cfg_.start_from_current_state) {
-      if (scene_.home_key >= 0) mj_resetDataKeyframe(m_, d_, scene_.home_key); else mj_resetData(m_, d_);
+      if (scene_.home_key >= 0)
+        mj_resetDataKeyframe(m_, d_, scene_.home_key);
+      else
+        mj_resetData(m_, d_);
       setObjectPose(scene_, d_, path_.sample(0.0).T_ro);
       Pose T_pre = T_grasp_;
       T_pre.translation() -= cfg_.approach_height * approach_w_;
@@ -201,8 +203,7 @@ class ExecutionRun {
       was_both_ = both_;
       const VecQ q_now = armQ(scene_, d_);
       for (int i = 0; i < n_; ++i) {
-        const bool near =
-            q_now[i] - chain_.joints[i].lower < margin_ || chain_.joints[i].upper - q_now[i] < margin_;
+        const bool near = q_now[i] - chain_.joints[i].lower < margin_ || chain_.joints[i].upper - q_now[i] < margin_;
         if (near && !near_limit_[i]) ++result_.joint_limit_events;
         near_limit_[i] = near;
       }

@@ -18,11 +18,11 @@
 namespace tov {
 
 struct ExecutionConfig {
-  double approach_height = 0.08;  ///< m: the trial starts this far back along the approach axis
-  double approach_speed = 0.05;   ///< m/s
-  double close_time = 0.5;        ///< s: gripper closing and settling before the path starts
-  double duration = 4.0;          ///< s: post-grasp path duration (minimum-jerk timing law)
-  double hold_time = 0.3;         ///< s: after the path, before the arrival check
+  double approach_height = 0.08;             ///< m: the trial starts this far back along the approach axis
+  double approach_speed = 0.05;              ///< m/s
+  double close_time = 0.5;                   ///< s: gripper closing and settling before the path starts
+  double duration = 4.0;                     ///< s: post-grasp path duration (minimum-jerk timing law)
+  double hold_time = 0.3;                    ///< s: after the path, before the arrival check
   double arrival_position_tolerance = 0.01;  ///< m
   double arrival_angle_tolerance_deg = 5.0;
   double limit_margin_deg = 0.5;  ///< a joint this close to a limit counts as a limit hit
@@ -48,12 +48,12 @@ struct ExecutionConfig {
 
 /// One row of a trial's time trace.
 struct TraceRow {
-  double t = 0.0;       ///< s since the trial started
-  int phase = 0;        ///< 0 approach, 1 close, 2 path, 3 hold
-  double s = 0.0;       ///< path parameter
-  VecQ q, qd;           ///< arm joints (rad, rad/s)
+  double t = 0.0;  ///< s since the trial started
+  int phase = 0;   ///< 0 approach, 1 close, 2 path, 3 hold
+  double s = 0.0;  ///< path parameter
+  VecQ q, qd;      ///< arm joints (rad, rad/s)
   Pose7 tcp{}, tcp_target{}, object{};
-  double tcp_error = 0.0;   ///< m
+  double tcp_error = 0.0;  ///< m
   double slip_position = 0.0, slip_angle_deg = 0.0;
   bool both_pads_in_contact = false;
 };
@@ -61,9 +61,9 @@ struct TraceRow {
 struct ExecutionResult {
   /// Refused before any motion: the core found the grasp's path infeasible.
   bool refused = false;
-  std::string reason;  ///< why refused / why it failed, "ok" otherwise
-  bool grasped = false;         ///< both pads on the object after closing
-  bool arrived = false;         ///< object at the path's end pose within tolerance
+  std::string reason;                       ///< why refused / why it failed, "ok" otherwise
+  bool grasped = false;                     ///< both pads on the object after closing
+  bool arrived = false;                     ///< object at the path's end pose within tolerance
   double predicted_mean_joint_speed = 0.0;  ///< rad/s: core's joint-velocity integral / duration
   double predicted_H = 0.0;
   double mean_joint_speed = 0.0;      ///< rad/s over the path phase, from MuJoCo's qvel

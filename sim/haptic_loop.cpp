@@ -5,8 +5,8 @@
 
 namespace tov {
 
-HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
-                       Operator& op, const HapticLoopConfig& config, const SlaveControllerConfig& controller_config)
+HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model, Operator& op,
+                       const HapticLoopConfig& config, const SlaveControllerConfig& controller_config)
     : scene_(scene),
       d_(d),
       tov_model_(tov_model),

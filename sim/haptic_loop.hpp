@@ -20,13 +20,13 @@
 namespace tov {
 
 struct HapticLoopConfig {
-  double rate = 1000.0;     ///< haptic ticks per second
-  double duration = 6.0;    ///< s
+  double rate = 1000.0;   ///< haptic ticks per second
+  double duration = 6.0;  ///< s
   bool cues = true;
   Coupling coupling;
   CueGains gains;
   MasterDeviceParams device;
-  int trace_every = 20;     ///< haptic ticks between trace rows
+  int trace_every = 20;  ///< haptic ticks between trace rows
   /// Cue evaluations per second (Hz). 0: at every change of the slave's state (every MuJoCo
   /// step), the paper's law. Lower rates evaluate the TOV at the first slave step at or after
   /// each 1 / cue_rate and hold the cue's gradient between evaluations (beyond the paper).
@@ -50,11 +50,11 @@ struct HapticLoopConfig {
 
 /// One row of the haptic trace (master frame m parallel to the world; grasps in the object frame).
 struct HapticTraceRow {
-  double t = 0.0;                                  ///< s
-  Pose7 master{}, tcp{}, grasp{}, target{};        ///< handle (m), TCP (world), T_og, operator's target
-  Vec6 master_twist = Vec6::Zero();                ///< m/s, rad/s (frame m)
-  Vec6 grad = Vec6::Zero();                        ///< dH/dx (object frame, per m, per rad)
-  Vec6 cue = Vec6::Zero();                         ///< N, N m (frame m), after saturation
+  double t = 0.0;                            ///< s
+  Pose7 master{}, tcp{}, grasp{}, target{};  ///< handle (m), TCP (world), T_og, operator's target
+  Vec6 master_twist = Vec6::Zero();          ///< m/s, rad/s (frame m)
+  Vec6 grad = Vec6::Zero();                  ///< dH/dx (object frame, per m, per rad)
+  Vec6 cue = Vec6::Zero();                   ///< N, N m (frame m), after saturation
   bool saturated = false, feasible = false;
   double H = 0.0, joint_velocity_integral = 0.0, limit_penalty = 0.0;
   int operator_phase = -1;
@@ -121,11 +121,11 @@ class HapticLoop {
   int ticks_per_step_;
   long k_ = 0;
   long cue_ticks_ = 0, saturated_ticks_ = 0;
-  long cue_every_ = 1;          // ticks between due cue evaluations (1: every slave change)
-  long last_evaluation_ = 0;    // tick of the last cue evaluation
-  bool slave_moved_ = true;     // d_ changed since q_, T_og_ were read
-  bool tov_current_ = false;    // tov_ is the evaluation at T_og_
-  bool evaluated_once_ = false; // tov_ holds a solution to warm-start from
+  long cue_every_ = 1;           // ticks between due cue evaluations (1: every slave change)
+  long last_evaluation_ = 0;     // tick of the last cue evaluation
+  bool slave_moved_ = true;      // d_ changed since q_, T_og_ were read
+  bool tov_current_ = false;     // tov_ is the evaluation at T_og_
+  bool evaluated_once_ = false;  // tov_ holds a solution to warm-start from
   TrialProfile* profile_ = nullptr;
 
   void readSlave();

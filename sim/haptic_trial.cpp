@@ -16,7 +16,10 @@ HapticTrialResult runHapticTrial(const HapticTrialSetup& ex, mjData* d, const To
   result.condition = condition;
 
   // Start: home keyframe (gripper above the object), object at T_ro(0); or holding start_grasp.
-  if (scene.home_key >= 0) mj_resetDataKeyframe(m, d, scene.home_key); else mj_resetData(m, d);
+  if (scene.home_key >= 0)
+    mj_resetDataKeyframe(m, d, scene.home_key);
+  else
+    mj_resetData(m, d);
   const Pose7 p = poseToArray(T_ro0);
   for (int i = 0; i < 7; ++i) d->qpos[scene.object_qpos + i] = p[i];
   for (int k = 0; k < 2; ++k) d->qpos[scene.finger_qpos[k]] = 0.0;
@@ -48,8 +51,8 @@ HapticTrialResult runHapticTrial(const HapticTrialSetup& ex, mjData* d, const To
   TovData tov(scene.chain, ex.model);
   evaluateTov(scene.chain, ex.model, tov, result.T_og, q);
   result.feasible = tov.feasible;
-  result.reason = tov.feasible ? "ok"
-                               : std::string(infeasibilityName(tov.reason)) + " at s = " + std::to_string(tov.failed_s);
+  result.reason =
+      tov.feasible ? "ok" : std::string(infeasibilityName(tov.reason)) + " at s = " + std::to_string(tov.failed_s);
   if (tov.feasible) {
     result.H = tov.H;
     result.joint_velocity_integral = tov.joint_velocity_integral;
@@ -66,8 +69,8 @@ HapticTrialResult runHapticTrial(const HapticTrialSetup& ex, mjData* d, const To
   const Cue no_cue;
   result.execution = runExecution(
       scene, d, ex.path, ex.model, result.T_og, q, exec_cfg, ex.controller, &result.execution_trace,
-      observer ? StepObserver([&](const mjData* dd, double t) { observer(dd, t0 + t, no_cue); }) : StepObserver(),
-      &tov, profile);
+      observer ? StepObserver([&](const mjData* dd, double t) { observer(dd, t0 + t, no_cue); }) : StepObserver(), &tov,
+      profile);
   result.executed = !result.execution.refused;
   if (result.executed) result.reason = result.execution.reason;
   return result;

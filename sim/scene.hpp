@@ -31,8 +31,7 @@ struct Scene {
 /// `tcp_site`), fingers `finger_left`/`finger_right` (joints, actuators, pads
 /// `finger_*_pad`), the object body `object` with a free joint, and keyframe `home` if any.
 /// Throws ModelError naming what is missing.
-Scene loadScene(const std::string& file, const std::string& object = "box",
-                const std::string& tcp_site = "tcp");
+Scene loadScene(const std::string& file, const std::string& object = "box", const std::string& tcp_site = "tcp");
 
 /// Puts the arm in `d` where its TCP reaches T_w_tcp: IK from `seed` (rad), written to the arm's
 /// qpos with zero joint velocities. Returns false (and leaves `d` as it was) if the IK fails.

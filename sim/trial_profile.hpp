@@ -39,7 +39,8 @@ class PhaseTimer {
   ~PhaseTimer() { stop(); }
   /// Ends the scope's timing early.
   void stop() {
-    if (profile_) (*profile_)[phase_] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (profile_)
+      (*profile_)[phase_] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     profile_ = nullptr;
   }
   PhaseTimer(const PhaseTimer&) = delete;

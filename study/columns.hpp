@@ -172,16 +172,15 @@ inline nlohmann::json cellsJson(const std::vector<std::string>& fields, size_t a
 /// The column of the field r.*First.*Rest... (a member, or a member's member) with CSV name `csv`
 /// and JSON key `json`, read back from the JSON (but for Eigen vectors, which only traces hold).
 template <auto First, auto... Rest>
-Column<typename columns_detail::MemberOf<decltype(First)>::Record> field(const char* csv,
-                                                                        const char* json = nullptr) {
+Column<typename columns_detail::MemberOf<decltype(First)>::Record> field(const char* csv, const char* json = nullptr) {
   using R = typename columns_detail::MemberOf<decltype(First)>::Record;
-  using T = std::decay_t<decltype(((std::declval<R&>().*First) .* ... .* Rest))>;
+  using T = std::decay_t<decltype(((std::declval<R&>().*First).*....*Rest))>;
   Column<R> c;
   c.csv = csv;
   c.json = json;
-  c.get = [](const R& r) { return columns_detail::cellOf(((r.*First) .* ... .* Rest)); };
+  c.get = [](const R& r) { return columns_detail::cellOf(((r.*First).*....*Rest)); };
   if constexpr (!std::is_base_of_v<Eigen::EigenBase<T>, T>)
-    c.read = [](R& r, const nlohmann::json& j) { ((r.*First) .* ... .* Rest) = j.get<T>(); };
+    c.read = [](R& r, const nlohmann::json& j) { ((r.*First).*....*Rest) = j.get<T>(); };
   return c;
 }
 

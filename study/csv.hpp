@@ -30,8 +30,10 @@ inline std::vector<std::string> csvSplit(const std::string& line) {
   bool quoted = false;
   for (char c : line) {
     if (c == '"') quoted = !quoted;  // a doubled quote toggles twice
-    if (c == ',' && !quoted) fields.emplace_back();
-    else fields.back() += c;
+    if (c == ',' && !quoted)
+      fields.emplace_back();
+    else
+      fields.back() += c;
   }
   return fields;
 }

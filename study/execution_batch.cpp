@@ -113,11 +113,9 @@ std::vector<ExecutionResult> executeTrials(const ExecutionBatchArgs& args) {
       renderer = std::make_unique<TrialVideo>(scene, args.out_dir + "/trial_" + std::to_string(k),
                                               executionOverlays(scene, path, T_og, plan, video), video);
     const auto start = std::chrono::steady_clock::now();
-    const ExecutionResult r =
-        runExecution(scene, data, path, setup.model, T_og, setup.seed_q, sc.execution.config,
-                     sc.execution.controller, &trace,
-                     renderer ? StepObserver([&](const mjData* d, double t) { renderer->observe(d, t); })
-                              : StepObserver());
+    const ExecutionResult r = runExecution(
+        scene, data, path, setup.model, T_og, setup.seed_q, sc.execution.config, sc.execution.controller, &trace,
+        renderer ? StepObserver([&](const mjData* d, double t) { renderer->observe(d, t); }) : StepObserver());
     wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (renderer) renderer->finish(data);
     results.push_back(r);

@@ -23,8 +23,8 @@ bool carryAlong(const Chain& chain, ChainData& cd, const TovOptions& opt, const 
                 const Pose& T_og, VecQ& q) {
   const Vec3 dp = B.translation() - A.translation();
   const Vec3 dr = so3Log(B.linear() * A.linear().transpose());
-  const int steps = std::max({1, static_cast<int>(std::ceil(dp.norm() / 0.01)),
-                              static_cast<int>(std::ceil(dr.norm() / degToRad(2.0)))});
+  const int steps = std::max(
+      {1, static_cast<int>(std::ceil(dp.norm() / 0.01)), static_cast<int>(std::ceil(dr.norm() / degToRad(2.0)))});
   for (int k = 1; k <= steps; ++k) {
     const double a = static_cast<double>(k) / steps;
     const Pose T = makePose(A.translation() + a * dp, so3Exp(a * dr) * A.linear());
@@ -74,7 +74,8 @@ GraspAdmissibility scenarioAdmissibility(const Scenario& scenario, const Pose& T
   return makeGraspAdmissibility(size, T_ro0, h.table_z, h.gripper, h.admissibility);
 }
 
-PlacedProblem makePlacedProblem(const Chain& chain, const Scenario& base, const VecQ& base_seed, const Scenario& placed) {
+PlacedProblem makePlacedProblem(const Chain& chain, const Scenario& base, const VecQ& base_seed,
+                                const Scenario& placed) {
   PlacedProblem p;
   p.scenario = placed;
   p.model = makeTovModel(*makeObjectPath(placed), scoringOptions(placed.tov));
@@ -122,15 +123,16 @@ double alongObjectSigmaMin(const Chain& chain, const PlacedProblem& p) {
   constexpr double kTilt = degToRad(10.0);
   for (double f : {-1.0, -0.5, 0.5, 1.0})
     for (double tilt : {-kTilt, 0.0, kTilt}) {
-    Pose T = p.T_og_intuitive;
-    T.translation().x() += f * half;
-    T.linear() = T.linear() * so3Exp(Vec3(0.0, tilt, 0.0));
-    T = projectGrasp(a, T);  // off the table
-    VecQ q = p.q_seed;
-    if (!seedTowardGrasp(chain, cd, p.model.options, T_ro0, p.T_og_intuitive, T, q) || chain.firstLimitViolation(q) >= 0)
-      return 0.0;
-    const Eigen::MatrixXd J = cd.J;  // seedTowardGrasp leaves the Jacobian at q in cd
-    lowest = std::min(lowest, Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff());
+      Pose T = p.T_og_intuitive;
+      T.translation().x() += f * half;
+      T.linear() = T.linear() * so3Exp(Vec3(0.0, tilt, 0.0));
+      T = projectGrasp(a, T);  // off the table
+      VecQ q = p.q_seed;
+      if (!seedTowardGrasp(chain, cd, p.model.options, T_ro0, p.T_og_intuitive, T, q) ||
+          chain.firstLimitViolation(q) >= 0)
+        return 0.0;
+      const Eigen::MatrixXd J = cd.J;  // seedTowardGrasp leaves the Jacobian at q in cd
+      lowest = std::min(lowest, Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff());
     }
   return lowest;
 }
@@ -324,10 +326,9 @@ const Columns<SweepRow> kSweepColumns = {
                      }}
         .when(bothFeasible),
     field<&SweepRow::evaluations>("evaluations"),
-    Column<SweepRow>{"seed_q_deg", nullptr,
-                     [](const SweepRow& r) -> Cell {
-                       return spaced(r.q_seed.unaryExpr([](double q) { return radToDeg(q); }), 8);
-                     }}
+    Column<SweepRow>{
+        "seed_q_deg", nullptr,
+        [](const SweepRow& r) -> Cell { return spaced(r.q_seed.unaryExpr([](double q) { return radToDeg(q); }), 8); }}
         .when(seeded)
         .quote(),
     field<&SweepRow::along_sigma_min>("along_sigma_min"),

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/grasp_optimizer.hpp"
 #include "config/tov_setup.hpp"
+#include "core/grasp_optimizer.hpp"
 
 namespace tov {
 
@@ -39,7 +39,8 @@ struct PlacedProblem {
 /// along the straight line between the two object poses (1 cm / 2 deg steps), the arm always
 /// holding the intuitive grasp: the arm's IK branch at the base placement, continued. If that
 /// fails, one direct IK from the base seed is tried.
-PlacedProblem makePlacedProblem(const Chain& chain, const Scenario& base, const VecQ& base_seed, const Scenario& placed);
+PlacedProblem makePlacedProblem(const Chain& chain, const Scenario& base, const VecQ& base_seed,
+                                const Scenario& placed);
 
 /// The arm holding nothing with its TCP `height` m straight above the object's centre, pointing
 /// down, the fingers closing along the object's y (the scene's home keyframe): IK continuation

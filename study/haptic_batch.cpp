@@ -23,8 +23,8 @@ std::unique_ptr<Operator> makeOperator(const ExecutionSetup& ex, const HapticJob
   HumanParams params = h.human;
   params.yield.enabled = h.op == OperatorKind::kHuman && job.condition == CueCondition::kGuided;
   const Pose intended = poseFromArray(h.intended_grasp ? *h.intended_grasp : sc.grasp);
-  return std::make_unique<HumanOperator>(params, intended, makeAdmissibility(ex), h.loop.coupling,
-                                         1.0 / h.loop.rate, streamSeed(seed, static_cast<std::uint64_t>(job.trial)));
+  return std::make_unique<HumanOperator>(params, intended, makeAdmissibility(ex), h.loop.coupling, 1.0 / h.loop.rate,
+                                         streamSeed(seed, static_cast<std::uint64_t>(job.trial)));
 }
 
 HapticTrialResult failedTrial(CueCondition condition, const std::string& what) {

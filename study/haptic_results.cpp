@@ -18,9 +18,9 @@ nlohmann::json statsJson(const Stats& s) {
 /// Two-sided 97.5% quantile of Student's t with `dof` degrees of freedom (table to 30, then the
 /// normal approximation with the first correction term).
 double t975(int dof) {
-  static const double table[31] = {0,      12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                   2.201,  2.179,  2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080,
-                                   2.074,  2.069,  2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  static const double table[31] = {0,     12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                   2.201, 2.179,  2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080,
+                                   2.074, 2.069,  2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
   if (dof <= 30) return table[std::max(dof, 1)];
   const double z = 1.959964;
   return z + (z * z * z + z) / (4.0 * dof);

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <csignal>
-#include <cstring>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,13 +16,13 @@
 
 #include <unistd.h>
 
-#include "core/atomic_file.hpp"
 #include "config/execution_setup.hpp"
+#include "config/scenario.hpp"
+#include "core/atomic_file.hpp"
 #include "renders/trial_video.hpp"
+#include "study/execution_batch.hpp"
 #include "study/interrupt.hpp"
 #include "study/job_pool.hpp"
-#include "study/execution_batch.hpp"
-#include "config/scenario.hpp"
 
 namespace tov {
 
@@ -110,8 +110,7 @@ void parseShard(const std::string& text, const std::string& what, int& index, in
   } catch (const std::exception&) {
     throw ConfigError(what + ": expected K/N (shard K of N, 0 <= K < N), got '" + text + "'");
   }
-  if (count < 1 || index < 0 || index >= count)
-    throw ConfigError(what + ": need 0 <= K < N, got '" + text + "'");
+  if (count < 1 || index < 0 || index >= count) throw ConfigError(what + ": need 0 <= K < N, got '" + text + "'");
 }
 
 namespace {
@@ -208,8 +207,9 @@ HapticTrialResult runBatchJob(const Batch& b, mjData* d, size_t t) {
   try {  // the video (ffmpeg, the GL context) can fail too
     TrialVideo renderer(b.ex->scene, b.args.out_dir + "/trial_" + jobStem(job), hapticOverlays(*b.ex->path),
                         TrialVideoConfig::closeUp());
-    HapticTrialResult r = runHapticJob(*b.ex, d, b.cue_model, job, b.args.seed,
-                                       [&](const mjData* dd, double time, const Cue& cue) { renderer.observe(dd, time, cue); });
+    HapticTrialResult r =
+        runHapticJob(*b.ex, d, b.cue_model, job, b.args.seed,
+                     [&](const mjData* dd, double time, const Cue& cue) { renderer.observe(dd, time, cue); });
     renderer.finish(d);
     return r;
   } catch (const std::exception& e) {
@@ -276,16 +276,19 @@ int runJobs(const std::vector<std::unique_ptr<Batch>>& batches, int threads) {
   for (auto& per_worker : data) per_worker.resize(batches.size());
   std::mutex record_mutex;
   const BatchSignals signals;  // SIGINT / SIGTERM: finish the trials under way, take no new one
-  runJobPool(jobs.size(), n, [&](size_t j, int w) {
-    Batch& b = *batches[jobs[j].first];
-    MjDataPtr& d = data[static_cast<size_t>(w)][jobs[j].first];
-    if (!d) d = makeData(b.ex->scene.model.get());
-    const auto t0 = std::chrono::steady_clock::now();
-    HapticTrialResult r = runBatchJob(b, d.get(), jobs[j].second);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::lock_guard<std::mutex> lock(record_mutex);
-    recordJob(b, jobs[j].second, r, seconds);
-  }, [] { return stopSignal() != 0; });
+  runJobPool(
+      jobs.size(), n,
+      [&](size_t j, int w) {
+        Batch& b = *batches[jobs[j].first];
+        MjDataPtr& d = data[static_cast<size_t>(w)][jobs[j].first];
+        if (!d) d = makeData(b.ex->scene.model.get());
+        const auto t0 = std::chrono::steady_clock::now();
+        HapticTrialResult r = runBatchJob(b, d.get(), jobs[j].second);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::lock_guard<std::mutex> lock(record_mutex);
+        recordJob(b, jobs[j].second, r, seconds);
+      },
+      [] { return stopSignal() != 0; });
   if (const int signo = stopSignal()) {
     size_t finished = 0;
     for (const auto& b : batches) finished += b->finished;
@@ -342,7 +345,8 @@ void mergeStudies(const std::string& out_dir, const std::vector<std::string>& sh
   for (const std::string& dir : shard_dirs) {
     const fs::path batch_file = fs::path(dir) / "batch.json";
     if (!fs::exists(batch_file)) throw ConfigError(dir + ": no batch.json: not a batch folder");
-    if (fs::exists(out) && fs::equivalent(out, dir)) throw ConfigError(dir + ": merge into a new folder, not a shard's");
+    if (fs::exists(out) && fs::equivalent(out, dir))
+      throw ConfigError(dir + ": merge into a new folder, not a shard's");
     nlohmann::json b;
     int k = 0, n = 0;
     try {
@@ -354,8 +358,10 @@ void mergeStudies(const std::string& out_dir, const std::vector<std::string>& sh
     } catch (const std::exception&) {
       throw ConfigError(batch_file.string() + ": unreadable or not a batch description");
     }
-    if (common.is_null()) common = withoutShard(b);
-    else if (withoutShard(b) != common) throw ConfigError(dir + ": a shard of another batch");
+    if (common.is_null())
+      common = withoutShard(b);
+    else if (withoutShard(b) != common)
+      throw ConfigError(dir + ": a shard of another batch");
     if (count >= 0 && n != count) throw ConfigError(dir + ": shard count " + std::to_string(n) + " differs");
     count = n;
     if (!shards.insert(k).second) throw ConfigError(dir + ": shard " + std::to_string(k) + " given twice");
@@ -369,16 +375,16 @@ void mergeStudies(const std::string& out_dir, const std::vector<std::string>& sh
           throw ConfigError(entry.path().string() + ": " + e.what());
         }
         if (rec.trial < 0 || rec.trial >= common["trials"].get<int>() || rec.trial % n != k)
-          throw ConfigError(entry.path().string() + ": trial " + std::to_string(rec.trial) + " does not belong to shard " +
-                            std::to_string(k) + "/" + std::to_string(n));
+          throw ConfigError(entry.path().string() + ": trial " + std::to_string(rec.trial) +
+                            " does not belong to shard " + std::to_string(k) + "/" + std::to_string(n));
         records.push_back(rec);
         fs::create_directories(out / "jobs");
         fs::copy_file(entry.path(), out / "jobs" / entry.path().filename(), fs::copy_options::overwrite_existing);
       }
     for (const auto& entry : fs::directory_iterator(dir)) {
       const std::string name = entry.path().filename().string();
-      if (entry.is_regular_file() && (name.rfind("trace_", 0) == 0 || name.rfind("execution_", 0) == 0 ||
-                                      name.rfind("trial_", 0) == 0))
+      if (entry.is_regular_file() &&
+          (name.rfind("trace_", 0) == 0 || name.rfind("execution_", 0) == 0 || name.rfind("trial_", 0) == 0))
         fs::copy_file(entry.path(), out / name, fs::copy_options::overwrite_existing);
     }
   }

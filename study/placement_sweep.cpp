@@ -37,8 +37,8 @@ std::vector<SweepRow> sweepPlacements(const SweepArgs& args) {
     if (pct / 5 == last_pct / 5 && done != total) return;
     last_pct = pct;
     const double t = elapsed();
-    std::cerr << "sweep: " << done << "/" << total << " placements (" << pct << " %), " << std::lround(t)
-              << " s, ETA " << std::lround(done ? t * (total - done) / done : 0.0) << " s\n";
+    std::cerr << "sweep: " << done << "/" << total << " placements (" << pct << " %), " << std::lround(t) << " s, ETA "
+              << std::lround(done ? t * (total - done) / done : 0.0) << " s\n";
   });
   writeFileAtomic(args.out_dir + "/sweep.csv", sweepCsv(rows));
   std::cerr << "wrote " << args.out_dir << "/sweep.csv (" << rows.size() << " rows, " << spec.paths.size()

@@ -69,9 +69,13 @@ nlohmann::json intuitiveGrasps(const std::string& dir, const std::string& out) {
     TovData data(setup.chain, setup.model);
     evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q);
     const nlohmann::json e = evalJson(setup, data, T_og);
-    j["intuitive"][path] = {{"feasible", e["feasible"]}, {"reason", e["reason"]}, {"H", e["H"]},
-                            {"avg_radius", e["avg_radius"]}, {"joint_velocity_integral", e["joint_velocity_integral"]},
-                            {"min_singular_value", e["min_singular_value"]}, {"min_singular_s", e["min_singular_s"]},
+    j["intuitive"][path] = {{"feasible", e["feasible"]},
+                            {"reason", e["reason"]},
+                            {"H", e["H"]},
+                            {"avg_radius", e["avg_radius"]},
+                            {"joint_velocity_integral", e["joint_velocity_integral"]},
+                            {"min_singular_value", e["min_singular_value"]},
+                            {"min_singular_s", e["min_singular_s"]},
                             {"near_singularity", e["near_singularity"]}};
     auto n = [](const nlohmann::json& v) { return v.is_null() ? std::string("") : v.dump(); };
     csv << path << "," << data.feasible << "," << e["reason"].get<std::string>() << "," << n(e["H"]) << ","
@@ -84,10 +88,14 @@ nlohmann::json intuitiveGrasps(const std::string& dir, const std::string& out) {
     run.grasp = "0 0 0 0 0 1 0";
     run.out_dir = out + "/execution/" + path;
     const ExecutionResult r = executeTrials(run).front();
-    j["execution"][path] = {{"refused", r.refused}, {"grasped", r.grasped}, {"arrived", r.arrived},
-                            {"reason", r.reason}, {"mean_joint_speed", r.mean_joint_speed},
+    j["execution"][path] = {{"refused", r.refused},
+                            {"grasped", r.grasped},
+                            {"arrived", r.arrived},
+                            {"reason", r.reason},
+                            {"mean_joint_speed", r.mean_joint_speed},
                             {"predicted_mean_joint_speed", r.predicted_mean_joint_speed},
-                            {"max_tcp_error", r.max_tcp_error}, {"max_slip_position", r.max_slip_position}};
+                            {"max_tcp_error", r.max_tcp_error},
+                            {"max_slip_position", r.max_slip_position}};
   }
   writeFileAtomic(out + "/tov_intuitive.csv", csv.str());
   return j;
@@ -114,9 +122,9 @@ nlohmann::json figure2(const std::string& dir, const std::string& out) {
     const Eigen::Vector2d a1 = svd.matrixU().col(0) * svd.singularValues()[0];
     const Eigen::Vector2d a2 = svd.matrixU().col(1) * svd.singularValues()[1];
     const Vec3 elbow = cd.T_w_body[1].translation();
-    csv << setup.model.s[i] << "," << data.q[i][0] << "," << data.q[i][1] << "," << elbow.x() << "," << elbow.z()
-        << "," << cd.T_w_tcp.translation().x() << "," << cd.T_w_tcp.translation().z() << "," << a1.x() << ","
-        << a1.y() << "," << a2.x() << "," << a2.y() << "," << data.h[i] << "," << data.radius[i] << "\n";
+    csv << setup.model.s[i] << "," << data.q[i][0] << "," << data.q[i][1] << "," << elbow.x() << "," << elbow.z() << ","
+        << cd.T_w_tcp.translation().x() << "," << cd.T_w_tcp.translation().z() << "," << a1.x() << "," << a1.y() << ","
+        << a2.x() << "," << a2.y() << "," << data.h[i] << "," << data.radius[i] << "\n";
   }
   writeFileAtomic(out + "/fig2/fig2.csv", csv.str());
   return {{"H", data.H}, {"avg_radius", data.mean_radius}, {"joint_velocity_integral", data.joint_velocity_integral}};
@@ -150,8 +158,10 @@ nlohmann::json figure3(const std::string& dir, const std::string& out) {
     csv << "\n";
   }
   writeFileAtomic(out + "/fig3/fig3.csv", csv.str());
-  return {{"best_mean_radius_x", best_radius_x}, {"best_mean_radius", best_radius},
-          {"best_joint_velocity_integral_x", best_jvi_x}, {"best_joint_velocity_integral", best_jvi},
+  return {{"best_mean_radius_x", best_radius_x},
+          {"best_mean_radius", best_radius},
+          {"best_joint_velocity_integral_x", best_jvi_x},
+          {"best_joint_velocity_integral", best_jvi},
           {"positions", kPositions}};
 }
 
@@ -277,7 +287,8 @@ nlohmann::json experiment2Summary(const std::vector<StudyArgs>& batches, const s
 nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int threads) {
   nlohmann::json j;
   SweepArgs args;
-  for (size_t i = 0; i < experiment("sweep").scenarios.size(); ++i) args.scenarios.push_back(scenarioFile(dir, "sweep", i));
+  for (size_t i = 0; i < experiment("sweep").scenarios.size(); ++i)
+    args.scenarios.push_back(scenarioFile(dir, "sweep", i));
   args.both_signs = {"T2"};
   args.threads = threads;
   args.out_dir = out + "/sweep/coarse";
@@ -321,15 +332,16 @@ nlohmann::json optima(const std::string& dir) {
       continue;
     }
     const Pose7 g = poseToArray(best.T_og);
-    j[path] = {{"H", best.H},
-               {"joint_velocity_integral", best.joint_velocity_integral},
-               {"min_singular_value", best.min_singular_value},
-               {"grasp", std::vector<double>(g.begin(), g.end())},
-               {"intuitive_H", start.H},
-               {"intuitive_joint_velocity_integral", start.joint_velocity_integral},
-               {"intuitive_min_singular_value", start.min_singular_value},
-               {"H_reduction_pct", 100.0 * (1.0 - best.H / start.H)},
-               {"jointvel_reduction_pct", 100.0 * (1.0 - best.joint_velocity_integral / start.joint_velocity_integral)}};
+    j[path] = {
+        {"H", best.H},
+        {"joint_velocity_integral", best.joint_velocity_integral},
+        {"min_singular_value", best.min_singular_value},
+        {"grasp", std::vector<double>(g.begin(), g.end())},
+        {"intuitive_H", start.H},
+        {"intuitive_joint_velocity_integral", start.joint_velocity_integral},
+        {"intuitive_min_singular_value", start.min_singular_value},
+        {"H_reduction_pct", 100.0 * (1.0 - best.H / start.H)},
+        {"jointvel_reduction_pct", 100.0 * (1.0 - best.joint_velocity_integral / start.joint_velocity_integral)}};
   }
   return j;
 }
@@ -366,8 +378,8 @@ void reproducePaper(const ReproduceArgs& args) {
   summary["exp2"] = experiment2Summary(exp2, {outcomes.begin(), outcomes.begin() + 3}, "exp2");
   summary["study"] = experiment2Summary(study, {outcomes.begin() + 3, outcomes.begin() + 6}, "study");
   std::cerr << "reproduce: experiment 2, the larger study" << (args.video ? " and the videos" : "") << " done\n";
-  summary["settings"] = {{"trials", args.trials}, {"study_trials", args.study_trials}, {"seed", args.seed},
-                         {"video", args.video}};
+  summary["settings"] = {
+      {"trials", args.trials}, {"study_trials", args.study_trials}, {"seed", args.seed}, {"video", args.video}};
   writeFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
   // Figures and report.md from the files above.
   const std::string script = std::string(TOV_SOURCE_DIR) + "/renders/plot_figures.py";

@@ -11,9 +11,9 @@ struct ReproduceArgs {
   std::string out_dir = "out/paper";
   std::string scenarios_dir;  ///< default: the source tree's scenarios/
   bool video = true;
-  int trials = 6;             ///< experiment 2: trials per path and condition (the paper's six)
-  int study_trials = 100;     ///< the larger study: virtual operators per path and condition
-  int threads = 0;            ///< 0: all cores
+  int trials = 6;          ///< experiment 2: trials per path and condition (the paper's six)
+  int study_trials = 100;  ///< the larger study: virtual operators per path and condition
+  int threads = 0;         ///< 0: all cores
   std::uint64_t seed = 1;
 };
 

@@ -31,8 +31,8 @@ std::string reasonText(const TovSetup& setup, const TovData& d) {
   out << infeasibilityName(d.reason) << " at s = " << d.failed_s;
   if (d.reason == Infeasibility::kJointLimit && d.failed_joint >= 0) {
     const ChainJoint& j = setup.chain.joints[d.failed_joint];
-    out << " (" << j.name << " = " << d.q[d.failed_sample][d.failed_joint] << " rad outside ["
-        << j.lower << ", " << j.upper << "])";
+    out << " (" << j.name << " = " << d.q[d.failed_sample][d.failed_joint] << " rad outside [" << j.lower << ", "
+        << j.upper << "])";
   }
   return out.str();
 }
@@ -40,8 +40,7 @@ std::string reasonText(const TovSetup& setup, const TovData& d) {
 }  // namespace
 
 bool nearSingularity(const TovModel& model, const TovData& data) {
-  return data.min_singular_sample >= 0 &&
-         data.min_singular_value < model.options.near_singular_threshold;
+  return data.min_singular_sample >= 0 && data.min_singular_value < model.options.near_singular_threshold;
 }
 
 json evalJson(const TovSetup& setup, const TovData& d, const Pose& T_og) {
@@ -115,12 +114,12 @@ std::string evalText(const TovSetup& setup, const TovData& d, const Pose& T_og) 
       for (int i = 0; i < 6; ++i) out << (i ? " " : "") << d.grad[i];
       out << "]  (per m: dt; per rad: dtheta; object frame; " << gradientName(model.options.gradient) << ")\n";
     }
-    out << "  mean ellipsoid radius = " << d.mean_radius
-        << ", joint-velocity integral = " << d.joint_velocity_integral << " rad\n";
+    out << "  mean ellipsoid radius = " << d.mean_radius << ", joint-velocity integral = " << d.joint_velocity_integral
+        << " rad\n";
   }
   if (d.min_singular_sample >= 0) {
-    out << "  closest to a singularity: sigma_min(J) = " << d.min_singular_value << " at s = "
-        << model.s[d.min_singular_sample];
+    out << "  closest to a singularity: sigma_min(J) = " << d.min_singular_value
+        << " at s = " << model.s[d.min_singular_sample];
     if (nearSingularity(model, d))
       out << "  -> NEARS A SINGULARITY (below " << model.options.near_singular_threshold << ")\n";
     else

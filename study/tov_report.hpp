@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/tov.hpp"
 #include "config/tov_setup.hpp"
+#include "core/tov.hpp"
 
 namespace tov {
 

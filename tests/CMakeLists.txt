@@ -54,3 +54,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layers.no_upward_includes COMMAND ${Python3_EXECUTABLE} ${TOV_SOURCE_DIR}/scripts/check_layers.py ${TOV_SOURCE_DIR})
 add_test(NAME layers.planted_violations_fail COMMAND bash ${TOV_SOURCE_DIR}/tests/check_layers_planted.sh ${TOV_SOURCE_DIR})
 set_tests_properties(layers.no_upward_includes layers.planted_violations_fail PROPERTIES LABELS lint)
+
+# The code follows .clang-format.
+add_test(NAME format.clang_format COMMAND bash ${TOV_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(format.clang_format PROPERTIES LABELS lint)

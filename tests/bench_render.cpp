@@ -49,8 +49,7 @@ void BM_RenderViper640x480(benchmark::State& state) {
     const RgbImage& img = r.render(s.data.get(), cam);
     benchmark::DoNotOptimize(img.pixels.data());
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                             benchmark::Counter::kIsRate);
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderViper640x480)
     ->Unit(benchmark::kMillisecond)
@@ -105,8 +104,7 @@ void BM_RenderTabletopTrialFrame640x480(benchmark::State& state) {
   auto overlay = [&](mjvScene* scn) {
     addDottedPolyline(scn, object_path, 0.02);
     addLineStrip(scn, gripper_path);
-    for (int e = 0; e < 5; ++e)
-      addEllipsoid(scn, object_path[30 * e], Mat3::Identity(), Vec3(0.03, 0.02, 0.01));
+    for (int e = 0; e < 5; ++e) addEllipsoid(scn, object_path[30 * e], Mat3::Identity(), Vec3(0.03, 0.02, 0.01));
   };
   r.render(data.get(), cam, overlay);
   for (auto _ : state) {

@@ -18,14 +18,14 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
-#include "core/ik.hpp"
-#include "sim/execution.hpp"
 #include "config/execution_setup.hpp"
-#include "study/haptic_batch.hpp"
-#include "sim/haptic_loop.hpp"
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
+#include "core/ik.hpp"
+#include "sim/execution.hpp"
+#include "sim/haptic_loop.hpp"
 #include "sim/trial_profile.hpp"
+#include "study/haptic_batch.hpp"
 
 namespace tov {
 namespace {
@@ -202,7 +202,8 @@ BENCHMARK(BM_KdlBaselineHAndFiniteDifferenceGradient)->Unit(benchmark::kMicrosec
 /// One execution trial of T1 with the intuitive grasp (approach, close, 4 s path, hold: 6.5 s of
 /// simulated time), no rendering. `real_time_factor` = simulated seconds per wall-clock second.
 void BM_ExecutionTrialT1(benchmark::State& state) {
-  const ExecutionSetup ex = makeExecutionSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/execute_T1.yaml"));
+  const ExecutionSetup ex =
+      makeExecutionSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/execute_T1.yaml"));
   const Scenario& sc = ex.scenario();
   double sim_time = 0.0;
   for (auto _ : state) {
@@ -252,7 +253,11 @@ void BM_HapticTickGuidedHuman(benchmark::State& state) {
   HapticLoop loop(ex.scene, ex.data.get(), *ex.path, cue_model, *op, sc.haptic.loop, sc.execution.controller);
   for (auto _ : state) loop.tick();
 }
-BENCHMARK(BM_HapticTickGuidedHuman)->Unit(benchmark::kMicrosecond)->Iterations(6000)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_HapticTickGuidedHuman)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(6000)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 /// The guided trial of `scenario` (exp2_T*.yaml) that the trial benchmarks run: person 0 of seed 1.
 HapticTrialResult guidedTrial(const ExecutionSetup& ex, const TovModel& cue_model, TrialProfile* profile = nullptr) {
@@ -289,9 +294,19 @@ void guidedTrialBench(benchmark::State& state, const std::string& scenario) {
 }
 
 void BM_GuidedTrialT1(benchmark::State& state) { guidedTrialBench(state, "exp2_T1.yaml"); }
-BENCHMARK(BM_GuidedTrialT1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_GuidedTrialT1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 void BM_GuidedTrialT2(benchmark::State& state) { guidedTrialBench(state, "exp2_T2.yaml"); }
-BENCHMARK(BM_GuidedTrialT2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_GuidedTrialT2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 /// The physics floor of a guided trial: the same scene and number of MuJoCo steps as the guided
 /// trial of `scenario` (measured once, untimed), from the home keyframe with the object at T_ro(0)
@@ -331,9 +346,19 @@ void physicsOnlyBench(benchmark::State& state, const std::string& scenario) {
                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 void BM_PhysicsOnlyT1(benchmark::State& state) { physicsOnlyBench(state, "exp2_T1.yaml"); }
-BENCHMARK(BM_PhysicsOnlyT1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PhysicsOnlyT1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 void BM_PhysicsOnlyT2(benchmark::State& state) { physicsOnlyBench(state, "exp2_T2.yaml"); }
-BENCHMARK(BM_PhysicsOnlyT2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PhysicsOnlyT2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 /// Console output as usual, and a record of each benchmark's median (or only) real time.
 class RatioReporter : public benchmark::ConsoleReporter {

@@ -26,8 +26,7 @@ class MujocoTest : public ::testing::Test {
   }
   /// Fails for any warning counter set in `d`.
   static void expectNoDataWarnings(const mjData* d) {
-    for (int i = 0; i < mjNWARNING; ++i)
-      EXPECT_EQ(d->warning[i].number, 0) << "MuJoCo mjData warning " << i;
+    for (int i = 0; i < mjNWARNING; ++i) EXPECT_EQ(d->warning[i].number, 0) << "MuJoCo mjData warning " << i;
   }
   static std::vector<std::string>& warnings() {
     static std::vector<std::string> w;

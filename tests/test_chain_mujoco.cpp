@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/chain_from_mjcf.hpp"
 #include "mujoco_test.hpp"
+#include "sim/chain_from_mjcf.hpp"
 
 namespace tov {
 namespace {
@@ -44,8 +44,7 @@ const char* kOddChainXml = R"(
 class ChainFromMjcf : public test::MujocoTest {
  protected:
   /// FK and the TCP body Jacobian of the chain equal MuJoCo's at `count` random configurations.
-  void expectMatchesMujoco(const mjModel* m, const Chain& chain, const std::string& site, int count,
-                           double tol) {
+  void expectMatchesMujoco(const mjModel* m, const Chain& chain, const std::string& site, int count, double tol) {
     MjDataPtr d = makeData(m);
     ChainData data(chain);
     const std::vector<int> adr = chainQposAddresses(m, chain);
@@ -125,10 +124,17 @@ std::vector<std::array<double, 13>> readReference(const std::string& file) {
   bool header = true;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
-    if (header) { header = false; continue; }
+    if (header) {
+      header = false;
+      continue;
+    }
     std::array<double, 13> r{};
     std::stringstream ss(line);
-    for (double& v : r) { std::string cell; std::getline(ss, cell, ','); v = std::stod(cell); }
+    for (double& v : r) {
+      std::string cell;
+      std::getline(ss, cell, ',');
+      v = std::stod(cell);
+    }
     rows.push_back(r);
   }
   return rows;

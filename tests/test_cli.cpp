@@ -66,7 +66,8 @@ TEST(Cli, EvalJsonHasEveryKeyOfTheDesign) {
   EXPECT_EQ(j["robot"]["base_pose"].size(), 7u);
   EXPECT_EQ(j["robot"]["tcp_in_flange"].size(), 7u);
   ASSERT_EQ(j["samples"].size(), 100u);
-  for (const char* key : {"s", "q", "object_pose", "gripper_pose", "h"}) EXPECT_TRUE(j["samples"][0].contains(key)) << key;
+  for (const char* key : {"s", "q", "object_pose", "gripper_pose", "h"})
+    EXPECT_TRUE(j["samples"][0].contains(key)) << key;
   EXPECT_EQ(j["samples"][0]["q"].size(), 6u);
   EXPECT_TRUE(j.contains("near_singularity"));
   expectAllFinite(j);
@@ -79,7 +80,8 @@ TEST(Cli, EvalTextSaysWhetherThePathNearsASingularity) {
   EXPECT_NE(clear.out.find("clear of singularities"), std::string::npos) << clear.out;
   // On T2 a grasp tilted 27 deg about the object's y axis is feasible but skirts the wrist
   // singularity.
-  const CliRun near = tovsim("eval " + scenario("execute_T2.yaml") + " --grasp \"0 0 0 0.2334453638559 0 0.9723699203977 0\"");
+  const CliRun near =
+      tovsim("eval " + scenario("execute_T2.yaml") + " --grasp \"0 0 0 0.2334453638559 0 0.9723699203977 0\"");
   ASSERT_EQ(near.exit_code, 0) << near.err;
   EXPECT_NE(near.out.find("NEARS A SINGULARITY"), std::string::npos) << near.out;
 }
@@ -185,8 +187,8 @@ TEST(Cli, ReproduceWritesEveryResultAndTwoRunsGiveIdenticalCsvs) {
   }
   EXPECT_LT(j["exp1"]["H_end"].get<double>(), j["exp1"]["H_start"].get<double>());
   expectAllFinite(j);
-  for (const char* f : {"fig2_planar_line", "fig3_planar_arc", "fig4_exp1", "fig5_exp2", "fig6_grasps",
-                        "ablation_gradient"})
+  for (const char* f :
+       {"fig2_planar_line", "fig3_planar_arc", "fig4_exp1", "fig5_exp2", "fig6_grasps", "ablation_gradient"})
     for (const char* ext : {".png", ".pdf"})
       EXPECT_TRUE(std::filesystem::exists(out + "/figures/" + f + ext)) << f << ext;
   std::ifstream report_in(out + "/report.md");
@@ -309,7 +311,6 @@ TEST(CliRun, ExecutionTwiceWritesTheSameFilesWithTheWallTimesInTiming) {
   std::filesystem::remove_all(base);
 }
 
-
 /// Runs `tovsim run` and fails the test on a non-zero exit.
 void runOk(const std::string& args) {
   const CliRun r = tovsim("run " + args);
@@ -330,8 +331,8 @@ TEST(CliBatch, ShardedAndMergedEqualsUnsharded) {
     EXPECT_EQ(fileBytes(base / "all" / f), fileBytes(base / "merged" / f)) << f;
   // A shard alone, or twice, does not merge.
   expectOneLineError(tovsim("merge " + (base / "bad").string() + " " + (base / "shard0").string()));
-  expectOneLineError(tovsim("merge " + (base / "bad").string() + " " + (base / "shard0").string() + " " +
-                            (base / "shard0").string()));
+  expectOneLineError(
+      tovsim("merge " + (base / "bad").string() + " " + (base / "shard0").string() + " " + (base / "shard0").string()));
   expectOneLineError(tovsim("run " + common + " --shard 2/2 --out " + (base / "x").string()));
 }
 
@@ -344,8 +345,10 @@ TEST(CliBatch, AnInterruptedBatchResumesWithoutRedoingFinishedTrials) {
   // disk (polled every 10 ms, for 30 s at most), whatever the machine's speed.
   const std::string cut = (base / "cut").string();
   std::system(("sh -c '" + std::string(TOVSIM_EXE) + " run " + common + " --out " + cut +
-               " > /dev/null 2>&1 & pid=$!; n=0; until ls " + cut + "/jobs/*.json > /dev/null 2>&1 || [ $n -ge 3000 ];"
-               " do sleep 0.01; n=$((n + 1)); done; kill -9 $pid; wait $pid' > /dev/null 2>&1").c_str());
+               " > /dev/null 2>&1 & pid=$!; n=0; until ls " + cut +
+               "/jobs/*.json > /dev/null 2>&1 || [ $n -ge 3000 ];"
+               " do sleep 0.01; n=$((n + 1)); done; kill -9 $pid; wait $pid' > /dev/null 2>&1")
+                  .c_str());
   int finished = 0;
   if (std::filesystem::exists(base / "cut" / "jobs"))
     for (const auto& e : std::filesystem::directory_iterator(base / "cut" / "jobs"))
@@ -380,7 +383,6 @@ TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
   EXPECT_EQ(s["conditions"]["unguided"]["errors"], 0);
 }
 
-
 TEST(CliSearch, OptimizeJsonIsAdmissibleAndBelowTheStart) {
   const CliRun r = tovsim("optimize " + scenario("exp2_T1.yaml") + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -402,8 +404,10 @@ TEST(CliSearch, SweepCsvHasNoNanAndBadInputIsOneLine) {
   const auto out = std::filesystem::temp_directory_path() / ("tov_cli_sweep_" + std::to_string(::getpid()));
   std::filesystem::remove_all(out);
   // A corner of the reach, where some placements are out of reach: empty cells, never nan.
-  const CliRun r = tovsim("sweep " + scenario("exp2_T2.yaml") + " --both-signs T2 --x 0.70:0.85:2 --y -0.30:0.20:2 "
-                          "--threads 2 --out " + out.string());
+  const CliRun r = tovsim("sweep " + scenario("exp2_T2.yaml") +
+                          " --both-signs T2 --x 0.70:0.85:2 --y -0.30:0.20:2 "
+                          "--threads 2 --out " +
+                          out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("sweep: 8/8"), std::string::npos) << r.err;
   const std::string csv = fileBytes(out / "sweep.csv");
@@ -413,12 +417,11 @@ TEST(CliSearch, SweepCsvHasNoNanAndBadInputIsOneLine) {
   EXPECT_NE(csv.find("\"T2+90\""), std::string::npos);
   const std::string s = scenario("exp2_T1.yaml");
   const std::string o = " --out " + out.string();
-  for (const std::string& args : {"sweep " + s + " --x 0.3:0.5" + o, "sweep " + s + " --y 0.5:0.3:3" + o,
-                                  "sweep " + s + " --x 0.3:0.5:0" + o, "sweep " + s + " --yaw abc" + o,
-                                  "sweep " + s + " --both-signs T2" + o, "sweep " + s + " --threads -1" + o,
-                                  "sweep " + s + " --no-such-flag" + o, "sweep /no/such.yaml" + o,
-                                  "optimize " + s + " --grasp \"0 0 0 2 0 0 0\"", "optimize " + s + " --bad",
-                                  std::string("optimize /no/such.yaml")})
+  for (const std::string& args :
+       {"sweep " + s + " --x 0.3:0.5" + o, "sweep " + s + " --y 0.5:0.3:3" + o, "sweep " + s + " --x 0.3:0.5:0" + o,
+        "sweep " + s + " --yaw abc" + o, "sweep " + s + " --both-signs T2" + o, "sweep " + s + " --threads -1" + o,
+        "sweep " + s + " --no-such-flag" + o, "sweep /no/such.yaml" + o, "optimize " + s + " --grasp \"0 0 0 2 0 0 0\"",
+        "optimize " + s + " --bad", std::string("optimize /no/such.yaml")})
     expectOneLineError(tovsim(args));
 }
 

@@ -12,8 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "test_files.hpp"
 #include <nlohmann/json.hpp>
+#include "test_files.hpp"
 
 namespace {
 
@@ -26,7 +26,8 @@ using tov::test::fileText;
 int runBatch(const fs::path& out, std::string& err) {
   const fs::path err_file = fs::temp_directory_path() / ("tov_disk_full_err_" + std::to_string(::getpid()));
   const std::string cmd = std::string(TOVSIM_EXE) + " run " + TOV_SOURCE_DIR + "/scenarios/exp2_T3.yaml" +
-                          " --trials 3 --seed 2 --threads 1 --out " + out.string() + " > /dev/null 2> " + err_file.string();
+                          " --trials 3 --seed 2 --threads 1 --out " + out.string() + " > /dev/null 2> " +
+                          err_file.string();
   const int status = std::system(cmd.c_str());
   err = fileText(err_file);
   fs::remove(err_file);

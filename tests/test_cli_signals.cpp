@@ -12,11 +12,11 @@
 
 #include <gtest/gtest.h>
 
-#include "test_files.hpp"
-#include <nlohmann/json.hpp>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
+#include "test_files.hpp"
 
 namespace {
 
@@ -62,7 +62,8 @@ class CliSignals : public ::testing::TestWithParam<int> {};
 
 TEST_P(CliSignals, StopsAtATrialBoundaryKeepsTheRecordsAndResumes) {
   const int signo = GetParam();
-  const fs::path base = fs::temp_directory_path() / ("tov_signal_" + std::to_string(::getpid()) + "_" + std::to_string(signo));
+  const fs::path base =
+      fs::temp_directory_path() / ("tov_signal_" + std::to_string(::getpid()) + "_" + std::to_string(signo));
   fs::remove_all(base);
   fs::create_directories(base);
   ASSERT_EQ(runToEnd(base / "whole", base / "whole.err"), 0);

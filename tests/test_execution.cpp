@@ -1,10 +1,10 @@
 // Grasp and post-grasp execution in MuJoCo with real contacts, against the core's predictions.
 #include <gtest/gtest.h>
 
-#include "sim/execution.hpp"
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
 #include "mujoco_test.hpp"
+#include "sim/execution.hpp"
 
 namespace tov {
 namespace {
@@ -33,17 +33,18 @@ TEST_F(Execution, IntuitiveGraspCarriesTheObjectAlongT1AndT3) {
     const ExecutionResult r = run(name);
     ASSERT_FALSE(r.refused) << name << ": " << r.reason;
     EXPECT_TRUE(r.grasped) << name;
-    EXPECT_TRUE(r.arrived) << name << ": final error " << r.final_position_error << " m, "
-                           << r.final_angle_error_deg << " deg";
+    EXPECT_TRUE(r.arrived) << name << ": final error " << r.final_position_error << " m, " << r.final_angle_error_deg
+                           << " deg";
     EXPECT_LT(r.max_slip_position, 0.005) << name;
     EXPECT_LT(r.max_slip_angle_deg, 3.0) << name;
     EXPECT_EQ(r.contact_loss_events, 0) << name;
     // The measured mean joint speed agrees with the core's prediction from q(s) and s(t).
     EXPECT_NEAR(r.mean_joint_speed, r.predicted_mean_joint_speed, 0.05 * r.predicted_mean_joint_speed) << name;
-    std::printf("[ %s ] mean |qd| %.4f rad/s (predicted %.4f), peak %.3f, max TCP error %.2f mm, slip %.2f mm "
-                "%.2f deg, final error %.2f mm\n",
-                name, r.mean_joint_speed, r.predicted_mean_joint_speed, r.peak_joint_speed, 1e3 * r.max_tcp_error,
-                1e3 * r.max_slip_position, r.max_slip_angle_deg, 1e3 * r.final_position_error);
+    std::printf(
+        "[ %s ] mean |qd| %.4f rad/s (predicted %.4f), peak %.3f, max TCP error %.2f mm, slip %.2f mm "
+        "%.2f deg, final error %.2f mm\n",
+        name, r.mean_joint_speed, r.predicted_mean_joint_speed, r.peak_joint_speed, 1e3 * r.max_tcp_error,
+        1e3 * r.max_slip_position, r.max_slip_angle_deg, 1e3 * r.final_position_error);
   }
   expectNoDataWarnings(data_.get());
 }

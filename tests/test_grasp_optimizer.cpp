@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include "config/yaml_strict.hpp"
 #include "core/grasp_optimizer.hpp"
 #include "study/grasp_search.hpp"
-#include "config/yaml_strict.hpp"
 #include "test_support.hpp"
 
 namespace tov {
@@ -87,8 +87,8 @@ TEST(SweepRange, ParsesAndRejects) {
   EXPECT_DOUBLE_EQ(r.at(0), 0.3);
   EXPECT_DOUBLE_EQ(r.at(4), 0.5);
   EXPECT_DOUBLE_EQ(parseSweepRange("0.4", "--x").at(0), 0.4);
-  for (const char* bad : {"", "a", "0.3:0.5", "0.3:0.5:0", "0.5:0.3:3", "0.3:0.5:2.5", "0.3:nan:3", "1:2:3:4",
-                          "0.3:0.5:"})
+  for (const char* bad :
+       {"", "a", "0.3:0.5", "0.3:0.5:0", "0.5:0.3:3", "0.3:0.5:2.5", "0.3:nan:3", "1:2:3:4", "0.3:0.5:"})
     EXPECT_THROW(parseSweepRange(bad, "--x"), ConfigError) << bad;
 }
 

@@ -5,13 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include "core/ik.hpp"
 #include "config/execution_setup.hpp"
-#include "sim/haptic_loop.hpp"
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
-#include "sim/trial_profile.hpp"
+#include "core/ik.hpp"
 #include "mujoco_test.hpp"
+#include "sim/haptic_loop.hpp"
+#include "sim/trial_profile.hpp"
 
 namespace tov {
 namespace {
@@ -32,8 +32,8 @@ TEST_F(PassiveFollowerLoop, HFallsMonotonicallyFromFiveStartingGrasps) {
 
   // Poor starting grasps near the object, the gripper above it (fingertips clear of the box).
   const Vec6 starts[5] = {
-      (Vec6() << 0.06, 0.0, 0.06, 0.0, 0.0, 0.0).finished(),   (Vec6() << -0.05, 0.02, 0.07, 0.0, 0.15, 0.0).finished(),
-      (Vec6() << 0.0, -0.03, 0.06, 0.1, 0.0, 0.3).finished(),  (Vec6() << 0.04, 0.03, 0.08, -0.1, -0.1, -0.4).finished(),
+      (Vec6() << 0.06, 0.0, 0.06, 0.0, 0.0, 0.0).finished(), (Vec6() << -0.05, 0.02, 0.07, 0.0, 0.15, 0.0).finished(),
+      (Vec6() << 0.0, -0.03, 0.06, 0.1, 0.0, 0.3).finished(), (Vec6() << 0.04, 0.03, 0.08, -0.1, -0.1, -0.4).finished(),
       (Vec6() << -0.02, 0.0, 0.05, 0.0, 0.2, 0.6).finished()};
   for (int k = 0; k < 5; ++k) {
     const Pose T_og0 = perturbGrasp(intuitive, starts[k]);
@@ -43,8 +43,7 @@ TEST_F(PassiveFollowerLoop, HFallsMonotonicallyFromFiveStartingGrasps) {
     HapticLoopConfig cfg;
     cfg.duration = 4.0;
     cfg.trace_every = 250;  // every 0.25 s
-    const HapticLoopResult r =
-        runHapticLoop(scene, d, *path, setup.model, follower, cfg, sc.execution.controller);
+    const HapticLoopResult r = runHapticLoop(scene, d, *path, setup.model, follower, cfg, sc.execution.controller);
     ASSERT_GE(r.trace.size(), 10u);
     EXPECT_EQ(r.infeasible_ticks, 0) << "start " << k;
     for (size_t i = 1; i < r.trace.size(); ++i) {
@@ -56,7 +55,6 @@ TEST_F(PassiveFollowerLoop, HFallsMonotonicallyFromFiveStartingGrasps) {
   }
   expectNoDataWarnings(d);
 }
-
 
 /// The guided loop of experiment 1's start (5 cm along the box, 6 cm up) for `ticks` ticks, with a
 /// profile; `cue_rate` as the scenario key (0: every slave change).
@@ -115,7 +113,8 @@ TEST_F(CueSchedule, ASkippedEvaluationWouldHaveGivenTheSameCue) {
   mjData* d = ex_->data.get();
   const Pose T_ro0 = ex_->path->sample(0.0).T_ro;
   mj_resetDataKeyframe(ex_->scene.model.get(), d, ex_->scene.home_key);
-  ASSERT_TRUE(placeArm(ex_->scene, d, T_ro0 * perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished()),
+  ASSERT_TRUE(placeArm(ex_->scene, d,
+                       T_ro0 * perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.05, 0, 0.06, 0, 0, 0).finished()),
                        ex_->tov.seed_q));
   PassiveFollower follower;
   HapticLoop loop(ex_->scene, d, *ex_->path, ex_->tov.model, follower, HapticLoopConfig{}, sc.execution.controller);

@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "config/execution_setup.hpp"
-#include "study/haptic_batch.hpp"
-#include "study/haptic_results.hpp"
 #include "config/scenario.hpp"
 #include "mujoco_test.hpp"
+#include "study/haptic_batch.hpp"
+#include "study/haptic_results.hpp"
 
 namespace tov {
 namespace {
@@ -26,7 +26,8 @@ TEST_F(HapticTrial, ScriptedReachGraspsWhereItAimsAndTheRobotExecutesIt) {
   const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
   const Pose target = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.03, 0.0, 0.01, 0.0, -0.1, 0.1).finished());
   ScriptedOperator op(target, makeAdmissibility(ex), sc.haptic.loop.coupling, 1.0 / sc.haptic.loop.rate);
-  const HapticTrialResult r = runHapticTrial(hapticTrialSetup(ex), ex.data.get(), cue_model, op, CueCondition::kUnguided);
+  const HapticTrialResult r =
+      runHapticTrial(hapticTrialSetup(ex), ex.data.get(), cue_model, op, CueCondition::kUnguided);
   EXPECT_TRUE(r.operator_closed);
   EXPECT_LT((r.T_og.translation() - target.translation()).norm(), 0.006);
   EXPECT_LT(so3Log(r.T_og.linear() * target.linear().transpose()).norm(), 0.06);

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "core/ik.hpp"
-#include "sim/chain_from_mjcf.hpp"
 #include "mujoco_test.hpp"
+#include "sim/chain_from_mjcf.hpp"
 
 namespace tov {
 namespace {

@@ -9,10 +9,10 @@
 #include <unistd.h>
 
 #include "config/execution_setup.hpp"
-#include "study/haptic_batch.hpp"
 #include "config/scenario.hpp"
-#include "test_files.hpp"
 #include "mujoco_test.hpp"
+#include "study/haptic_batch.hpp"
+#include "test_files.hpp"
 
 namespace tov {
 namespace {
@@ -68,7 +68,7 @@ TEST_F(MujocoErrors, InABatchEachTrialFailsWithTheMessageAndTheBatchFinishes) {
     }
   }
   std::ofstream(dir / "scenario.yaml") << "base: " << test::sourcePath("scenarios/exp2_T3.yaml") << "\n"
-                                        << "execution:\n  scene: scene.xml\n";
+                                       << "execution:\n  scene: scene.xml\n";
 
   const ExecutionSetup ex = makeExecutionSetup(loadScenario((dir / "scenario.yaml").string()));
   const std::vector<HapticTrialResult> results = runHapticBatch(ex, hapticJobs(ex.scenario(), 2), 1, 2);

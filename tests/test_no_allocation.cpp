@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include "core/ik.hpp"
 #include "config/execution_setup.hpp"
-#include "study/grasp_search.hpp"
-#include "study/haptic_batch.hpp"
-#include "sim/haptic_loop.hpp"
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
+#include "core/ik.hpp"
 #include "mujoco_test.hpp"
+#include "sim/haptic_loop.hpp"
+#include "study/grasp_search.hpp"
+#include "study/haptic_batch.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -64,8 +64,8 @@ TEST(NoAllocationOptimizer, LocalDescentAllocatesNothing) {
   const Pose start = perturbGrasp(p.T_og_intuitive, (Vec6() << 0.005, 0, 0.002, 0, 0.05, 0).finished());
   VecQ q = p.q_seed;
   const long before = g_allocations.load();
-  ASSERT_TRUE(seedTowardGrasp(setup.chain, data.chain, p.model.options, p.model.path.front().T_ro, p.T_og_intuitive,
-                              start, q));
+  ASSERT_TRUE(
+      seedTowardGrasp(setup.chain, data.chain, p.model.options, p.model.path.front().T_ro, p.T_og_intuitive, start, q));
   const GraspOptimum r = optimizeGraspLocal(setup.chain, p.model, p.admissibility, data, start, q);
   const long after = g_allocations.load();
   ASSERT_TRUE(r.found);

@@ -71,8 +71,7 @@ TEST(ScriptedOperator, ReachesItsGraspThroughThePreGraspAndCloses) {
 
 /// Runs a human from T_og = its own target (the reference is then constant after the reach) and
 /// returns the hand force along x at every tick.
-std::vector<double> handForces(const HumanParams& params, std::uint64_t seed, int ticks,
-                               int jump_tick = -1) {
+std::vector<double> handForces(const HumanParams& params, std::uint64_t seed, int ticks, int jump_tick = -1) {
   const GraspAdmissibility problem = boxProblem();
   HumanOperator op(params, intuitive(), problem, Coupling{}, kDt, seed);
   const Pose target = op.initialTarget();

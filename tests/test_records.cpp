@@ -96,13 +96,24 @@ TEST(Records, ExecutionTrialsCsvAndSummaryHoldEveryResult) {
   const auto csv = parseCsv(executionTrialsCsv(results));
   ASSERT_EQ(csv.size(), 3u);
   expectCells(row(csv, 0), 19,
-              {{"trial", "0"}, {"refused", "0"}, {"grasped", "1"}, {"arrived", "0"},
-               {"reason", "\"slipped, \"\"badly\"\"\""}, {"predicted_H", "2.5"},
-               {"predicted_mean_joint_speed_rad_s", "0.25"}, {"mean_joint_speed_rad_s", "0.375"},
-               {"joint_speed_integral_rad", "1.125"}, {"peak_joint_speed_rad_s", "0.5"},
-               {"max_tcp_error_m", "0.001"}, {"mean_tcp_error_m", "0.0005"}, {"max_slip_position_m", "0.002"},
-               {"max_slip_angle_deg", "1.5"}, {"final_position_error_m", "0.003"},
-               {"final_angle_error_deg", "2.25"}, {"joint_limit_events", "3"}, {"contact_loss_events", "4"},
+              {{"trial", "0"},
+               {"refused", "0"},
+               {"grasped", "1"},
+               {"arrived", "0"},
+               {"reason", "\"slipped, \"\"badly\"\"\""},
+               {"predicted_H", "2.5"},
+               {"predicted_mean_joint_speed_rad_s", "0.25"},
+               {"mean_joint_speed_rad_s", "0.375"},
+               {"joint_speed_integral_rad", "1.125"},
+               {"peak_joint_speed_rad_s", "0.5"},
+               {"max_tcp_error_m", "0.001"},
+               {"mean_tcp_error_m", "0.0005"},
+               {"max_slip_position_m", "0.002"},
+               {"max_slip_angle_deg", "1.5"},
+               {"final_position_error_m", "0.003"},
+               {"final_angle_error_deg", "2.25"},
+               {"joint_limit_events", "3"},
+               {"contact_loss_events", "4"},
                {"sim_time_s", "6.5"}});
   expectCells(row(csv, 1), 19, {{"trial", "1"}, {"refused", "1"}, {"reason", "\"joint_limit\""}});
 
@@ -207,21 +218,48 @@ TEST(Records, TrialsCsvHasEveryColumnAndEmptyCellsForValuesThatDoNotExist) {
   const auto csv = parseCsv(text);
   ASSERT_EQ(csv.size(), 3u);
   expectCells(row(csv, 0), 28,
-              {{"trial", "7"}, {"condition", "guided"}, {"status", "failed"}, {"operator_closed", "1"},
-               {"approach_time_s", "3.25"}, {"admissible", "1"}, {"admissibility", "none"}, {"feasible", "1"},
-               {"executed", "1"}, {"grasped", "1"}, {"arrived", "0"}, {"reason", "\"did not arrive, \"\"far\"\"\""},
-               {"H", "4.5"}, {"joint_velocity_integral_rad", "1.75"}, {"min_singular_value", "0.0625"},
-               {"cue_saturated_fraction", "0.125"}, {"mean_joint_speed_rad_s", "0.375"},
-               {"peak_joint_speed_rad_s", "0.875"}, {"max_tcp_error_m", "0.001"}, {"max_slip_position_m", "0.0025"},
-               {"final_position_error_m", "0.03"}, {"grasp_x_m", "0.01"}, {"grasp_y_m", "-0.02"},
-               {"grasp_z_m", "0.03"}, {"grasp_qw", "0.5"}, {"grasp_qx", "0.5"}, {"grasp_qy", "-0.5"},
+              {{"trial", "7"},
+               {"condition", "guided"},
+               {"status", "failed"},
+               {"operator_closed", "1"},
+               {"approach_time_s", "3.25"},
+               {"admissible", "1"},
+               {"admissibility", "none"},
+               {"feasible", "1"},
+               {"executed", "1"},
+               {"grasped", "1"},
+               {"arrived", "0"},
+               {"reason", "\"did not arrive, \"\"far\"\"\""},
+               {"H", "4.5"},
+               {"joint_velocity_integral_rad", "1.75"},
+               {"min_singular_value", "0.0625"},
+               {"cue_saturated_fraction", "0.125"},
+               {"mean_joint_speed_rad_s", "0.375"},
+               {"peak_joint_speed_rad_s", "0.875"},
+               {"max_tcp_error_m", "0.001"},
+               {"max_slip_position_m", "0.0025"},
+               {"final_position_error_m", "0.03"},
+               {"grasp_x_m", "0.01"},
+               {"grasp_y_m", "-0.02"},
+               {"grasp_z_m", "0.03"},
+               {"grasp_qw", "0.5"},
+               {"grasp_qx", "0.5"},
+               {"grasp_qy", "-0.5"},
                {"grasp_qz", "0.5"}});
   expectCells(row(csv, 1), 28,
-              {{"condition", "unguided"}, {"feasible", "0"}, {"executed", "0"},
+              {{"condition", "unguided"},
+               {"feasible", "0"},
+               {"executed", "0"},
                {"admissibility", "collides_with_table"},
-               {"H", ""}, {"joint_velocity_integral_rad", ""}, {"min_singular_value", ""},
-               {"cue_saturated_fraction", "0"}, {"mean_joint_speed_rad_s", ""}, {"peak_joint_speed_rad_s", ""},
-               {"max_tcp_error_m", ""}, {"max_slip_position_m", ""}, {"final_position_error_m", ""},
+               {"H", ""},
+               {"joint_velocity_integral_rad", ""},
+               {"min_singular_value", ""},
+               {"cue_saturated_fraction", "0"},
+               {"mean_joint_speed_rad_s", ""},
+               {"peak_joint_speed_rad_s", ""},
+               {"max_tcp_error_m", ""},
+               {"max_slip_position_m", ""},
+               {"final_position_error_m", ""},
                {"grasp_qw", "1"}});
   EXPECT_EQ(trialsCsv({}), text.substr(0, text.find('\n') + 1)) << "no records: the header alone";
 }
@@ -273,8 +311,7 @@ TEST(Records, AMalformedRecordIsRefused) {
   auto rowWith = [&](const std::string& column, const std::string& cell) {
     auto csv = parseCsv(trialsCsv({executedRecord()}));
     std::string row;
-    for (size_t c = 0; c < csv[0].size(); ++c)
-      row += (c ? "," : "") + (csv[0][c] == column ? cell : csv[1][c]);
+    for (size_t c = 0; c < csv[0].size(); ++c) row += (c ? "," : "") + (csv[0][c] == column ? cell : csv[1][c]);
     return with("csv_row", row + "\n");
   };
   nlohmann::json missing = good;
@@ -309,11 +346,24 @@ TEST(Records, ExecutionTraceHasEveryColumn) {
   const auto csv = parseCsv(traceCsv({r, r}));
   ASSERT_EQ(csv.size(), 3u);
   expectCells(row(csv, 1), 40,
-              {{"t_s", "1.5"}, {"phase", "2"}, {"s", "0.25"}, {"q1_rad", "0.1"}, {"q6_rad", "0.6"},
-               {"qd1_rad_s", "-0.1"}, {"qd6_rad_s", "-0.6"}, {"tcp_x_m", "1"}, {"tcp_qw", "1"},
-               {"tcp_target_z_m", "6"}, {"tcp_target_qx", "1"}, {"object_y_m", "8"}, {"object_qy", "1"},
-               {"object_qz", "0"}, {"tcp_error_m", "0.004"}, {"slip_position_m", "0.005"},
-               {"slip_angle_deg", "0.75"}, {"both_pads_in_contact", "1"}});
+              {{"t_s", "1.5"},
+               {"phase", "2"},
+               {"s", "0.25"},
+               {"q1_rad", "0.1"},
+               {"q6_rad", "0.6"},
+               {"qd1_rad_s", "-0.1"},
+               {"qd6_rad_s", "-0.6"},
+               {"tcp_x_m", "1"},
+               {"tcp_qw", "1"},
+               {"tcp_target_z_m", "6"},
+               {"tcp_target_qx", "1"},
+               {"object_y_m", "8"},
+               {"object_qy", "1"},
+               {"object_qz", "0"},
+               {"tcp_error_m", "0.004"},
+               {"slip_position_m", "0.005"},
+               {"slip_angle_deg", "0.75"},
+               {"both_pads_in_contact", "1"}});
 }
 
 TEST(Records, HapticTraceHasEveryColumnAndNoTovValuesWhereInfeasible) {
@@ -337,15 +387,35 @@ TEST(Records, HapticTraceHasEveryColumnAndNoTovValuesWhereInfeasible) {
   const auto csv = parseCsv(hapticTraceCsv({r, infeasible}));
   ASSERT_EQ(csv.size(), 3u);
   expectCells(row(csv, 0), 53,
-              {{"t_s", "0.5"}, {"master_x_m", "0.1"}, {"master_qw", "1"}, {"master_twist_x_m_s", "1"},
-               {"master_twist_rz_rad_s", "6"}, {"tcp_y_m", "0.5"}, {"tcp_qx", "1"}, {"grasp_z_m", "0.03"},
-               {"grasp_qy", "1"}, {"feasible", "1"}, {"H", "3.5"}, {"joint_velocity_integral_rad", "1.25"},
-               {"limit_penalty", "0.125"}, {"grad_x_per_m", "-1"}, {"grad_rx_per_rad", "-4"},
-               {"grad_rz_per_rad", "-6"}, {"cue_x_N", "0.5"}, {"cue_z_N", "2.5"}, {"cue_rx_Nm", "3.5"},
-               {"cue_rz_Nm", "5.5"}, {"cue_saturated", "1"}, {"operator_phase", "2"}, {"target_x_m", "0.04"},
+              {{"t_s", "0.5"},
+               {"master_x_m", "0.1"},
+               {"master_qw", "1"},
+               {"master_twist_x_m_s", "1"},
+               {"master_twist_rz_rad_s", "6"},
+               {"tcp_y_m", "0.5"},
+               {"tcp_qx", "1"},
+               {"grasp_z_m", "0.03"},
+               {"grasp_qy", "1"},
+               {"feasible", "1"},
+               {"H", "3.5"},
+               {"joint_velocity_integral_rad", "1.25"},
+               {"limit_penalty", "0.125"},
+               {"grad_x_per_m", "-1"},
+               {"grad_rx_per_rad", "-4"},
+               {"grad_rz_per_rad", "-6"},
+               {"cue_x_N", "0.5"},
+               {"cue_z_N", "2.5"},
+               {"cue_rx_Nm", "3.5"},
+               {"cue_rz_Nm", "5.5"},
+               {"cue_saturated", "1"},
+               {"operator_phase", "2"},
+               {"target_x_m", "0.04"},
                {"target_qz", "1"}});
   expectCells(row(csv, 1), 53,
-              {{"feasible", "0"}, {"H", ""}, {"joint_velocity_integral_rad", ""}, {"limit_penalty", ""},
+              {{"feasible", "0"},
+               {"H", ""},
+               {"joint_velocity_integral_rad", ""},
+               {"limit_penalty", ""},
                {"grad_x_per_m", "-1"}});
 }
 
@@ -379,19 +449,45 @@ TEST(Records, SweepCsvHasEveryColumnAndEmptyCellsForValuesThatDoNotExist) {
   const auto csv = parseCsv(sweepCsv({found, unseeded}));
   ASSERT_EQ(csv.size(), 3u);
   expectCells(row(csv, 0), 24,
-              {{"path", "\"T2-90\""}, {"rotation_deg", "-90"}, {"x", "0.6"}, {"y", "-0.2"}, {"yaw_deg", "15"},
-               {"seeded", "1"}, {"intuitive_admissible", "1"}, {"intuitive_feasible", "1"},
-               {"intuitive_reason", "\"ok\""}, {"intuitive_H", "4"}, {"intuitive_jvi", "2"},
-               {"intuitive_sigma_min", "0.02"}, {"optimum_found", "1"}, {"optimum_feasible", "1"},
-               {"optimum_H", "1"}, {"optimum_jvi", "1.5"}, {"optimum_sigma_min", "0.1"},
-               {"optimum_grasp", "\"0.1 0.2 0.3 1 0 0 0\""}, {"reduction_H_pct", "75"}, {"reduction_jvi_pct", "25"},
-               {"evaluations", "42"}, {"seed_q_deg", "\"10 -20 30 0 45 90\""}, {"along_sigma_min", "0.03"},
+              {{"path", "\"T2-90\""},
+               {"rotation_deg", "-90"},
+               {"x", "0.6"},
+               {"y", "-0.2"},
+               {"yaw_deg", "15"},
+               {"seeded", "1"},
+               {"intuitive_admissible", "1"},
+               {"intuitive_feasible", "1"},
+               {"intuitive_reason", "\"ok\""},
+               {"intuitive_H", "4"},
+               {"intuitive_jvi", "2"},
+               {"intuitive_sigma_min", "0.02"},
+               {"optimum_found", "1"},
+               {"optimum_feasible", "1"},
+               {"optimum_H", "1"},
+               {"optimum_jvi", "1.5"},
+               {"optimum_sigma_min", "0.1"},
+               {"optimum_grasp", "\"0.1 0.2 0.3 1 0 0 0\""},
+               {"reduction_H_pct", "75"},
+               {"reduction_jvi_pct", "25"},
+               {"evaluations", "42"},
+               {"seed_q_deg", "\"10 -20 30 0 45 90\""},
+               {"along_sigma_min", "0.03"},
                {"graspable_along", "1"}});
   expectCells(row(csv, 1), 24,
-              {{"path", "\"T1\""}, {"seeded", "0"}, {"intuitive_reason", "\"no_ik_seed\""}, {"intuitive_H", ""},
-               {"intuitive_jvi", ""}, {"intuitive_sigma_min", ""}, {"optimum_found", "0"}, {"optimum_feasible", "0"},
-               {"optimum_H", ""}, {"optimum_grasp", ""}, {"reduction_H_pct", ""}, {"reduction_jvi_pct", ""},
-               {"seed_q_deg", ""}, {"graspable_along", "0"}});
+              {{"path", "\"T1\""},
+               {"seeded", "0"},
+               {"intuitive_reason", "\"no_ik_seed\""},
+               {"intuitive_H", ""},
+               {"intuitive_jvi", ""},
+               {"intuitive_sigma_min", ""},
+               {"optimum_found", "0"},
+               {"optimum_feasible", "0"},
+               {"optimum_H", ""},
+               {"optimum_grasp", ""},
+               {"reduction_H_pct", ""},
+               {"reduction_jvi_pct", ""},
+               {"seed_q_deg", ""},
+               {"graspable_along", "0"}});
 }
 
 }  // namespace

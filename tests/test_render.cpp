@@ -10,6 +10,7 @@
 #include <mujoco/mujoco.h>
 #include <unistd.h>
 
+#include "mujoco_test.hpp"
 #include "renders/camera.hpp"
 #include "renders/image.hpp"
 #include "renders/overlays.hpp"
@@ -17,7 +18,6 @@
 #include "renders/renderer.hpp"
 #include "renders/video_writer.hpp"
 #include "sim/mujoco_model.hpp"
-#include "mujoco_test.hpp"
 
 // Mesa's libOSMesa leaks a few hundred bytes per context (its framebuffer bookkeeping, freed by
 // no API). LeakSanitizer reads this at exit; it suppresses only allocations made inside
@@ -82,9 +82,7 @@ bool mostlyAround(const RgbImage& img, const std::array<double, 2>& px, Pred pre
 }
 
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("tov_render_" + std::to_string(::getpid()) + "_" + name))
-      .string();
+  return (std::filesystem::temp_directory_path() / ("tov_render_" + std::to_string(::getpid()) + "_" + name)).string();
 }
 
 /// Files in the folder of `path` whose names start with its file name (temporaries included).
@@ -117,16 +115,14 @@ TEST_F(RenderTest, RendersWithoutADisplayAndTheRedBoxLandsWhereItProjects) {
   ::unsetenv("DISPLAY");
   ::unsetenv("WAYLAND_DISPLAY");
   Renderer r(model_.get(), kW, kH);
-  EXPECT_NE(r.context().glRenderer().find("llvmpipe"), std::string::npos)
-      << r.context().glRenderer();
+  EXPECT_NE(r.context().glRenderer().find("llvmpipe"), std::string::npos) << r.context().glRenderer();
   const RgbImage& img = r.render(data_.get(), boxFront());
   ASSERT_EQ(img.width, kW);
   ASSERT_EQ(img.height, kH);
 
   const std::uint8_t* corner = img.at(0, 0);
-  const double differs = fraction(img, [&](const std::uint8_t* p) {
-    return p[0] != corner[0] || p[1] != corner[1] || p[2] != corner[2];
-  });
+  const double differs =
+      fraction(img, [&](const std::uint8_t* p) { return p[0] != corner[0] || p[1] != corner[1] || p[2] != corner[2]; });
   EXPECT_GT(differs, 0.2) << "blank image";
   EXPECT_GT(fraction(img, isRed), 0.015);  // the box covers ~2.4% of the frame
 
@@ -154,14 +150,14 @@ TEST_F(RenderTest, ImageIsNotUpsideDown) {
 
 TEST_F(RenderTest, EveryPresetAndTheNamedCameraSeeTheBox) {
   Renderer r(model_.get(), kW, kH);
-  const CameraPreset presets[] = {boxFront(), CameraPreset::side(kBox, 0.8),
-                                  CameraPreset::top(kBox, 0.8), CameraPreset::named("overhead")};
+  const CameraPreset presets[] = {boxFront(), CameraPreset::side(kBox, 0.8), CameraPreset::top(kBox, 0.8),
+                                  CameraPreset::named("overhead")};
   for (const CameraPreset& preset : presets) {
     const RgbImage& img = r.render(data_.get(), preset);
     const auto px = r.project(kBox);
     ASSERT_TRUE(px.has_value());
-    EXPECT_TRUE(mostlyAround(img, *px, isRed)) << "azimuth " << preset.azimuth_deg
-                                                 << " camera '" << preset.camera_name << "'";
+    EXPECT_TRUE(mostlyAround(img, *px, isRed))
+        << "azimuth " << preset.azimuth_deg << " camera '" << preset.camera_name << "'";
     EXPECT_GT(fraction(img, isRed), 0.005);
   }
   EXPECT_EQ(r.camera().type, mjCAMERA_FIXED);
@@ -353,11 +349,10 @@ TEST_F(OverlayTest, AFullSceneDropsGeomsInsteadOfOverflowing) {
 
 TEST_F(OverlayTest, PolylineEllipsoidArrowAndFrameGeoms) {
   makeScene(100);
-  const std::vector<Vec3> path = {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0.1, 0, 0),
-                                  Vec3(0.1, 0.2, 0)};
+  const std::vector<Vec3> path = {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0.1, 0, 0), Vec3(0.1, 0.2, 0)};
   EXPECT_EQ(addPolyline(&scn_, path, 0.002), 2);  // the zero-length segment is skipped
   EXPECT_EQ(scn_.geoms[0].type, mjGEOM_CAPSULE);
-  EXPECT_NEAR(scn_.geoms[1].pos[1], 0.1, 1e-6);   // capsule centred on its segment
+  EXPECT_NEAR(scn_.geoms[1].pos[1], 0.1, 1e-6);  // capsule centred on its segment
 
   const Mat3 R = Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix();
   EXPECT_EQ(addEllipsoid(&scn_, Vec3(1, 2, 3), R, Vec3(0.3, 0.2, 0.0)), 1);

@@ -33,9 +33,8 @@ class ScenarioFile : public ::testing::Test {
  protected:
   void SetUp() override {
     // One folder per process and test: ctest runs the tests of this binary in parallel processes.
-    dir_ = fs::temp_directory_path() /
-           ("tov_scenario_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("tov_scenario_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -134,10 +133,12 @@ TEST_F(ScenarioFile, MissingKeyIsAnError) {
 }
 
 TEST_F(ScenarioFile, WrongTypeIsAnError) {
-  EXPECT_EQ(errorOf(replaced(kValid, "[0.2, 0.05, 0.05]", "[0.2, wide, 0.05]")), ":6:15: 'object.size' must be a number");
+  EXPECT_EQ(errorOf(replaced(kValid, "[0.2, 0.05, 0.05]", "[0.2, wide, 0.05]")),
+            ":6:15: 'object.size' must be a number");
   EXPECT_EQ(errorOf(std::string(kValid) + "tov:\n  samples: many\n"), ":13:12: 'tov.samples' must be an integer");
   EXPECT_EQ(errorOf(replaced(kValid, "  type: screw", "  type: [screw]")), ":9:9: 'path.type' must be a string");
-  EXPECT_EQ(errorOf(replaced(kValid, "robot:\n", "robot: 3\nx:\n")), ":2:8: 'robot' must be a mapping of keys to values");
+  EXPECT_EQ(errorOf(replaced(kValid, "robot:\n", "robot: 3\nx:\n")),
+            ":2:8: 'robot' must be a mapping of keys to values");
 }
 
 TEST_F(ScenarioFile, OutOfRangeIsAnErrorNamingTheRangeAndUnit) {
@@ -161,15 +162,14 @@ TEST_F(ScenarioFile, ImpossibleValuesAreErrors) {
             ":13:3: 'tov.samples': Simpson quadrature needs an odd number of samples");
   EXPECT_EQ(errorOf(std::string(kValid) + "tov:\n  gradient: fancy\n"),
             ":13:13: 'tov.gradient' must be one of exact, paper, none (got 'fancy')");
-  EXPECT_EQ(errorOf(replaced(kValid, "translation: [0, 0.35, 0.15]", "translation: [0, 0.35, 0.15]\n  rotation_deg: 9")),
-            ":9:3: missing key 'path.rotation_axis'");
+  EXPECT_EQ(
+      errorOf(replaced(kValid, "translation: [0, 0.35, 0.15]", "translation: [0, 0.35, 0.15]\n  rotation_deg: 9")),
+      ":9:3: missing key 'path.rotation_axis'");
   EXPECT_EQ(errorOf(std::string(kValid) + "execution:\n  scene: MODEL\n"
                                           "haptic:\n  max_approach_time: 3\n  conditions: []\n"),
             ":16:15: 'haptic.conditions' must not be empty");
-  EXPECT_NE(errorOf(replaced(kValid, "[0, -60, 150, 0, 60, 0]", "[0, -60, 150]")).find("3 values"),
-            std::string::npos);
-  EXPECT_NE(errorOf(replaced(kValid, "0.025, 1, 0, 0, 0]", "0.025, 1, 0, 0, .nan]")).find("finite"),
-            std::string::npos);
+  EXPECT_NE(errorOf(replaced(kValid, "[0, -60, 150, 0, 60, 0]", "[0, -60, 150]")).find("3 values"), std::string::npos);
+  EXPECT_NE(errorOf(replaced(kValid, "0.025, 1, 0, 0, 0]", "0.025, 1, 0, 0, .nan]")).find("finite"), std::string::npos);
   EXPECT_EQ(errorOf(std::string(kValid) + "haptic:\n  max_approach_time: 3\n"),
             ":13:3: 'haptic': a 'haptic' section needs an 'execution' section (the scene)");
 }
@@ -283,7 +283,8 @@ TEST_F(ScenarioFile, ABaseMayHaveABase) {
 TEST_F(ScenarioFile, ACycleOfBasesIsAnError) {
   const std::string a = writeAt("a.yaml", "base: b.yaml\nname: a\n");
   const std::string b = writeAt("b.yaml", "name: b\nbase: a.yaml\n");
-  EXPECT_EQ(errorOfFile(a, b), ":2:7: 'base': a cycle of bases: " + a + " -> " + b + " -> " + a + " (the base of " + a + ")");
+  EXPECT_EQ(errorOfFile(a, b),
+            ":2:7: 'base': a cycle of bases: " + a + " -> " + b + " -> " + a + " (the base of " + a + ")");
   const std::string self = writeAt("self.yaml", "base: ./self.yaml\n");
   EXPECT_EQ(errorOfFile(self, self), ":1:7: 'base': a cycle of bases: " + self + " -> " + self);
 }
@@ -295,7 +296,8 @@ TEST_F(ScenarioFile, AMissingOrBadBaseIsAnErrorAtItsKey) {
 }
 
 TEST_F(ScenarioFile, AnErrorInsideTheBaseNamesTheBase) {
-  const std::string base = writeAt("bases/base.yaml", replaced(kBase, "  tcp_site: tip\n", "  tcp_site: tip\n  colour: red\n"));
+  const std::string base =
+      writeAt("bases/base.yaml", replaced(kBase, "  tcp_site: tip\n", "  tcp_site: tip\n  colour: red\n"));
   const std::string file = writeAt("derived.yaml", "base: bases/base.yaml\n");
   EXPECT_EQ(errorOfFile(file, base), ":5:3: unknown key 'robot.colour' (the base of " + file + ")");
   writeAt("bases/broken.yaml", "robot: [\n");

@@ -26,9 +26,13 @@ class KeyDump {
   void Visit(const char* key, bool& v, const KeySpec& = {}) { put(key, text(v)); }
   void Visit(const char* key, std::string& v, const KeySpec& = {}) { put(key, v); }
   void Visit(const char* key, std::vector<double>& v, const KeySpec& = {}) { put(key, list(v)); }
-  void Visit(const char* key, Vec3& v, const KeySpec& = {}) { put(key, list(std::vector<double>(v.data(), v.data() + 3))); }
+  void Visit(const char* key, Vec3& v, const KeySpec& = {}) {
+    put(key, list(std::vector<double>(v.data(), v.data() + 3)));
+  }
   template <std::size_t N>
-  void Visit(const char* key, std::array<double, N>& v, const KeySpec& = {}) { put(key, list(v)); }
+  void Visit(const char* key, std::array<double, N>& v, const KeySpec& = {}) {
+    put(key, list(v));
+  }
   void Visit(const char* key, std::optional<Pose7>& v, const KeySpec& = {}) { put(key, v ? list(*v) : "none"); }
   void Visit(const char* key, std::vector<Pose7>& v, const KeySpec& = {}) {
     std::string t;
@@ -36,7 +40,9 @@ class KeyDump {
     put(key, t);
   }
   template <typename T, std::size_t N>
-  void Visit(const char* key, T& v, const Named<T> (&names)[N], const KeySpec& = {}) { put(key, nameIn(names, v)); }
+  void Visit(const char* key, T& v, const Named<T> (&names)[N], const KeySpec& = {}) {
+    put(key, nameIn(names, v));
+  }
   template <typename T, std::size_t N>
   void Visit(const char* key, std::vector<T>& v, const Named<T> (&names)[N], const KeySpec& = {}) {
     std::string t;

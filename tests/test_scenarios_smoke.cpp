@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "config/execution_setup.hpp"
-#include "study/haptic_batch.hpp"
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
-#include "study/experiments.hpp"
-#include "study/haptic_study.hpp"
 #include "mujoco_test.hpp"
+#include "study/experiments.hpp"
+#include "study/haptic_batch.hpp"
+#include "study/haptic_study.hpp"
 
 namespace tov {
 namespace {

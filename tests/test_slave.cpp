@@ -2,9 +2,9 @@
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
+#include "mujoco_test.hpp"
 #include "sim/scene.hpp"
 #include "sim/slave_controller.hpp"
-#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {
@@ -70,8 +70,9 @@ TEST_F(Slave, ConstantTwistIsTracked) {
   const mjModel* m = scene_.model.get();
   SlaveController c(scene_, SlaveControllerConfig{});
   const double dt = m->opt.timestep;
-  for (const Vec6& V : {(Vec6() << 0.05, 0, 0, 0, 0, 0).finished(), (Vec6() << 0, 0.04, 0.03, 0, 0, 0).finished(),
-                        (Vec6() << 0, 0, 0, 0, 0, 0.3).finished(), (Vec6() << 0.02, -0.02, 0.01, 0.1, -0.1, 0.2).finished()}) {
+  for (const Vec6& V :
+       {(Vec6() << 0.05, 0, 0, 0, 0, 0).finished(), (Vec6() << 0, 0.04, 0.03, 0, 0, 0).finished(),
+        (Vec6() << 0, 0, 0, 0, 0, 0.3).finished(), (Vec6() << 0.02, -0.02, 0.01, 0.1, -0.1, 0.2).finished()}) {
     mj_resetDataKeyframe(m, data_.get(), scene_.home_key);
     mj_forward(m, data_.get());
     // From a fixed mid-workspace pose, the home orientation 0.25 m above (0.45, -0.10): the home
@@ -90,8 +91,8 @@ TEST_F(Slave, ConstantTwistIsTracked) {
     Vec6 measured;
     measured.head<3>() = (B.translation() - A.translation()) / (steps * dt);
     measured.tail<3>() = so3Log(B.linear() * A.linear().transpose()) / (steps * dt);
-    EXPECT_LT((measured - V).norm(), 0.02 * V.norm()) << "commanded " << V.transpose() << "\nmeasured  "
-                                                     << measured.transpose();
+    EXPECT_LT((measured - V).norm(), 0.02 * V.norm())
+        << "commanded " << V.transpose() << "\nmeasured  " << measured.transpose();
   }
   expectNoDataWarnings(data_.get());
 }

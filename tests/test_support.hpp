@@ -16,21 +16,20 @@
 
 namespace tov::test {
 
-inline std::string sourcePath(const std::string& relative) {
-  return std::string(TOV_SOURCE_DIR) + "/" + relative;
-}
+inline std::string sourcePath(const std::string& relative) { return std::string(TOV_SOURCE_DIR) + "/" + relative; }
 
 /// Compares matrices elementwise to an absolute tolerance, printing both on failure.
 template <typename A, typename B>
 ::testing::AssertionResult matricesNear(const A& a, const B& b, double tol) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
-    return ::testing::AssertionFailure() << "size " << a.rows() << "x" << a.cols() << " vs "
-                                         << b.rows() << "x" << b.cols();
+    return ::testing::AssertionFailure() << "size " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x"
+                                         << b.cols();
   const double err = (a - b).cwiseAbs().maxCoeff();
   if (err <= tol) return ::testing::AssertionSuccess();
   Eigen::IOFormat fmt(Eigen::FullPrecision, 0, ", ", "\n", "[", "]");
   return ::testing::AssertionFailure() << "max |a - b| = " << err << " > " << tol << "\na =\n"
-                                       << a.format(fmt) << "\nb =\n" << b.format(fmt);
+                                       << a.format(fmt) << "\nb =\n"
+                                       << b.format(fmt);
 }
 
 /// Uniform random configuration within the joint limits (shrunk by `margin`, clipped to +-pi).

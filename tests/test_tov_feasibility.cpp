@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "config/scenario.hpp"
-#include "study/tov_report.hpp"
 #include "config/tov_setup.hpp"
 #include "mujoco_test.hpp"
+#include "study/tov_report.hpp"
 
 namespace tov {
 namespace {

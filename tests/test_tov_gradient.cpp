@@ -48,12 +48,10 @@ TEST_P(TovGradient, ExactGradientMatchesCentralDifferencesAt20RandomGrasps) {
     evaluateTov(setup_.chain, setup_.model, data, T_og, setup_.seed_q);
     if (!data.feasible) continue;
     Vec6 fd;
-    if (!finiteDifferenceGradient(setup_.chain, setup_.model, data, scratch, T_og, setup_.seed_q, 1e-5, fd))
-      continue;
+    if (!finiteDifferenceGradient(setup_.chain, setup_.model, data, scratch, T_og, setup_.seed_q, 1e-5, fd)) continue;
     const double rel = (data.grad - fd).norm() / fd.norm();
     worst = std::max(worst, rel);
-    EXPECT_LT(rel, 1e-5) << "grasp " << checked << "\nexact " << data.grad.transpose() << "\nfd    "
-                         << fd.transpose();
+    EXPECT_LT(rel, 1e-5) << "grasp " << checked << "\nexact " << data.grad.transpose() << "\nfd    " << fd.transpose();
     ++checked;
   }
   EXPECT_EQ(checked, 20) << "too few feasible grasps among " << tried;

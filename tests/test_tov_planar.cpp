@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "core/tov.hpp"
-#include "sim/chain_from_mjcf.hpp"
 #include "mujoco_test.hpp"
+#include "sim/chain_from_mjcf.hpp"
 
 namespace tov {
 namespace {
@@ -16,7 +16,7 @@ constexpr double kL1 = 1.0, kL2 = 1.0;  // models/planar_2link.xml
 Eigen::Matrix2d closedFormJacobian(double q1, double q2) {
   Eigen::Matrix2d J;
   J << -kL1 * std::sin(q1) - kL2 * std::sin(q1 + q2), -kL2 * std::sin(q1 + q2),
-       kL1 * std::cos(q1) + kL2 * std::cos(q1 + q2), kL2 * std::cos(q1 + q2);
+      kL1 * std::cos(q1) + kL2 * std::cos(q1 + q2), kL2 * std::cos(q1 + q2);
   return J;
 }
 
