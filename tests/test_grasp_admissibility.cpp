@@ -6,11 +6,12 @@
 
 #include "core/grasp_admissibility.hpp"
 #include "core/tov.hpp"
+#include "core/units.hpp"
 
 namespace tov {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = degToRad(1.0);
 
 class GraspAdmissibilityTest : public ::testing::Test {
  protected:
@@ -18,7 +19,7 @@ class GraspAdmissibilityTest : public ::testing::Test {
   GraspAdmissibility problem_ =
       makeGraspAdmissibility(Vec3(0.20, 0.05, 0.05), makePose(Vec3(0.6, -0.1, 0.025), Mat3::Identity()), 0.0);
   // Top-down at the centre, fingers across the width: R_og = R_y(pi).
-  Pose intuitive_ = makePose(Vec3::Zero(), so3Exp(Vec3(0, 3.14159265358979323846, 0)));
+  Pose intuitive_ = makePose(Vec3::Zero(), so3Exp(Vec3(0, kPi, 0)));
   GraspFault fault(const Pose& T) const { return checkGrasp(problem_, T).fault; }
 };
 

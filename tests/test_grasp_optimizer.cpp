@@ -8,13 +8,14 @@
 
 #include "config/yaml_strict.hpp"
 #include "core/grasp_optimizer.hpp"
+#include "core/units.hpp"
 #include "study/grasp_search.hpp"
 #include "test_support.hpp"
 
 namespace tov {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = degToRad(1.0);
 
 class GraspOptimizerTest : public ::testing::TestWithParam<const char*> {
  protected:
