@@ -21,6 +21,11 @@ option(TOV_WERROR "Treat compiler warnings as errors (the presets turn it on; CI
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(TOV_WERROR)
   add_compile_options(-Werror)
+  if(TOV_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 under -fsanitize warns "may be used uninitialized" inside libstdc++'s std::regex
+    # and std::function (a known false positive): kept as a warning, not an error.
+    add_compile_options(-Wno-error=maybe-uninitialized)
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
