@@ -66,6 +66,7 @@ add_library(tov_sim STATIC
   sim/scene.cpp
   sim/slave_controller.cpp
   sim/execution.cpp
+  sim/torque_effort.cpp
   sim/haptic_loop.cpp
   sim/haptic_trial.cpp
 )

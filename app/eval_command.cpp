@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "config/execution_setup.hpp"
 #include "config/tov_setup.hpp"
 #include "study/tov_report.hpp"
 
@@ -24,10 +25,21 @@ int runEval(const EvalArgs& args) {
     const Pose T_og = poseFromArray(args.grasp ? parsePose(*args.grasp, "--grasp") : setup.scenario.grasp);
     TovData data(setup.chain, setup.model);
     evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q);
+    // The torque effort, where the scenario names the scene (and so the object's mass).
+    std::optional<EffortModel> effort_model;
+    std::optional<EffortData> effort;
+    if (setup.scenario.execution.present) {
+      effort_model.emplace(makeEffortModel(setup));
+      effort.emplace(setup.chain, *effort_model);
+      if (data.feasible)
+        evaluateEffortGradient(setup.chain, *effort_model, *effort, T_og, setup.seed_q,
+                               effort_model->options.gradient_step);
+    }
+    const EffortData* e = effort ? &*effort : nullptr;
     if (args.json)
-      std::cout << evalJson(setup, data, T_og).dump(2) << "\n";
+      std::cout << evalJson(setup, data, T_og, e).dump(2) << "\n";
     else
-      std::cout << evalText(setup, data, T_og);
+      std::cout << evalText(setup, data, T_og, e);
     return kExitOk;
   });
 }

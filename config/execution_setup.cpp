@@ -12,6 +12,28 @@ ExecutionSetup makeExecutionSetup(const Scenario& scenario) {
   return s;
 }
 
+EffortModel makeEffortModel(const TovSetup& tov, const mjModel* scene_model) {
+  const Scenario& sc = tov.scenario;
+  if (!sc.execution.present)
+    throw ConfigError(sc.file + ": the torque effort needs an 'execution' section (the scene and the object's mass)");
+  const int body = mj_name2id(scene_model, mjOBJ_BODY, sc.execution.object_body.c_str());
+  if (body < 0) throw ConfigError(sc.file + ": execution.scene has no body named '" + sc.execution.object_body + "'");
+  try {
+    return makeEffortModel(tov.mj_model.get(), tov.chain, sc.robot.tcp_site, *makeObjectPath(sc),
+                           carriedObjectOfBody(scene_model, body), sc.effort, sc.execution.config.duration);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(sc.file + ": " + e.what());
+  }
+}
+
+EffortModel makeEffortModel(const TovSetup& tov) {
+  if (!tov.scenario.execution.present)
+    throw ConfigError(tov.scenario.file +
+                      ": the torque effort needs an 'execution' section (the scene and the object's mass)");
+  const MjModelPtr scene = loadModel(tov.scenario.execution.scene);
+  return makeEffortModel(tov, scene.get());
+}
+
 GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex) {
   const Scenario& sc = ex.scenario();
   const HapticScenario& h = sc.haptic;

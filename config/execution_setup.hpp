@@ -8,6 +8,7 @@
 #include "core/object_path.hpp"
 #include "sim/haptic_trial.hpp"
 #include "sim/scene.hpp"
+#include "sim/torque_effort.hpp"
 
 namespace tov {
 
@@ -24,6 +25,13 @@ struct ExecutionSetup {
 /// ModelError for a bad scene. Controllers and loops keep references into it: do not move it
 /// after handing it out.
 ExecutionSetup makeExecutionSetup(const Scenario& scenario);
+
+/// The torque-effort model of a scenario with an `execution` section: the arm of robot.model, the
+/// object's inertial from the scene's object body (`scene_model`, body `execution.object_body`),
+/// the path timed by the `effort` section (its duration, or the execution's). Throws ConfigError.
+EffortModel makeEffortModel(const TovSetup& tov, const mjModel* scene_model);
+/// The same, loading the scene's MJCF.
+EffortModel makeEffortModel(const TovSetup& tov);
 
 /// The admissibility problem of the scenario's object on its table.
 GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex);

@@ -15,7 +15,8 @@ Scenario loadScenario(const std::string& file) {
   sc.Serialize(&archive);
   archive.finish();
   // Not keys: what the trials derive from the keys.
-  sc.haptic.cue_tov.report_min_singular_value = false;  // not needed at every tick
+  sc.haptic.cue_tov.report_min_singular_value = false;     // not needed at every tick
+  sc.execution.config.effort_weights = sc.effort.weights;  // the measured effort's W
   if (sc.haptic.op == OperatorKind::kScripted) sc.haptic.human = scriptedParams(sc.haptic.human);
   try {
     makeObjectPath(sc);

@@ -14,6 +14,7 @@
 #include "core/tov.hpp"
 #include "sim/execution.hpp"
 #include "sim/haptic_trial.hpp"
+#include "sim/torque_effort.hpp"
 
 namespace tov {
 
@@ -131,6 +132,9 @@ struct Scenario {
   Pose7 grasp{};
   TovOptions tov;
   ExecutionScenario execution;
+  /// The torque effort of the grasp (optional `effort:` section; reported with an `execution`
+  /// section, whose scene gives the object's mass and whose duration is the default).
+  EffortOptions effort;
   /// Closed-loop haptic trials (optional `haptic:` section; needs `execution:` too).
   HapticScenario haptic;
 
@@ -144,6 +148,7 @@ struct Scenario {
     a->Visit(TOV_NVP(grasp), unit("m").pose().required());
     a->Visit(TOV_NVP(tov));
     a->Visit(TOV_NVP(execution));
+    a->Visit(TOV_NVP(effort));
     a->Visit(TOV_NVP(haptic));
     a->Require(execution.present || !haptic.present, "haptic",
                "a 'haptic' section needs an 'execution' section (the scene)");

@@ -113,6 +113,7 @@ class ExecutionRun {
         PhaseTimer timer(profile_, TrialPhase::kPhysics);
         mj_step2(m_, d_);
       }
+      if (phase == 2) measureEffort();
       if (profile_) ++profile_->physics_steps;
     }
     finish();
@@ -216,6 +217,16 @@ class ExecutionRun {
       result_.joint_speed_integral += speed * dt_;
       result_.peak_joint_speed = std::max(result_.peak_joint_speed, qd_now_.cwiseAbs().maxCoeff());
     }
+  }
+
+  /// The arm's actuator torques of this step (mj_step2's actuation) into the measured effort.
+  void measureEffort() {
+    double e = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      const double tau = d_->qfrc_actuator[scene_.arm_dof[i]];
+      e += cfg_.effort_weights[i] * tau * tau;
+    }
+    result_.effort_measured += e * dt_;
   }
 
   TraceRow traceRow(double t, int phase) const {

@@ -4,6 +4,7 @@
 // minimum-jerk timing law) and measure what the robot really did.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ struct ExecutionConfig {
   /// haptic approach) instead of resetting to the pre-grasp pose and approaching. Not a scenario
   /// key: the haptic trial sets it.
   bool start_from_current_state = false;
+  /// Diagonal of W of the measured torque effort (1/(N m)^2, q1..q6). Not a scenario key: the
+  /// scenario's effort.weights (loadScenario copies them here).
+  std::array<double, 6> effort_weights{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
 
   /// Keys of a scenario's `execution` section (limit_margin_deg is not one).
   template <typename Archive>
@@ -78,6 +82,9 @@ struct ExecutionResult {
   int joint_limit_events = 0;
   int contact_loss_events = 0;
   double sim_time = 0.0;  ///< s of simulated time
+  /// Measured torque effort over the path phase: sum over its ticks of qfrc_actuator^T W
+  /// qfrc_actuator dt on the arm's joints (s with W in 1/(N m)^2; N^2 m^2 s with unit weights).
+  double effort_measured = 0.0;
 };
 
 /// Called at every control tick with the state at simulated time t (s) and the planned object

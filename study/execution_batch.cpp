@@ -49,6 +49,7 @@ const Columns<ExecutionTrial> kTrialColumns = {
     ofResult<&ExecutionResult::joint_limit_events>("joint_limit_events", "joint_limit_events"),
     ofResult<&ExecutionResult::contact_loss_events>("contact_loss_events", "contact_loss_events"),
     ofResult<&ExecutionResult::sim_time>("sim_time_s", "sim_time"),
+    ofResult<&ExecutionResult::effort_measured>("effort_measured_s", "effort_measured"),
 };
 
 std::vector<ExecutionTrial> numbered(const std::vector<ExecutionResult>& results) {

@@ -1,0 +1,228 @@
+#include "sim/torque_effort.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "core/tov.hpp"
+
+namespace tov {
+
+namespace {
+
+Mat3 quatToMat(const mjtNum* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix(); }
+
+void matToQuat(const Mat3& R, mjtNum* q) {
+  const Eigen::Quaterniond e(R);
+  q[0] = e.w();
+  q[1] = e.x();
+  q[2] = e.y();
+  q[3] = e.z();
+}
+
+/// Rotational inertia about the centre of mass, in the frame that R_principal is given in.
+Mat3 inertiaMatrix(const Mat3& R_principal, const Vec3& moments) {
+  return R_principal * moments.asDiagonal() * R_principal.transpose();
+}
+
+/// Parallel-axis term of mass m displaced by d from the reference point.
+Mat3 parallelAxis(double mass, const Vec3& d) { return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()); }
+
+}  // namespace
+
+CarriedObject carriedObjectOfBody(const mjModel* m, int body) {
+  if (body < 0 || body >= m->nbody) throw ModelError("carried object: no body " + std::to_string(body));
+  CarriedObject o;
+  o.mass = m->body_mass[body];
+  o.com = Vec3(m->body_ipos[3 * body], m->body_ipos[3 * body + 1], m->body_ipos[3 * body + 2]);
+  o.R_principal = quatToMat(m->body_iquat + 4 * body);
+  o.inertia = Vec3(m->body_inertia[3 * body], m->body_inertia[3 * body + 1], m->body_inertia[3 * body + 2]);
+  return o;
+}
+
+void attachCarriedObject(const mjModel* base, mjModel* m, int body, const Pose& T_body_obj,
+                         const CarriedObject& object) {
+  const double m_b = base->body_mass[body];
+  const Vec3 c_b(base->body_ipos[3 * body], base->body_ipos[3 * body + 1], base->body_ipos[3 * body + 2]);
+  const Mat3 I_b = inertiaMatrix(quatToMat(base->body_iquat + 4 * body),
+                                 Vec3(base->body_inertia[3 * body], base->body_inertia[3 * body + 1],
+                                      base->body_inertia[3 * body + 2]));
+  const double m_o = object.mass;
+  const Vec3 c_o = T_body_obj * object.com;
+  const Mat3 I_o = inertiaMatrix(T_body_obj.linear() * object.R_principal, object.inertia);
+  const double mass = m_b + m_o;
+  const Vec3 c = mass > 0.0 ? Vec3((m_b * c_b + m_o * c_o) / mass) : c_b;
+  const Mat3 I = I_b + parallelAxis(m_b, c_b - c) + I_o + parallelAxis(m_o, c_o - c);
+  // Principal axes: eigenvectors (ascending moments), made a right-handed rotation.
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(I);
+  Mat3 R = eig.eigenvectors();
+  if (R.determinant() < 0.0) R.col(2) = -R.col(2);
+  m->body_mass[body] = mass;
+  for (int k = 0; k < 3; ++k) {
+    m->body_ipos[3 * body + k] = c[k];
+    m->body_inertia[3 * body + k] = eig.eigenvalues()[k];
+  }
+  matToQuat(R, m->body_iquat + 4 * body);
+  // Subtree masses of the body and its ancestors (mj_setConst's body_subtreemass).
+  const double delta = mass - m_b;
+  for (int b = body; b > 0; b = m->body_parentid[b]) m->body_subtreemass[b] = base->body_subtreemass[b] + delta;
+  m->body_subtreemass[0] = base->body_subtreemass[0] + delta;
+}
+
+EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::string& tcp_site,
+                            const ObjectPath& path, const CarriedObject& object, const EffortOptions& options,
+                            double execution_duration) {
+  EffortModel model;
+  model.options = options;
+  model.duration = options.duration > 0.0 ? options.duration : execution_duration;
+  if (!(model.duration > 0.0) || !std::isfinite(model.duration))
+    throw std::invalid_argument("effort: the duration must be positive (effort.duration or execution.duration)");
+  if (options.steps < 2) throw std::invalid_argument("effort: steps must be at least 2");
+  if (chain.dof() > 6) throw std::invalid_argument("effort: at most 6 joints (weights)");
+  if (!(object.mass >= 0.0) || !std::isfinite(object.mass))
+    throw std::invalid_argument("effort: the carried object's mass must be finite and non-negative");
+  for (double w : options.weights)
+    if (!(w >= 0.0) || !std::isfinite(w)) throw std::invalid_argument("effort: weights must be finite, >= 0");
+  model.arm.reset(mj_copyModel(nullptr, arm));
+  if (!model.arm) throw MujocoError("MuJoCo error: cannot copy the arm model");
+  model.tcp_site = requireId(arm, mjOBJ_SITE, tcp_site);
+  model.tcp_body = arm->site_bodyid[model.tcp_site];
+  model.T_body_tcp = Pose::Identity();
+  model.T_body_tcp.linear() = quatToMat(arm->site_quat + 4 * model.tcp_site);
+  model.T_body_tcp.translation() = Vec3(arm->site_pos[3 * model.tcp_site], arm->site_pos[3 * model.tcp_site + 1],
+                                        arm->site_pos[3 * model.tcp_site + 2]);
+  for (const ChainJoint& j : chain.joints) {
+    const int id = requireId(arm, mjOBJ_JOINT, j.name);
+    model.arm_qpos.push_back(arm->jnt_qposadr[id]);
+    model.arm_dof.push_back(arm->jnt_dofadr[id]);
+  }
+  model.object = object;
+  model.ik = IkOptions{};
+  const int n = options.steps;
+  const double dt = model.duration / n;
+  for (int k = 0; k <= n; ++k) {
+    const double t = k == n ? model.duration : k * dt;
+    model.t.push_back(t);
+    model.weight.push_back(k == 0 || k == n ? 0.5 * dt : dt);
+    model.timing.push_back(minimumJerk(t, model.duration));
+    if (k == n) model.timing.back() = TimingSample{1.0, 0.0, 0.0};
+    model.path.push_back(path.sample(model.timing.back().s));
+  }
+  return model;
+}
+
+EffortData::EffortData(const Chain& chain_, const EffortModel& model)
+    : m(mj_copyModel(nullptr, model.arm.get())), chain(chain_) {
+  if (!m) throw MujocoError("MuJoCo error: cannot copy the arm model");
+  // Inverse dynamics of the free motion: no contacts, joint limits or equalities (the fingers
+  // are held at rest); gravity as the options say.
+  m->opt.disableflags |= mjDSBL_CONSTRAINT;
+  if (!model.options.gravity) m->opt.disableflags |= mjDSBL_GRAVITY;
+  d = makeData(m.get());
+  const size_t N = model.t.size();
+  const VecQ zero = VecQ::Zero(chain_.dof());
+  q.assign(N, zero);
+  dq_ds.assign(N, zero);
+  qd.assign(N, zero);
+  qdd.assign(N, zero);
+  tau.assign(N, zero);
+}
+
+bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
+                    const VecQ& q_start) {
+  const int N = static_cast<int>(model.t.size());
+  const int n = chain.dof();
+  data.feasible = false;
+  data.failed_step = -1;
+  data.E = 0.0;
+  data.peak_torque = 0.0;
+  // The object in the TCP body: T_body_obj = T_body_tcp T_tcp_obj, T_tcp_obj = T_og^-1.
+  attachCarriedObject(model.arm.get(), data.m.get(), model.tcp_body, model.T_body_tcp * T_og.inverse(),
+                      model.object);
+  // Joint path by IK continuation from q_start, and dq/ds = J^-1 u.
+  const Mat3 Rt = T_og.linear().transpose();
+  VecQ qk = q_start;
+  for (int k = 0; k < N; ++k) {
+    if (k > 0) qk = data.q[k - 1] + (model.timing[k].s - model.timing[k - 1].s) * data.dq_ds[k - 1];
+    const IkResult ik = solveIk(chain, data.chain, TaskSpace::spatial(), model.ik, model.path[k].T_ro * T_og, qk);
+    if (ik.status != IkStatus::kConverged || !qk.allFinite()) {
+      data.failed_step = k;
+      return false;
+    }
+    data.q[k] = qk;
+    const Vec3 v_o = model.path[k].V_o.head<3>(), w_o = model.path[k].V_o.tail<3>();
+    Vec6 u;
+    u.head<3>() = Rt * (v_o + w_o.cross(T_og.translation()));
+    u.tail<3>() = Rt * w_o;
+    const Mat6 J = data.chain.J;
+    data.dq_ds[k] = J.partialPivLu().solve(u);
+  }
+  // qd = dq/ds s_dot; qdd = dq/ds s_ddot + d(dq/ds)/ds s_dot^2 (three-point differences on the
+  // non-uniform s grid; s_dot = 0 at both ends, where the term vanishes).
+  for (int k = 0; k < N; ++k) {
+    const TimingSample& ts = model.timing[k];
+    data.qd[k] = data.dq_ds[k] * ts.s_dot;
+    data.qdd[k] = data.dq_ds[k] * ts.s_ddot;
+    if (k > 0 && k < N - 1 && ts.s_dot != 0.0) {
+      const double h1 = ts.s - model.timing[k - 1].s, h2 = model.timing[k + 1].s - ts.s;
+      if (h1 > 0.0 && h2 > 0.0) {
+        const double c = ts.s_dot * ts.s_dot / (h1 * h2 * (h1 + h2));
+        data.qdd[k] += c * (h1 * h1 * data.dq_ds[k + 1] - h2 * h2 * data.dq_ds[k - 1] +
+                            (h2 * h2 - h1 * h1) * data.dq_ds[k]);
+      }
+    }
+  }
+  // tau = mj_inverse at each grid point (fingers open and at rest), E by the trapezoid rule.
+  mjModel* m = data.m.get();
+  mjData* d = data.d.get();
+  double E = 0.0, peak = 0.0;
+  for (int k = 0; k < N; ++k) {
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i];
+    for (int i = 0; i < m->nv; ++i) d->qvel[i] = d->qacc[i] = 0.0;
+    for (int i = 0; i < n; ++i) {
+      d->qpos[model.arm_qpos[i]] = data.q[k][i];
+      d->qvel[model.arm_dof[i]] = data.qd[k][i];
+      d->qacc[model.arm_dof[i]] = data.qdd[k][i];
+    }
+    mj_inverse(m, d);
+    double e = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double t = d->qfrc_inverse[model.arm_dof[i]];
+      data.tau[k][i] = t;
+      e += model.options.weights[i] * t * t;
+      peak = std::max(peak, std::abs(t));
+    }
+    E += model.weight[k] * e;
+  }
+  if (!std::isfinite(E)) {
+    data.failed_step = N - 1;
+    return false;
+  }
+  data.E = E;
+  data.peak_torque = peak;
+  data.feasible = true;
+  return true;
+}
+
+bool evaluateEffortGradient(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
+                            const VecQ& q_start, double step) {
+  Vec6 grad = Vec6::Zero();
+  bool valid = step > 0.0 && std::isfinite(step);
+  for (int i = 0; i < 6 && valid; ++i) {
+    Vec6 x = Vec6::Zero();
+    x[i] = step;
+    if (!evaluateEffort(chain, model, data, perturbGrasp(T_og, x), q_start)) valid = false;
+    const double plus = data.E;
+    if (valid && !evaluateEffort(chain, model, data, perturbGrasp(T_og, -x), q_start)) valid = false;
+    grad[i] = (plus - data.E) / (2.0 * step);
+  }
+  evaluateEffort(chain, model, data, T_og, q_start);
+  data.grad_valid = valid && data.feasible;
+  data.grad = data.grad_valid ? grad : Vec6::Zero();
+  return data.grad_valid;
+}
+
+}  // namespace tov

@@ -1,0 +1,125 @@
+// The torque-level effort of a grasp (docs/design.md section 2, "Torque effort"): the joint torques
+// MuJoCo's inverse dynamics needs to carry the object along its path with the execution's timing,
+//   E = integral over t in [0, T] of tau(t)^T W tau(t) dt,
+// with the arm's joint path from IK continuation (as evaluateTov), qd = J^-1 u s_dot,
+// qdd = J^-1 u s_ddot + d(J^-1 u)/ds s_dot^2 (the s-derivative by three-point differences on the
+// time grid's s values), and tau = mj_inverse on a private copy of the arm model whose TCP body
+// carries the object's mass and inertia at the grasp (composite inertial, parallel-axis theorem).
+//
+// Model/Data split in the manner of Pinocchio: EffortModel is const (the arm model, the time grid,
+// the path samples, the carried object), EffortData the preallocated workspace (its own mjModel
+// copy, whose TCP body's inertial the evaluation rewrites for the grasp, and an mjData) and the
+// outputs. evaluateEffort allocates nothing.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/chain.hpp"
+#include "core/ik.hpp"
+#include "core/object_path.hpp"
+#include "core/schema.hpp"
+#include "core/timing_law.hpp"
+#include "sim/mujoco_model.hpp"
+
+namespace tov {
+
+struct EffortOptions {
+  /// Path duration T (s); 0: the execution's (ExecutionConfig::duration).
+  double duration = 0.0;
+  /// Time steps over [0, T] (steps + 1 grid points, trapezoid rule in time).
+  int steps = 200;
+  /// Diagonal of W, per joint q1..q6 (1/(N m)^2).
+  std::array<double, 6> weights{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  /// Gravity on (the model's) or off (a gravity-free effort: inertial and damping torques only).
+  bool gravity = true;
+  /// Central finite-difference step of dE/dx (m for dt, rad for dtheta).
+  double gradient_step = 1e-4;
+
+  /// The keys of a scenario's `effort` section.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(TOV_NVP(duration), unit("s").range(0.0, 600.0));
+    a->Visit(TOV_NVP(steps), unit("steps").range(2, 100000));
+    a->Visit(TOV_NVP(weights), unit("1/(N m)^2").range(0.0, 1e6));
+    a->Visit(TOV_NVP(gravity));
+    a->Visit(TOV_NVP(gradient_step), unit("m or rad").range(1e-7, 1e-2));
+  }
+};
+
+/// The carried object's rigid-body inertia in its own (object) frame, as MuJoCo states a body's:
+/// mass, centre of mass, principal axes (iquat) and principal moments about the centre of mass.
+struct CarriedObject {
+  double mass = 0.0;           ///< kg
+  Vec3 com = Vec3::Zero();     ///< m, object frame
+  Mat3 R_principal = Mat3::Identity();
+  Vec3 inertia = Vec3::Zero(); ///< kg m^2
+};
+
+/// The inertial of body `body` of a MuJoCo model (e.g. the scene's object body).
+CarriedObject carriedObjectOfBody(const mjModel* m, int body);
+
+/// Writes into `m` (a copy of `base`) the inertial of body `body` of `base` combined with `object`
+/// placed at T_body_obj (the object frame in the body frame): mass, centre of mass, principal axes
+/// and moments (parallel-axis theorem), and the subtree masses of the body and its ancestors.
+/// Allocates nothing.
+void attachCarriedObject(const mjModel* base, mjModel* m, int body, const Pose& T_body_obj,
+                         const CarriedObject& object);
+
+/// Everything about the effort that does not depend on the grasp.
+struct EffortModel {
+  EffortOptions options;
+  double duration = 0.0;  ///< s (resolved)
+  MjModelPtr arm;         ///< the arm model as loaded (robot.model)
+  int tcp_site = -1, tcp_body = -1;
+  Pose T_body_tcp = Pose::Identity();  ///< TCP site in its body (MuJoCo's site_pos / site_quat)
+  std::vector<int> arm_qpos, arm_dof;  ///< in chain order
+  CarriedObject object;
+  std::vector<double> t;              ///< time grid, t[0] = 0, t[steps] = T
+  std::vector<double> weight;         ///< trapezoid weights in time (s), summing to T
+  std::vector<TimingSample> timing;   ///< minimum-jerk s(t) at the grid
+  std::vector<PathSample> path;       ///< T_ro(s(t)) and V_o(s(t))
+  IkOptions ik;
+};
+
+/// Builds the model: copies `arm`, resolves the chain's joints and `tcp_site` in it, samples the
+/// path at the minimum-jerk times. `duration` is options.duration if positive, else
+/// `execution_duration`. Throws ModelError for names the model lacks, std::invalid_argument for
+/// bad options.
+EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::string& tcp_site,
+                            const ObjectPath& path, const CarriedObject& object, const EffortOptions& options,
+                            double execution_duration);
+
+/// Workspace and results of one evaluation.
+struct EffortData {
+  EffortData(const Chain& chain, const EffortModel& model);
+
+  // ---- results ----
+  bool feasible = false;  ///< false: the IK failed at step `failed_step` (E and grad zero)
+  int failed_step = -1;
+  double E = 0.0;                 ///< integral of tau^T W tau dt (s, with W in 1/(N m)^2)
+  Vec6 grad = Vec6::Zero();       ///< dE/dx, x = (dt, dtheta) object frame (s per m, s per rad)
+  bool grad_valid = false;        ///< every perturbed grasp feasible
+  double peak_torque = 0.0;       ///< N m, largest |tau_i| over the grid
+
+  // ---- per grid point (size steps + 1) ----
+  std::vector<VecQ> q, dq_ds, qd, qdd, tau;
+
+  // ---- workspace ----
+  MjModelPtr m;  ///< private copy of the arm model: the TCP body's inertial carries the object
+  MjDataPtr d;
+  ChainData chain;
+};
+
+/// E for grasp T_og (gripper pose in the object frame); q_start seeds the IK at s = 0 (as for
+/// evaluateTov). Returns `data.feasible`. Allocates nothing.
+bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
+                    const VecQ& q_start);
+
+/// E and dE/dx by central differences of step `step` (m, rad) through evaluateEffort on the grasps
+/// perturbGrasp(T_og, +-step e_i); `data` ends with the evaluation at T_og itself. Returns
+/// `data.feasible && data.grad_valid`. Allocates nothing.
+bool evaluateEffortGradient(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
+                            const VecQ& q_start, double step);
+
+}  // namespace tov
