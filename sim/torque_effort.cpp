@@ -29,7 +29,9 @@ Mat3 inertiaMatrix(const Mat3& R_principal, const Vec3& moments) {
 }
 
 /// Parallel-axis term of mass m displaced by d from the reference point.
-Mat3 parallelAxis(double mass, const Vec3& d) { return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()); }
+Mat3 parallelAxis(double mass, const Vec3& d) {
+  return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+}
 
 }  // namespace
 
@@ -47,9 +49,9 @@ void attachCarriedObject(const mjModel* base, mjModel* m, int body, const Pose& 
                          const CarriedObject& object) {
   const double m_b = base->body_mass[body];
   const Vec3 c_b(base->body_ipos[3 * body], base->body_ipos[3 * body + 1], base->body_ipos[3 * body + 2]);
-  const Mat3 I_b = inertiaMatrix(quatToMat(base->body_iquat + 4 * body),
-                                 Vec3(base->body_inertia[3 * body], base->body_inertia[3 * body + 1],
-                                      base->body_inertia[3 * body + 2]));
+  const Mat3 I_b = inertiaMatrix(
+      quatToMat(base->body_iquat + 4 * body),
+      Vec3(base->body_inertia[3 * body], base->body_inertia[3 * body + 1], base->body_inertia[3 * body + 2]));
   const double m_o = object.mass;
   const Vec3 c_o = T_body_obj * object.com;
   const Mat3 I_o = inertiaMatrix(T_body_obj.linear() * object.R_principal, object.inertia);
@@ -72,9 +74,8 @@ void attachCarriedObject(const mjModel* base, mjModel* m, int body, const Pose& 
   m->body_subtreemass[0] = base->body_subtreemass[0] + delta;
 }
 
-EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::string& tcp_site,
-                            const ObjectPath& path, const CarriedObject& object, const EffortOptions& options,
-                            double execution_duration) {
+EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::string& tcp_site, const ObjectPath& path,
+                            const CarriedObject& object, const EffortOptions& options, double execution_duration) {
   EffortModel model;
   model.options = options;
   model.duration = options.duration > 0.0 ? options.duration : execution_duration;
@@ -140,8 +141,7 @@ bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& da
   data.E = 0.0;
   data.peak_torque = 0.0;
   // The object in the TCP body: T_body_obj = T_body_tcp T_tcp_obj, T_tcp_obj = T_og^-1.
-  attachCarriedObject(model.arm.get(), data.m.get(), model.tcp_body, model.T_body_tcp * T_og.inverse(),
-                      model.object);
+  attachCarriedObject(model.arm.get(), data.m.get(), model.tcp_body, model.T_body_tcp * T_og.inverse(), model.object);
   // Joint path by IK continuation from q_start, and dq/ds = J^-1 u.
   const Mat3 Rt = T_og.linear().transpose();
   VecQ qk = q_start;
@@ -170,8 +170,8 @@ bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& da
       const double h1 = ts.s - model.timing[k - 1].s, h2 = model.timing[k + 1].s - ts.s;
       if (h1 > 0.0 && h2 > 0.0) {
         const double c = ts.s_dot * ts.s_dot / (h1 * h2 * (h1 + h2));
-        data.qdd[k] += c * (h1 * h1 * data.dq_ds[k + 1] - h2 * h2 * data.dq_ds[k - 1] +
-                            (h2 * h2 - h1 * h1) * data.dq_ds[k]);
+        data.qdd[k] +=
+            c * (h1 * h1 * data.dq_ds[k + 1] - h2 * h2 * data.dq_ds[k - 1] + (h2 * h2 - h1 * h1) * data.dq_ds[k]);
       }
     }
   }

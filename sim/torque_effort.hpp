@@ -50,10 +50,10 @@ struct EffortOptions {
 /// The carried object's rigid-body inertia in its own (object) frame, as MuJoCo states a body's:
 /// mass, centre of mass, principal axes (iquat) and principal moments about the centre of mass.
 struct CarriedObject {
-  double mass = 0.0;           ///< kg
-  Vec3 com = Vec3::Zero();     ///< m, object frame
+  double mass = 0.0;        ///< kg
+  Vec3 com = Vec3::Zero();  ///< m, object frame
   Mat3 R_principal = Mat3::Identity();
-  Vec3 inertia = Vec3::Zero(); ///< kg m^2
+  Vec3 inertia = Vec3::Zero();  ///< kg m^2
 };
 
 /// The inertial of body `body` of a MuJoCo model (e.g. the scene's object body).
@@ -75,10 +75,10 @@ struct EffortModel {
   Pose T_body_tcp = Pose::Identity();  ///< TCP site in its body (MuJoCo's site_pos / site_quat)
   std::vector<int> arm_qpos, arm_dof;  ///< in chain order
   CarriedObject object;
-  std::vector<double> t;              ///< time grid, t[0] = 0, t[steps] = T
-  std::vector<double> weight;         ///< trapezoid weights in time (s), summing to T
-  std::vector<TimingSample> timing;   ///< minimum-jerk s(t) at the grid
-  std::vector<PathSample> path;       ///< T_ro(s(t)) and V_o(s(t))
+  std::vector<double> t;             ///< time grid, t[0] = 0, t[steps] = T
+  std::vector<double> weight;        ///< trapezoid weights in time (s), summing to T
+  std::vector<TimingSample> timing;  ///< minimum-jerk s(t) at the grid
+  std::vector<PathSample> path;      ///< T_ro(s(t)) and V_o(s(t))
   IkOptions ik;
 };
 
@@ -86,9 +86,8 @@ struct EffortModel {
 /// path at the minimum-jerk times. `duration` is options.duration if positive, else
 /// `execution_duration`. Throws ModelError for names the model lacks, std::invalid_argument for
 /// bad options.
-EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::string& tcp_site,
-                            const ObjectPath& path, const CarriedObject& object, const EffortOptions& options,
-                            double execution_duration);
+EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::string& tcp_site, const ObjectPath& path,
+                            const CarriedObject& object, const EffortOptions& options, double execution_duration);
 
 /// Workspace and results of one evaluation.
 struct EffortData {
@@ -97,10 +96,10 @@ struct EffortData {
   // ---- results ----
   bool feasible = false;  ///< false: the IK failed at step `failed_step` (E and grad zero)
   int failed_step = -1;
-  double E = 0.0;                 ///< integral of tau^T W tau dt (s, with W in 1/(N m)^2)
-  Vec6 grad = Vec6::Zero();       ///< dE/dx, x = (dt, dtheta) object frame (s per m, s per rad)
-  bool grad_valid = false;        ///< every perturbed grasp feasible
-  double peak_torque = 0.0;       ///< N m, largest |tau_i| over the grid
+  double E = 0.0;            ///< integral of tau^T W tau dt (s, with W in 1/(N m)^2)
+  Vec6 grad = Vec6::Zero();  ///< dE/dx, x = (dt, dtheta) object frame (s per m, s per rad)
+  bool grad_valid = false;   ///< every perturbed grasp feasible
+  double peak_torque = 0.0;  ///< N m, largest |tau_i| over the grid
 
   // ---- per grid point (size steps + 1) ----
   std::vector<VecQ> q, dq_ds, qd, qdd, tau;

@@ -143,8 +143,7 @@ TEST_F(TorqueEffort, JointPathDerivativesAgreeWithTimeDifferences) {
     worst_qdd = std::max(worst_qdd, (qdd_fd - f.data.qdd[k]).cwiseAbs().maxCoeff());
     peak_qdd = std::max(peak_qdd, f.data.qdd[k].cwiseAbs().maxCoeff());
   }
-  std::printf("qd vs time differences %.3g rad/s, qdd %.3g rad/s^2 (peak qdd %.3g)\n", worst_qd, worst_qdd,
-              peak_qdd);
+  std::printf("qd vs time differences %.3g rad/s, qdd %.3g rad/s^2 (peak qdd %.3g)\n", worst_qd, worst_qdd, peak_qdd);
   EXPECT_LT(worst_qd, 1e-4);
   EXPECT_LT(worst_qdd, 1e-3 * std::max(1.0, peak_qdd));
   EXPECT_TRUE(f.data.qdd.front().isZero(0.0));
@@ -195,8 +194,7 @@ TEST_F(TorqueEffort, BadOptionsAreRefused) {
   CarriedObject nan_mass = testObject();
   nan_mass.mass = std::nan("");
   EXPECT_THROW(makeEffortModel(arm.get(), chain, "tcp", path, nan_mass, EffortOptions{}, 4.0), std::invalid_argument);
-  EXPECT_THROW(makeEffortModel(arm.get(), chain, "no_such_site", path, testObject(), EffortOptions{}, 4.0),
-               ModelError);
+  EXPECT_THROW(makeEffortModel(arm.get(), chain, "no_such_site", path, testObject(), EffortOptions{}, 4.0), ModelError);
 }
 
 }  // namespace
