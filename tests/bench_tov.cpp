@@ -108,6 +108,46 @@ void BM_TovFiniteDifferenceGradient(benchmark::State& state) {
 }
 BENCHMARK(BM_TovFiniteDifferenceGradient)->Unit(benchmark::kMicrosecond);
 
+// ---- Torque effort (sim/torque_effort.hpp) ----
+
+/// T1's effort model (200 time steps over the execution's 4 s, the scene's 0.3 kg box).
+const EffortModel& effortT1() {
+  static const EffortModel model = makeEffortModel(viperT1());
+  return model;
+}
+
+/// E alone at the intuitive grasp of T1.
+void BM_EffortOnly(benchmark::State& state) {
+  const TovSetup& s = viperT1();
+  const EffortModel& m = effortT1();
+  EffortData data(s.chain, m);
+  const Pose T_og = poseFromArray(s.scenario.grasp);
+  for (auto _ : state) {
+    if (!evaluateEffort(s.chain, m, data, T_og, s.seed_q)) state.SkipWithError("infeasible");
+    benchmark::DoNotOptimize(data.E);
+  }
+  state.counters["steps"] = m.options.steps;
+}
+BENCHMARK(BM_EffortOnly)->Unit(benchmark::kMicrosecond);
+
+/// E and its central-difference gradient (13 evaluations) per iteration, the grasp alternating by
+/// the haptic tick's motion as in BM_TovExactGradientWarm.
+void BM_EffortAndGradient(benchmark::State& state) {
+  const TovSetup& s = viperT1();
+  const EffortModel& m = effortT1();
+  EffortData data(s.chain, m);
+  const Pose T_og = poseFromArray(s.scenario.grasp);
+  const Pose grasps[2] = {T_og, perturbGrasp(T_og, kTickMotion)};
+  int k = 0;
+  for (auto _ : state) {
+    if (!evaluateEffortGradient(s.chain, m, data, grasps[++k & 1], s.seed_q, m.options.gradient_step))
+      state.SkipWithError("infeasible");
+    benchmark::DoNotOptimize(data.grad);
+  }
+  state.counters["steps"] = m.options.steps;
+}
+BENCHMARK(BM_EffortAndGradient)->Unit(benchmark::kMicrosecond);
+
 // ---- Orocos KDL baseline ----
 
 /// The Viper s850 of docs/design.md section 5 as a KDL chain (standard DH), TCP 0.14 m past the flange.
@@ -382,6 +422,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ratio("BM_KdlBaselineHAndFiniteDifferenceGradient", "BM_TovExactGradientWarm");
     ratio("BM_TovExactGradientWarm", "BM_TovHOnlyWarm");
     ratio("BM_TovExactGradientCold", "BM_TovExactGradientWarm");
+    ratio("BM_EffortAndGradient", "BM_TovExactGradientWarm");
+    ratio("BM_EffortAndGradient", "BM_EffortOnly");
     // A guided trial against the bare physics of the same steps (the floor): at most 2.
     ratio("BM_GuidedTrialT1", "BM_PhysicsOnlyT1");
     ratio("BM_GuidedTrialT2", "BM_PhysicsOnlyT2");

@@ -73,6 +73,19 @@ TEST(NoAllocationOptimizer, LocalDescentAllocatesNothing) {
   EXPECT_EQ(after - before, 0) << "heap allocations during a local descent";
 }
 
+TEST(NoAllocationEffort, TorqueEffortAndItsGradientAllocateNothing) {
+  const TovSetup setup = makeTovSetup(loadScenario(test::sourcePath("scenarios/exp2_T1.yaml")));
+  const EffortModel model = makeEffortModel(setup);
+  EffortData data(setup.chain, model);
+  const Pose T_og = poseFromArray(setup.scenario.grasp);
+  ASSERT_TRUE(evaluateEffort(setup.chain, model, data, T_og, setup.seed_q));
+  const long before = g_allocations.load();
+  const bool ok = evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q, 1e-4);
+  const long after = g_allocations.load();
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(after - before, 0) << "heap allocations during E and its gradient";
+}
+
 class NoAllocationHaptic : public test::MujocoTest {};
 
 TEST_F(NoAllocationHaptic, HapticTickAllocatesNothing) {

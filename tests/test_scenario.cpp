@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "config/execution_setup.hpp"
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
 #include "test_support.hpp"
@@ -148,6 +149,30 @@ TEST_F(ScenarioFile, OutOfRangeIsAnErrorNamingTheRangeAndUnit) {
             ":6:15: 'object.size' = -0.05 is out of range (0, inf) (m)");
   EXPECT_EQ(errorOf(std::string(kValid) + "tov:\n  joint_limit_margin_deg: 91\n"),
             ":13:27: 'tov.joint_limit_margin_deg' = 91 is out of range [0, 90] (deg)");
+}
+
+TEST_F(ScenarioFile, BadEffortSectionsAreOneLineErrors) {
+  EXPECT_EQ(errorOf(std::string(kValid) + "effort:\n  steps: 1\n"),
+            ":13:10: 'effort.steps' = 1 is out of range [2, 100000] (steps)");
+  EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  weights: [1, 1, -1, 1, 1, 1]\n").find("'effort.weights'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  weights: [1, 1]\n").find("effort.weights"), std::string::npos);
+  EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  gravity: sometimes\n").find("effort.gravity"), std::string::npos);
+  EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  duration: -1\n").find("effort.duration"), std::string::npos);
+  EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  gradient_step: 0\n").find("effort.gradient_step"),
+            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  stpes: 10\n").find("effort.stpes"), std::string::npos);
+  // Without an execution section, or with a scene lacking the object's body: one ConfigError line.
+  const TovSetup plain = makeTovSetup(loadScenario(write(kValid)));
+  EXPECT_THROW(makeEffortModel(plain), ConfigError);
+  const TovSetup no_box = makeTovSetup(loadScenario(
+      write(std::string(kValid) + "execution:\n  scene: " + test::sourcePath("models/viper_s850.xml") + "\n")));
+  try {
+    makeEffortModel(no_box);
+    ADD_FAILURE() << "no error for a scene without the object body";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no body named 'box'"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ScenarioFile, NonUnitQuaternionIsAnError) {
