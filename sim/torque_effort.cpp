@@ -1,5 +1,6 @@
 #include "sim/torque_effort.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
