@@ -85,6 +85,7 @@ ExecutionResult someExecution() {
   r.joint_limit_events = 3;
   r.contact_loss_events = 4;
   r.sim_time = 6.5;
+  r.effort_measured = 8125.5;
   return r;
 }
 
@@ -95,7 +96,7 @@ TEST(Records, ExecutionTrialsCsvAndSummaryHoldEveryResult) {
   const std::vector<ExecutionResult> results = {someExecution(), refused};
   const auto csv = parseCsv(executionTrialsCsv(results));
   ASSERT_EQ(csv.size(), 3u);
-  expectCells(row(csv, 0), 19,
+  expectCells(row(csv, 0), 20,
               {{"trial", "0"},
                {"refused", "0"},
                {"grasped", "1"},
@@ -114,8 +115,9 @@ TEST(Records, ExecutionTrialsCsvAndSummaryHoldEveryResult) {
                {"final_angle_error_deg", "2.25"},
                {"joint_limit_events", "3"},
                {"contact_loss_events", "4"},
-               {"sim_time_s", "6.5"}});
-  expectCells(row(csv, 1), 19, {{"trial", "1"}, {"refused", "1"}, {"reason", "\"joint_limit\""}});
+               {"sim_time_s", "6.5"},
+               {"effort_measured_s", "8125.5"}});
+  expectCells(row(csv, 1), 20, {{"trial", "1"}, {"refused", "1"}, {"reason", "\"joint_limit\""}});
 
   const nlohmann::json summary = executionSummaryJson("exp", Pose::Identity(), results);
   EXPECT_EQ(keys(summary), (std::set<std::string>{"scenario", "grasp", "trials"}));
@@ -140,7 +142,8 @@ TEST(Records, ExecutionTrialsCsvAndSummaryHoldEveryResult) {
                                    {"final_angle_error_deg", 2.25},
                                    {"joint_limit_events", 3},
                                    {"contact_loss_events", 4},
-                                   {"sim_time", 6.5}};
+                                   {"sim_time", 6.5},
+                                   {"effort_measured", 8125.5}};
   EXPECT_EQ(t, expected) << t.dump();
   EXPECT_EQ(summary["trials"][1]["trial"], 1);
   EXPECT_EQ(summary["trials"][1]["refused"], true);
