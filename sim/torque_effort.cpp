@@ -140,6 +140,8 @@ bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& da
   data.feasible = false;
   data.failed_step = -1;
   data.E = 0.0;
+  data.grad_valid = false;  // a gradient belongs to the grasp evaluateEffortGradient was given
+  data.grad.setZero();
   data.peak_torque = 0.0;
   // The object in the TCP body: T_body_obj = T_body_tcp T_tcp_obj, T_tcp_obj = T_og^-1.
   attachCarriedObject(model.arm.get(), data.m.get(), model.tcp_body, model.T_body_tcp * T_og.inverse(), model.object);
@@ -220,8 +222,8 @@ bool evaluateEffortGradient(const Chain& chain, const EffortModel& model, Effort
     if (valid && !evaluateEffort(chain, model, data, perturbGrasp(T_og, -x), q_start)) valid = false;
     grad[i] = (plus - data.E) / (2.0 * step);
   }
-  evaluateEffort(chain, model, data, T_og, q_start);
-  data.grad_valid = valid && data.feasible;
+  const bool feasible = evaluateEffort(chain, model, data, T_og, q_start);
+  data.grad_valid = valid && feasible;
   data.grad = data.grad_valid ? grad : Vec6::Zero();
   return data.grad_valid;
 }
