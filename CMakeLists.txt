@@ -46,6 +46,7 @@ add_library(tov_core STATIC
   core/tov.cpp
   core/master_device.cpp
   core/haptic_cue.cpp
+  core/cue_law.cpp
   core/grasp_admissibility.cpp
   core/grasp_optimizer.cpp
   core/atomic_file.cpp

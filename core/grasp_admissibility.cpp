@@ -106,6 +106,20 @@ GraspCheck checkGrasp(const GraspAdmissibility& p, const Pose& T_og) {
   return check;
 }
 
+bool graspSlacks(const GraspAdmissibility& p, const Pose& T_og, Vec6* slacks) {
+  const Mat3& R = T_og.linear();
+  double cosine = 0.0;
+  const int a = nearestGraspableAxis(p, R.col(1), &cosine);
+  if (a < 0) return false;
+  const Vec3 range = tcpHalfRange(p, a);
+  Vec6& s = *slacks;
+  s.head<3>() = range - T_og.translation().cwiseAbs();
+  s[3] = p.limits.closing_axis_tolerance - angleBetween(cosine);
+  s[4] = p.limits.max_approach_tilt - angleBetween(R.col(2).dot(-p.up_o));
+  s[5] = lowestFingertip(p, T_og) - p.limits.clearance;
+  return true;
+}
+
 Pose projectGrasp(const GraspAdmissibility& p, const Pose& T_og) {
   if (checkGrasp(p, T_og).admissible()) return T_og;
   double cosine = 0.0;

@@ -101,6 +101,12 @@ struct GraspCheck {
 
 GraspCheck checkGrasp(const GraspAdmissibility& problem, const Pose& T_og);
 
+/// How far the grasp is from each limit, positive inside (checkGrasp's limits, for the face pair
+/// nearest the closing axis): [0..2] TCP range along the box's x, y, z (m); [3] closing-axis
+/// tolerance (rad); [4] approach tilt (rad); [5] lowest fingertip above the table clearance (m).
+/// False (slacks undefined) when no face pair fits the gripper.
+bool graspSlacks(const GraspAdmissibility& problem, const Pose& T_og, Vec6* slacks);
+
 /// A nearby admissible grasp: the closing axis and the approach rotated the least into their
 /// cones, the TCP clamped into its box, raised off the table (and the tilt reduced if that is not
 /// enough). Admissible grasps are returned unchanged. If no face pair fits the gripper, T_og is

@@ -3,9 +3,15 @@
 namespace tov {
 
 Cue tovCue(const Vec6& grad_o, const Mat3& R_mo, const CueGains& gains, const MasterDeviceParams& device) {
+  Vec6 raw;
+  raw.head<3>() = -gains.translation * (R_mo * grad_o.head<3>());
+  raw.tail<3>() = -gains.rotation * (R_mo * grad_o.tail<3>());
+  return saturateCue(raw, device);
+}
+
+Cue saturateCue(const Vec6& raw, const MasterDeviceParams& device) {
   Cue cue;
-  cue.raw.head<3>() = -gains.translation * (R_mo * grad_o.head<3>());
-  cue.raw.tail<3>() = -gains.rotation * (R_mo * grad_o.tail<3>());
+  cue.raw = raw;
   cue.wrench = cue.raw;
   const double f = cue.raw.head<3>().norm(), t = cue.raw.tail<3>().norm();
   if (f > device.max_force) {

@@ -49,4 +49,8 @@ struct Cue {
 /// by the gains, and each part scaled down to the device's limits keeping its direction.
 Cue tovCue(const Vec6& grad_o, const Mat3& R_mo, const CueGains& gains, const MasterDeviceParams& device);
 
+/// The cue of a raw wrench (N, N m; master frame): each part scaled down to the device's limits
+/// keeping its direction.
+Cue saturateCue(const Vec6& raw, const MasterDeviceParams& device);
+
 }  // namespace tov

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace tov {
 
 HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model, Operator& op,
-                       const HapticLoopConfig& config, const SlaveControllerConfig& controller_config)
+                       const HapticLoopConfig& config, const SlaveControllerConfig& controller_config,
+                       const GraspAdmissibility* admissibility)
     : scene_(scene),
       d_(d),
       tov_model_(tov_model),
@@ -20,6 +23,13 @@ HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, co
       dt_(1.0 / config.rate),
       ticks_per_step_(std::max(1, static_cast<int>(std::lround(scene.model->opt.timestep * config.rate)))),
       cue_every_(config.cue_rate > 0.0 ? std::max(1L, std::lround(config.rate / config.cue_rate)) : 1) {
+  if (admissibility) {
+    admissibility_ = *admissibility;
+    has_admissibility_ = true;
+  } else if (config.cue_law.law != CueLaw::kRaw) {
+    throw std::invalid_argument(std::string("haptic loop: cue law '") + cueLawName(config.cue_law.law) +
+                                "' needs the grasp admissibility problem");
+  }
   mj_forward(scene.model.get(), d);
   controller_.reset(d);
 }
@@ -41,7 +51,8 @@ void HapticLoop::evaluateCueTov() {
   // (optional) joint-limit penalty; it is held until the next evaluation.
   cue_ = Cue();
   if (cfg_.cues && tov_.feasible)
-    cue_ = tovCue(tov_.grad + tov_model_.options.joint_limit_weight * tov_.limit_grad, T_ro0_.linear(), cfg_.gains,
+    cue_ = lawCue(cfg_.cue_law, has_admissibility_ ? &admissibility_ : nullptr, T_og_,
+                  tov_.grad + tov_model_.options.joint_limit_weight * tov_.limit_grad, T_ro0_.linear(), cfg_.gains,
                   cfg_.device);
 }
 
@@ -131,8 +142,9 @@ bool HapticLoop::runUntil(const std::function<bool()>& stop, std::vector<HapticT
 
 HapticLoopResult runHapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
                                Operator& op, const HapticLoopConfig& cfg,
-                               const SlaveControllerConfig& controller_config) {
-  HapticLoop loop(scene, d, path, tov_model, op, cfg, controller_config);
+                               const SlaveControllerConfig& controller_config,
+                               const GraspAdmissibility* admissibility) {
+  HapticLoop loop(scene, d, path, tov_model, op, cfg, controller_config, admissibility);
   HapticLoopResult result;
   loop.runUntil(
       [&] {

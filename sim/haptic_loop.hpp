@@ -7,6 +7,8 @@
 #include <functional>
 #include <vector>
 
+#include "core/cue_law.hpp"
+#include "core/grasp_admissibility.hpp"
 #include "core/haptic_cue.hpp"
 #include "core/master_device.hpp"
 #include "core/object_path.hpp"
@@ -31,6 +33,9 @@ struct HapticLoopConfig {
   /// step), the paper's law. Lower rates evaluate the TOV at the first slave step at or after
   /// each 1 / cue_rate and hold the cue's gradient between evaluations (beyond the paper).
   double cue_rate = 0.0;
+  /// How the gradient becomes the cue (core/cue_law.hpp; default raw, the paper's eq. 19). The
+  /// admissible and barrier laws need the grasp problem (HapticLoop's `admissibility`).
+  CueLawParams cue_law;
 
   /// Keys of a scenario's `haptic` section (cues is not one: the condition sets it).
   template <typename Archive>
@@ -45,6 +50,7 @@ struct HapticLoopConfig {
     a->Visit(TOV_NVP(device), KeySpec().file());
     a->Visit(TOV_NVP(coupling));
     a->Visit("cue_gains", gains);
+    cue_law.Serialize(a);  // cue_law, admissible_cue, barrier_cue
   }
 };
 
@@ -71,9 +77,11 @@ struct HapticLoopResult {
 class HapticLoop {
  public:
   /// Starts from the arm's current state in `d` (the gripper near the object). The TOV model
-  /// must be for `path`.
+  /// must be for `path`. `admissibility` (the object's grasp problem) is needed by the cue laws
+  /// other than raw (std::invalid_argument without it); it is copied.
   HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model, Operator& op,
-             const HapticLoopConfig& config, const SlaveControllerConfig& controller_config);
+             const HapticLoopConfig& config, const SlaveControllerConfig& controller_config,
+             const GraspAdmissibility* admissibility = nullptr);
 
   /// One haptic tick (1 / config.rate seconds); MuJoCo steps whenever its time step is due. The
   /// cue's TOV is evaluated only when the slave has moved since the last evaluation (and, with
@@ -115,6 +123,8 @@ class HapticLoop {
   TovData tov_;
   MasterDeviceState master_;
   Cue cue_;
+  GraspAdmissibility admissibility_;
+  bool has_admissibility_ = false;
   Pose T_ro0_ = Pose::Identity(), T_og_ = Pose::Identity();
   VecQ q_;
   double dt_;
@@ -136,6 +146,7 @@ class HapticLoop {
 /// relative to T_ro(0) being the current grasp). The TOV model must be for the same path.
 HapticLoopResult runHapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
                                Operator& op, const HapticLoopConfig& config,
-                               const SlaveControllerConfig& controller_config);
+                               const SlaveControllerConfig& controller_config,
+                               const GraspAdmissibility* admissibility = nullptr);
 
 }  // namespace tov

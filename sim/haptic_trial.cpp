@@ -31,7 +31,7 @@ HapticTrialResult runHapticTrial(const HapticTrialSetup& ex, mjData* d, const To
 
   HapticLoopConfig loop_cfg = h.loop;
   loop_cfg.cues = condition == CueCondition::kGuided;
-  HapticLoop loop(scene, d, ex.path, cue_model, op, loop_cfg, ex.controller);
+  HapticLoop loop(scene, d, ex.path, cue_model, op, loop_cfg, ex.controller, &ex.admissibility);
   loop.setProfile(profile);
   result.operator_closed = loop.runUntil(
       [&] { return op.state().wants_to_close; }, &result.trace,

@@ -94,6 +94,29 @@ TEST_F(NoAllocationHaptic, HapticTickAllocatesNothing) {
   EXPECT_TRUE(loop.tov().feasible);
 }
 
+TEST_F(NoAllocationHaptic, AdmissibleAndBarrierCueLawsAllocateNothing) {
+  // The passive follower on exp2_T1 from 1 cm past the 5 cm centre-offset limit: the admissible
+  // law's projection and restoring part, and the barrier's slacks, at every cue evaluation.
+  Scenario sc = loadScenario(test::sourcePath("scenarios/exp2_T1.yaml"));
+  const ExecutionSetup ex = makeExecutionSetup(sc);
+  const GraspAdmissibility problem = makeAdmissibility(ex);
+  const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
+  const Pose T_og0 = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.06, 0, 0.01, 0, 0, 0).finished());
+  for (CueLaw law : {CueLaw::kAdmissible, CueLaw::kBarrier}) {
+    mj_resetDataKeyframe(ex.scene.model.get(), ex.data.get(), ex.scene.home_key);
+    ASSERT_TRUE(placeArm(ex.scene, ex.data.get(), ex.path->sample(0).T_ro * T_og0, ex.tov.seed_q));
+    PassiveFollower follower;
+    HapticLoopConfig cfg = sc.haptic.loop;
+    cfg.cue_law.law = law;
+    HapticLoop loop(ex.scene, ex.data.get(), *ex.path, cue_model, follower, cfg, sc.execution.controller, &problem);
+    loop.tick();
+    const long before = g_allocations.load();
+    for (int k = 0; k < 2000; ++k) loop.tick();
+    EXPECT_EQ(g_allocations.load() - before, 0) << cueLawName(law) << ": heap allocations during 2000 haptic ticks";
+    EXPECT_TRUE(loop.tov().feasible) << cueLawName(law);
+  }
+}
+
 TEST_F(NoAllocationHaptic, GuidedHumanTickAllocatesNothing) {
   // The noise-modelled human yielding to the cue (delay line, tremor, drift, admissibility
   // projection) from the home pose, through the reach, the descent and the settling, on T1 and on

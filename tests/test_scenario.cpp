@@ -116,6 +116,26 @@ TEST_F(ScenarioFile, HapticSectionOverridesOnlyWhatItNames) {
   EXPECT_EQ(sc.files, (std::vector<std::string>{file, human, shipped}));
 }
 
+TEST_F(ScenarioFile, CueLawKeys) {
+  const std::string haptic = "execution:\n  scene: MODEL\nhaptic:\n  max_approach_time: 3\n";
+  // Default: the paper's raw cue.
+  EXPECT_EQ(loadScenario(write(std::string(kValid) + haptic)).haptic.loop.cue_law.law, CueLaw::kRaw);
+  const Scenario sc =
+      loadScenario(write(std::string(kValid) + haptic +
+                         "  cue_law: admissible\n"
+                         "  admissible_cue: { step: 0.002, restoring_translation: 50, margin_angle_deg: 1 }\n"
+                         "  barrier_cue: { weight: 0.1, band_angle_deg: 10 }\n"));
+  const CueLawParams& law = sc.haptic.loop.cue_law;
+  EXPECT_EQ(law.law, CueLaw::kAdmissible);
+  EXPECT_EQ(law.step, 0.002);
+  EXPECT_EQ(law.restoring_translation, 50.0);
+  EXPECT_EQ(law.restoring_rotation, CueLawParams{}.restoring_rotation);
+  EXPECT_EQ(law.margin_angle, degToRad(1.0));
+  EXPECT_EQ(law.barrier_weight, 0.1);
+  EXPECT_EQ(law.barrier_band_angle, degToRad(10.0));
+  EXPECT_NE(errorOf(std::string(kValid) + haptic + "  cue_law: projected\n").find("cue_law"), std::string::npos);
+}
+
 TEST_F(ScenarioFile, UnknownKeyIsAnErrorWithPosition) {
   EXPECT_EQ(errorOf(replaced(kValid, "  type: screw\n", "  type: screw\n  speling: 3\n")),
             ":10:3: unknown key 'path.speling'");

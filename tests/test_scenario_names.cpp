@@ -45,6 +45,7 @@ TEST(NameTables, RoundTripWithTheNamesFilesUse) {
   EXPECT_EQ(roundTrip(kOperatorKindNames), (Names{"passive", "scripted", "human"}));
   EXPECT_EQ(roundTrip(kCueConditionNames), (Names{"unguided", "guided"}));
   EXPECT_EQ(roundTrip(kPathTypeNames), (Names{"screw", "piecewise", "arc"}));
+  EXPECT_EQ(roundTrip(kCueLawNames), (Names{"raw", "admissible", "barrier"}));
 }
 
 TEST(NameTables, NameFunctionsReadTheTables) {
@@ -53,6 +54,7 @@ TEST(NameTables, NameFunctionsReadTheTables) {
   for (const auto& e : kInfeasibilityNames) EXPECT_STREQ(infeasibilityName(e.value), e.name);
   for (const auto& e : kGraspFaultNames) EXPECT_STREQ(graspFaultName(e.value), e.name);
   for (const auto& e : kCueConditionNames) EXPECT_STREQ(conditionName(e.value), e.name);
+  for (const auto& e : kCueLawNames) EXPECT_STREQ(cueLawName(e.value), e.name);
   EXPECT_STREQ(infeasibilityName(static_cast<Infeasibility>(99)), "unknown");
 }
 
@@ -65,6 +67,7 @@ TEST(NameTables, EveryEnumeratorHasAName) {
   EXPECT_EQ(std::size(kOperatorKindNames), static_cast<std::size_t>(OperatorKind::kHuman) + 1);
   EXPECT_EQ(std::size(kCueConditionNames), static_cast<std::size_t>(CueCondition::kGuided) + 1);
   EXPECT_EQ(std::size(kPathTypeNames), static_cast<std::size_t>(PathType::kArc) + 1);
+  EXPECT_EQ(std::size(kCueLawNames), static_cast<std::size_t>(CueLaw::kBarrier) + 1);
 }
 
 }  // namespace
