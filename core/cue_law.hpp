@@ -30,9 +30,9 @@ struct CueLawParams {
   // admissible
   /// alpha: the trial step of the projected direction, in scaled units (rad, or length_scale m)
   double step = 1e-3;
-  double length_scale = 0.1;            ///< m per rad in the step's metric (as the grasp optimizer)
-  double restoring_translation = 100.0; ///< k_t: N per m of pose error towards the set
-  double restoring_rotation = 1.0;      ///< k_r: N m per rad of pose error towards the set
+  double length_scale = 0.1;             ///< m per rad in the step's metric (as the grasp optimizer)
+  double restoring_translation = 100.0;  ///< k_t: N per m of pose error towards the set
+  double restoring_rotation = 1.0;       ///< k_r: N m per rad of pose error towards the set
   /// The cue aims at the admissible set shrunk by these margins (the TCP ranges and the table
   /// clearance by `margin` m, the two angle limits by `margin_angle` rad), so that the slave's
   /// tracking error and the cue's hold do not carry the grasp over the real edge.
@@ -40,10 +40,10 @@ struct CueLawParams {
   double margin_angle = 0.008727;  ///< rad (0.5 deg)
 
   // barrier
-  double barrier_weight = 0.05;      ///< mu, in units of H
-  double barrier_band = 0.01;        ///< m: length slacks below this feel the barrier
-  double barrier_band_angle = 0.1;   ///< rad: angle slacks below this feel the barrier
-  double barrier_min_ratio = 0.05;   ///< slack / band below which the barrier's slope is held (outside too)
+  double barrier_weight = 0.05;     ///< mu, in units of H
+  double barrier_band = 0.01;       ///< m: length slacks below this feel the barrier
+  double barrier_band_angle = 0.1;  ///< rad: angle slacks below this feel the barrier
+  double barrier_min_ratio = 0.05;  ///< slack / band below which the barrier's slope is held (outside too)
 
   /// Keys of the scenario's `haptic` section: cue_law, and the sections admissible_cue and barrier_cue.
   template <typename Archive>

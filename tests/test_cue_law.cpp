@@ -22,9 +22,7 @@ GraspAdmissibility boxProblem() {
   return makeGraspAdmissibility(Vec3(0.20, 0.05, 0.05), makePose(Vec3(0.6, -0.1, 0.025), Mat3::Identity()), 0.0);
 }
 /// Top-down (R_y(pi)), tilted by `tilt` about the closing axis, TCP at t (object frame).
-Pose grasp(const Vec3& t, double tilt = 0.0) {
-  return makePose(t, so3Exp(Vec3(0, kPi, 0)) * so3Exp(Vec3(0, tilt, 0)));
-}
+Pose grasp(const Vec3& t, double tilt = 0.0) { return makePose(t, so3Exp(Vec3(0, kPi, 0)) * so3Exp(Vec3(0, tilt, 0))); }
 double scaledNorm(const Vec6& x) { return std::sqrt((x.head<3>() / kL).squaredNorm() + x.tail<3>().squaredNorm()); }
 
 /// Brute force: the projection of d onto the linearised tangent cone {v : n_i . v >= 0} of the
@@ -173,8 +171,7 @@ TEST(AdmissibleCueLaw, ZeroAtAnAdmissibleKktPointAndRawInTheInterior) {
   const Pose inside = grasp(Vec3(0.01, 0.0, 0.01));
   const Vec6 g = (Vec6() << 1.0, -2.0, 3.0, 0.1, 0.2, -0.3).finished();
   const Mat3 R_mo = so3Exp(Vec3(0.1, 0.2, 0.3));
-  EXPECT_LT((lawCue(law, &p, inside, g, R_mo, gains, device).raw - tovCue(g, R_mo, gains, device).raw).norm(),
-            1e-15);
+  EXPECT_LT((lawCue(law, &p, inside, g, R_mo, gains, device).raw - tovCue(g, R_mo, gains, device).raw).norm(), 1e-15);
   // The raw law is tovCue whatever the grasp.
   CueLawParams raw;
   EXPECT_EQ(lawCue(raw, &p, edge, g, R_mo, gains, device).raw, tovCue(g, R_mo, gains, device).raw);

@@ -14,6 +14,7 @@
 #include "config/execution_setup.hpp"
 #include "config/scenario.hpp"
 #include "core/grasp_optimizer.hpp"
+#include "core/units.hpp"
 #include "mujoco_test.hpp"
 #include "sim/haptic_trial.hpp"
 
@@ -53,17 +54,16 @@ TEST_F(CueLawTrial, PassiveFollowerOnT1EndsAdmissibleWithTheAdmissibleCue) {
   const GraspAdmissibility& problem = base.admissibility;
   EXPECT_FALSE(checkGrasp(problem, perturbGrasp(intuitive, starts[4])).admissible());
 
-  std::vector<End> ends[2];
-  for (CueLaw law : {CueLaw::kRaw, CueLaw::kAdmissible}) {
+  std::vector<End> ends[3];  // raw, admissible, barrier
+  for (CueLaw law : {CueLaw::kRaw, CueLaw::kAdmissible, CueLaw::kBarrier}) {
     for (int k = 0; k < 5; ++k) {
       HapticScenario hk = h;
       hk.loop.cue_law.law = law;
       hk.start_grasp = poseToArray(perturbGrasp(intuitive, starts[k]));
-      const HapticTrialSetup setup{base.scene,     base.path,      base.model,     base.seed_q,
-                                   hk,             base.execution, base.controller, base.admissibility};
+      const HapticTrialSetup setup{base.scene, base.path,      base.model,      base.seed_q,
+                                   hk,         base.execution, base.controller, base.admissibility};
       PassiveFollower follower(h.passive_damping_translation, h.passive_damping_rotation);
-      const HapticTrialResult r =
-          runHapticTrial(setup, ex.data.get(), cue_model, follower, CueCondition::kGuided);
+      const HapticTrialResult r = runHapticTrial(setup, ex.data.get(), cue_model, follower, CueCondition::kGuided);
       ASSERT_NE(r.reason, "start grasp unreachable") << "start " << k;
       End e;
       e.admissible = r.admissibility.admissible();
@@ -72,10 +72,12 @@ TEST_F(CueLawTrial, PassiveFollowerOnT1EndsAdmissibleWithTheAdmissibleCue) {
       e.H = r.H;
       e.T_og = r.T_og;
       const Vec3 t = r.T_og.translation();
-      std::printf("[ %-10s start %d ] end admissible %-3s (%-14s) feasible %-3s H %.4f  t (%.4f, %.4f, %.4f) m\n",
-                  cueLawName(law), k, e.admissible ? "yes" : "no", graspFaultName(e.fault), e.feasible ? "yes" : "no",
-                  e.H, t.x(), t.y(), t.z());
-      ends[law == CueLaw::kAdmissible].push_back(e);
+      const Vec3 w = so3Log(r.T_og.linear() * intuitive.linear().transpose()) / degToRad(1.0);
+      std::printf(
+          "[ %-10s start %d ] end admissible %-3s (%-18s) H %.4f  t (%.4f, %.4f, %.4f) m  rot (%.1f, %.1f, %.1f) deg\n",
+          cueLawName(law), k, e.admissible ? "yes" : "no", graspFaultName(e.fault), e.H, t.x(), t.y(), t.z(), w.x(),
+          w.y(), w.z());
+      ends[static_cast<int>(law)].push_back(e);
     }
   }
   double best_raw = std::numeric_limits<double>::infinity();
@@ -106,6 +108,10 @@ TEST_F(CueLawTrial, PassiveFollowerOnT1EndsAdmissibleWithTheAdmissibleCue) {
   std::printf("[ optimizer ] admissible optimum H %.4f at t (%.4f, %.4f, %.4f) m (from start %d)\n", opt.H, t.x(),
               t.y(), t.z(), opt.start);
   for (size_t k = 0; k < ends[1].size(); ++k) EXPECT_LT(ends[1][k].H, 1.01 * opt.H) << "start " << k;
+  // The barrier cue keeps the followers that start inside the set inside it (the one starting
+  // outside is pushed back in too).
+  for (size_t k = 0; k < ends[2].size(); ++k)
+    EXPECT_TRUE(ends[2][k].admissible) << "barrier, start " << k << ": " << graspFaultName(ends[2][k].fault);
   expectNoDataWarnings(ex.data.get());
 }
 
@@ -116,9 +122,9 @@ TEST_F(CueLawTrial, TheLoopRefusesALawThatNeedsTheProblemWithoutIt) {
   mj_resetDataKeyframe(ex.scene.model.get(), ex.data.get(), ex.scene.home_key);
   for (CueLaw law : {CueLaw::kAdmissible, CueLaw::kBarrier}) {
     cfg.cue_law.law = law;
-    EXPECT_THROW(HapticLoop(ex.scene, ex.data.get(), *ex.path, ex.tov.model, follower, cfg,
-                            ex.scenario().execution.controller),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        HapticLoop(ex.scene, ex.data.get(), *ex.path, ex.tov.model, follower, cfg, ex.scenario().execution.controller),
+        std::invalid_argument);
   }
 }
 
