@@ -115,7 +115,7 @@ TEST(AdmissibleCueLaw, DirectionIsTheTangentConeProjection) {
                 scaledNorm(admissibleDirection(p, c.T, c.d, 1e-3, kL) - expected) / scaledNorm(c.d));
   }
   // In the interior the direction is d itself, exactly.
-  const Case& interior = boundaryCases()[0];
+  const Case interior = boundaryCases()[0];  // a copy: the vector is a temporary
   EXPECT_EQ(admissibleDirection(p, interior.T, interior.d, 1e-3, kL), interior.d);
 }
 
