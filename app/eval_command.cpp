@@ -22,7 +22,7 @@ struct EvalArgs {
 int runEval(const EvalArgs& args) {
   return guardedCommand([&] {
     const TovSetup setup = makeTovSetup(loadScenario(args.scenario));
-    const Pose T_og = poseFromArray(args.grasp ? parsePose(*args.grasp, "--grasp") : setup.scenario.grasp);
+    const Pose T_og = graspOption(args.grasp, setup.scenario);
     TovData data(setup.chain, setup.model);
     evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q);
     // The torque effort, where the scenario names the scene (and so the object's mass).

@@ -66,7 +66,7 @@ int runOptimize(const OptimizeArgs& args) {
   return guardedCommand([&] {
     const TovSetup setup = makeTovSetup(loadScenario(args.scenario));
     const Scenario& sc = setup.scenario;
-    const Pose T_start = args.grasp ? poseFromArray(parsePose(*args.grasp, "--grasp")) : poseFromArray(sc.grasp);
+    const Pose T_start = graspOption(args.grasp, sc);
     const PlacedProblem p = makePlacedProblem(setup.chain, sc, setup.seed_q, sc);
     if (!p.seeded) throw std::runtime_error("no IK solution for the intuitive grasp from robot.seed_q_deg");
     GraspOptimizerData data(setup.chain, p.model);

@@ -72,4 +72,8 @@ Pose7 parsePose(const std::string& text, const std::string& what) {
   return {v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
 }
 
+Pose graspOption(const std::optional<std::string>& text, const Scenario& scenario) {
+  return poseFromArray(text ? parsePose(*text, "--grasp") : scenario.grasp);
+}
+
 }  // namespace tov

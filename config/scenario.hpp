@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -163,5 +164,8 @@ std::unique_ptr<ObjectPath> makeObjectPath(const Scenario& scenario);
 
 /// Parses "x y z qw qx qy qz" (spaces or commas). Throws ConfigError naming `what`.
 Pose7 parsePose(const std::string& text, const std::string& what);
+
+/// The grasp T_og of a command: `--grasp` text if given (parsePose), else the scenario's grasp.
+Pose graspOption(const std::optional<std::string>& text, const Scenario& scenario);
 
 }  // namespace tov

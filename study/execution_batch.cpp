@@ -100,7 +100,7 @@ std::vector<ExecutionResult> executeTrials(const ExecutionBatchArgs& args) {
   const Scene& scene = ex.scene;
   const ObjectPath& path = *ex.path;
   mjData* data = ex.data.get();
-  const Pose T_og = poseFromArray(args.grasp ? parsePose(*args.grasp, "--grasp") : sc.grasp);
+  const Pose T_og = graspOption(args.grasp, sc);
   TovData plan(setup.chain, setup.model);  // the planned joint path, for the render overlays
   evaluateTov(setup.chain, setup.model, plan, T_og, setup.seed_q);
 
