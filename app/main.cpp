@@ -1,5 +1,6 @@
 // tovsim: the command-line front end (docs/design.md section 7). Each subcommand lives in its own
 // app/<name>_command.cpp.
+#include <csignal>
 #include <iostream>
 #include <vector>
 
@@ -8,6 +9,10 @@
 #include "app/command.hpp"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) would kill the process by SIGXFSZ in the middle of a write.
+  // Ignored, the write fails with EFBIG instead, which the atomic writers report as they report
+  // a full disk: one error line, no truncated file, and a resume once the limit is lifted.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"tovsim: haptic shared-control grasping testbed (TOV cost, MuJoCo 2.2)"};
   app.require_subcommand(1);
   const std::vector<tov::Command> commands = {
