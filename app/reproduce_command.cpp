@@ -1,5 +1,5 @@
-// `tovsim reproduce [--out DIR] [--no-video] [--trials N] [--study-trials N] [--cue-trials N]`: every experiment of
-// the registry into one folder (study/reproduce.hpp).
+// `tovsim reproduce [--out DIR] [--no-video] [--trials N] [--study-trials N] [--cue-trials N] [--sweep-points N]`:
+// every experiment of the registry into one folder (study/reproduce.hpp).
 #include <memory>
 
 #include "app/command.hpp"
@@ -28,6 +28,10 @@ Command addReproduceCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "batch seed")->capture_default_str();
+  cmd->add_option("--sweep-points", args->sweep_points,
+                  "placements per axis of the scene-identification sweeps (0: 11 x 11, zoom 9 x 9)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   return {cmd, [args, no_video] {
             return guardedCommand([&] {
               args->video = !*no_video;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <system_error>
 
+#include <signal.h>
 #include <unistd.h>
 
 namespace tov {
@@ -53,6 +54,39 @@ void writeFileAtomic(const std::string& path, const std::string& contents) {
     if (!file) throw FileError(path + ": write failed (" + std::strerror(errno) + ")");
   }
   out.commit();
+}
+
+namespace {
+
+/// The pid in a temporary's name "<target>.tmp.<pid>.<suffix>", or 0 if the name is not one.
+pid_t temporaryOwner(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos) return 0;
+  const std::size_t digits = at + 5;
+  const std::size_t end = name.find('.', digits);
+  if (end == std::string::npos || end == digits || end - digits > 9) return 0;
+  pid_t pid = 0;
+  for (std::size_t i = digits; i < end; ++i) {
+    if (name[i] < '0' || name[i] > '9') return 0;
+    pid = pid * 10 + (name[i] - '0');
+  }
+  return pid;
+}
+
+}  // namespace
+
+int removeStaleTemporaries(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  int removed = 0;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const pid_t owner = temporaryOwner(it->path().filename().string());
+    // kill(pid, 0) sends nothing: ESRCH says no such process.
+    if (owner <= 0 || !it->is_regular_file() || ::kill(owner, 0) == 0 || errno != ESRCH) continue;
+    std::error_code rm;
+    removed += fs::remove(it->path(), rm) ? 1 : 0;
+  }
+  return removed;
 }
 
 }  // namespace tov

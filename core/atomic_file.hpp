@@ -41,4 +41,10 @@ class AtomicOutput {
 /// FileError (a full disk leaves the target as it was).
 void writeFileAtomic(const std::string& path, const std::string& contents);
 
+/// Removes the temporaries in `dir` (not below it) that a process no longer running left behind,
+/// as a run killed by SIGKILL or a crash does: files named "<target>.tmp.<pid>.<suffix>" whose
+/// pid is gone. Those of live processes (another run, or this one) stay. Returns how many were
+/// removed; a missing folder has none.
+int removeStaleTemporaries(const std::string& dir);
+
 }  // namespace tov

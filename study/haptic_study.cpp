@@ -157,7 +157,7 @@ void claimFolder(const Batch& b) {
   // Claimed exclusively (a temporary hard-linked into place: link() fails if the name exists), so
   // two runs started into one folder at once cannot both take it for a new batch.
   fs::create_directories(b.out);
-  const fs::path claim = b.out / ("batch.json." + std::to_string(::getpid()) + ".tmp");
+  const fs::path claim = b.out / ("batch.json.tmp." + std::to_string(::getpid()) + ".claim");
   writeFileAtomic(claim.string(), b.batch.dump(2) + "\n");
   const bool claimed = ::link(claim.c_str(), batch_file.c_str()) == 0;
   const int link_error = errno;
@@ -178,6 +178,9 @@ void claimFolder(const Batch& b) {
 
 /// This shard's jobs: those with a record in jobs/ are loaded (resumed), the others are to run.
 void planJobs(Batch& b) {
+  // A run killed mid-write (SIGKILL, a crash) leaves its temporaries: not results, so not kept.
+  removeStaleTemporaries(b.out.string());
+  removeStaleTemporaries((b.out / "jobs").string());
   std::vector<HapticJob> mine;
   for (const HapticJob& job : hapticJobs(b.ex->scenario(), b.args.trials))
     if (job.trial % b.args.shard_count == b.args.shard_index) mine.push_back(job);

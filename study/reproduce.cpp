@@ -288,9 +288,15 @@ nlohmann::json experiment2Summary(const std::vector<StudyArgs>& batches, const s
 
 /// The scene identification's sweeps: the default grid, and a zoom of +-8 cm in 2 cm steps around
 /// the exp2 scenarios' placement (which the identification chose: the zoom's best is that placement).
-nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int threads) {
+nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int threads, int points) {
   nlohmann::json j;
+  // A range "lo:hi:n" with `points` in place of n (unchanged for 0).
+  auto resampled = [points](const std::string& range) {
+    return points > 0 ? range.substr(0, range.rfind(':') + 1) + std::to_string(points) : range;
+  };
   SweepArgs args;
+  args.x = resampled(args.x);
+  args.y = resampled(args.y);
   for (size_t i = 0; i < experiment("sweep").scenarios.size(); ++i)
     args.scenarios.push_back(scenarioFile(dir, "sweep", i));
   args.both_signs = {"T2"};
@@ -303,8 +309,8 @@ nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int t
     o << c - half << ":" << c + half << ":" << n;
     return o.str();
   };
-  args.x = range(p[0], 0.08, 9);
-  args.y = range(p[1], 0.08, 9);
+  args.x = resampled(range(p[0], 0.08, 9));
+  args.y = resampled(range(p[1], 0.08, 9));
   args.out_dir = out + "/sweep/zoom";
   sweepPlacements(args);
   j["scenario_placement"] = {p[0], p[1]};
@@ -315,7 +321,7 @@ nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int t
     const Pose7 h = loadScenario(handpicked.string()).object.pose;
     j["handpicked_placement"] = {h[0], h[1]};
   }
-  j["coarse"] = {{"x", SweepArgs{}.x}, {"y", SweepArgs{}.y}};
+  j["coarse"] = {{"x", resampled(SweepArgs{}.x)}, {"y", resampled(SweepArgs{}.y)}};
   j["zoom"] = {{"x", args.x}, {"y", args.y}};
   return j;
 }
@@ -357,6 +363,8 @@ void reproducePaper(const ReproduceArgs& args) {
   const std::string& out = args.out_dir;
   if (args.trials < 1 || args.study_trials < 1 || args.cue_trials < 1)
     throw ConfigError("--trials, --study-trials and --cue-trials must be at least 1");
+  if (args.sweep_points < 0 || args.sweep_points == 1)
+    throw ConfigError("--sweep-points must be 0 (the default grids) or at least 2");
   fs::create_directories(out);
   nlohmann::json summary = intuitiveGrasps(dir, out);
   std::cerr << "reproduce: intuitive grasps done\n";
@@ -365,7 +373,7 @@ void reproducePaper(const ReproduceArgs& args) {
   std::cerr << "reproduce: figures 2 and 3 done\n";
   summary["exp1"] = experiment1(dir, out, args.threads);
   std::cerr << "reproduce: experiment 1 and the gradient ablation done\n";
-  summary["sweep"] = sceneSweeps(dir, out, args.threads);
+  summary["sweep"] = sceneSweeps(dir, out, args.threads, args.sweep_points);
   summary["optimum"] = optima(dir);
   std::cerr << "reproduce: the placement sweeps and the admissible optima done\n";
   // Experiment 2, the larger study and the videos (trial 0 of experiment 2, rendered) through
@@ -390,6 +398,11 @@ void reproducePaper(const ReproduceArgs& args) {
     all.insert(all.end(), videos.begin(), videos.end());
   }
   const std::vector<StudyOutcome> outcomes = runStudies(all, args.threads);
+  size_t trials = 0, resumed = 0;
+  for (const StudyOutcome& o : outcomes) trials += o.records.size(), resumed += static_cast<size_t>(o.resumed);
+  if (resumed > 0)
+    std::cerr << "reproduce: " << resumed << " of " << trials << " trials resumed from an earlier run into " << out
+              << "\n";
   summary["exp2"] = experiment2Summary(exp2, {outcomes.begin(), outcomes.begin() + 3}, "exp2");
   summary["study"] = experiment2Summary(study, {outcomes.begin() + 3, outcomes.begin() + 6}, "study");
   summary["cues"] = experiment2Summary(cues, {outcomes.begin() + 6, outcomes.begin() + 9}, "cues");
@@ -398,11 +411,8 @@ void reproducePaper(const ReproduceArgs& args) {
   summary["panda_study"] = experiment2Summary(panda, {outcomes.begin() + 12, outcomes.begin() + 15}, "panda_study");
   std::cerr << "reproduce: experiment 2, the larger study, the cue-law study, the Panda study"
             << (args.video ? " and the videos" : "") << " done\n";
-  summary["settings"] = {{"trials", args.trials},
-                         {"study_trials", args.study_trials},
-                         {"cue_trials", args.cue_trials},
-                         {"seed", args.seed},
-                         {"video", args.video}};
+  summary["settings"] = {{"trials", args.trials}, {"study_trials", args.study_trials}, {"cue_trials", args.cue_trials},
+                         {"seed", args.seed},     {"sweep_points", args.sweep_points}, {"video", args.video}};
   writeFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
   // Figures and report.md from the files above.
   const std::string script = std::string(TOV_SOURCE_DIR) + "/renders/plot_figures.py";

@@ -15,6 +15,9 @@ struct ReproduceArgs {
   int study_trials = 100;  ///< the larger study: virtual operators per path and condition
   int cue_trials = 20;     ///< the cue-law study: operators (and passive followers) per path and condition
   int threads = 0;         ///< 0: all cores
+  /// Placements per axis of both scene-identification sweeps; 0: their own grids (11 x 11 over
+  /// the reach, 9 x 9 in the zoom). Fewer make a quick run (the tests); the scenarios stay.
+  int sweep_points = 0;
   std::uint64_t seed = 1;
 };
 

@@ -13,7 +13,7 @@ function(tov_layer_tests name link)
 endfunction()
 
 tov_layer_tests(tov_core_tests tov_core
-  test_se3.cpp test_object_path.cpp test_haptic.cpp test_grasp_admissibility.cpp test_cue_law.cpp)
+  test_se3.cpp test_object_path.cpp test_haptic.cpp test_grasp_admissibility.cpp test_cue_law.cpp test_atomic_file.cpp)
 tov_layer_tests(tov_operators_tests tov_operators test_operators.cpp)
 tov_layer_tests(tov_sim_tests tov_sim
   test_chain_mujoco.cpp test_panda_chain.cpp test_tov_redundant.cpp test_ik.cpp test_tov_planar.cpp test_slave.cpp test_torque_effort.cpp)
@@ -23,7 +23,7 @@ tov_layer_tests(tov_config_tests tov_config
 tov_layer_tests(tov_render_tests tov_render test_render.cpp)
 tov_layer_tests(tov_study_tests tov_study
   test_tov_feasibility.cpp test_haptic_trial.cpp test_scenarios_smoke.cpp test_mujoco_errors.cpp
-  test_grasp_optimizer.cpp test_records.cpp test_effort_measured.cpp)
+  test_grasp_optimizer.cpp test_records.cpp test_effort_measured.cpp test_job_pool.cpp)
 
 tov_layer_tests(tov_live_tests tov_live test_live_protocol.cpp)
 # The Panda (a 7-joint arm) through IK, the slave and the execution (issue 13 part 3).

@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -151,10 +154,12 @@ TEST(Cli, HelpListsTheSubcommands) {
 }
 
 /// Every .csv file under `dir`, relative path -> bytes.
-std::map<std::string, std::string> csvFiles(const std::filesystem::path& dir) {
+/// Every regular file below `dir` by its relative path, as bytes; timing.json (this run's wall
+/// clock) and the figures' PDFs (matplotlib stamps their creation date) left out.
+std::map<std::string, std::string> resultFiles(const std::filesystem::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
-    if (e.path().extension() != ".csv") continue;
+    if (!e.is_regular_file() || e.path().filename() == "timing.json" || e.path().extension() == ".pdf") continue;
     std::ifstream in(e.path(), std::ios::binary);
     std::stringstream s;
     s << in.rdbuf();
@@ -163,16 +168,61 @@ std::map<std::string, std::string> csvFiles(const std::filesystem::path& dir) {
   return files;
 }
 
-TEST(Cli, ReproduceWritesEveryResultAndTwoRunsGiveIdenticalCsvs) {
+/// The trial records of reproduce's pool written so far below `dir`: every batch's jobs/ but
+/// that of experiment 1, which runs before the pool.
+int poolRecords(const std::filesystem::path& dir) {
+  int n = 0;
+  std::error_code ec;
+  for (std::filesystem::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::filesystem::path& p = it->path();
+    n += p.extension() == ".json" && p.parent_path().filename() == "jobs" &&
+         p.parent_path().parent_path() != dir / "exp1";
+  }
+  return n;
+}
+
+TEST(Cli, ReproduceWritesEveryResultAndAKilledRunResumesToTheSameBytes) {
   // Small sizes keep the test quick; the default run is 6 and 100 trials per path and condition.
   // Per process: another checkout's tests may run this test at the same time.
   const auto base = std::filesystem::temp_directory_path() / ("tov_cli_reproduce_" + std::to_string(::getpid()));
   std::filesystem::remove_all(base);
-  for (const char* run : {"a", "b"}) {
-    const CliRun r =
-        tovsim("reproduce --no-video --trials 2 --study-trials 3 --cue-trials 2 --out " + (base / run).string());
-    ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string sizes =
+      "reproduce --no-video --trials 2 --study-trials 3 --cue-trials 2 --sweep-points 3 --threads 2 --out ";
+  const CliRun whole = tovsim(sizes + (base / "a").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+
+  // The same run killed by SIGKILL in the middle of its pool of trials, as a crash would end it,
+  // then run again: it resumes the finished trials and ends with the same bytes.
+  const std::filesystem::path cut = base / "b";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string cmd = std::string("exec ") + TOVSIM_EXE + " " + sizes + cut.string() + " >/dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
   }
+  for (int k = 0; k < 12000 && poolRecords(cut) < 6; ++k) ::usleep(10000);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be killed";
+  const int kept = poolRecords(cut);
+  ASSERT_GE(kept, 6);
+  EXPECT_FALSE(std::filesystem::exists(cut / "summary.json"));
+  const CliRun resumed = tovsim(sizes + cut.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  std::smatch said;
+  ASSERT_TRUE(std::regex_search(resumed.err, said, std::regex("reproduce: (\\d+) of (\\d+) trials resumed")))
+      << resumed.err;
+  EXPECT_GE(std::stoi(said[1]), kept) << resumed.err;  // a record may land between the count and the kill
+  EXPECT_LT(std::stoi(said[1]), std::stoi(said[2])) << resumed.err;
+  const auto a = resultFiles(base / "a"), b = resultFiles(cut);
+  EXPECT_GT(a.size(), 100u);
+  for (const auto& [name, bytes] : a) {
+    ASSERT_TRUE(b.count(name)) << name;
+    EXPECT_EQ(bytes, b.at(name)) << name;
+  }
+  for (const auto& [name, bytes] : b) EXPECT_TRUE(a.count(name)) << "only in the resumed run: " << name;
+
   const std::string out = (base / "a").string();
   std::ifstream in(out + "/summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -213,14 +263,7 @@ TEST(Cli, ReproduceWritesEveryResultAndTwoRunsGiveIdenticalCsvs) {
   EXPECT_NE(report.str().find("## Identifying the paper's scene"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(out + "/figures/fig6_paper.png"));
   for (const char* p : {"T1", "T2", "T3"}) EXPECT_GT(j["optimum"][p]["H_reduction_pct"].get<double>(), 0.0) << p;
-  // Two runs: the same CSV files, byte for byte.
-  const auto a = csvFiles(base / "a"), b = csvFiles(base / "b");
-  EXPECT_GT(a.size(), 30u);
-  EXPECT_EQ(a.size(), b.size());
-  for (const auto& [name, bytes] : a) {
-    ASSERT_TRUE(b.count(name)) << name;
-    EXPECT_EQ(bytes, b.at(name)) << name;
-  }
+  std::filesystem::remove_all(base);
 }
 
 }  // namespace
