@@ -40,8 +40,8 @@ TEST(AtomicFile, RemovesOnlyTheTemporariesOfProcessesThatAreGone) {
   touch(dir / ("trials.csv.tmp." + gone + ".3"));
   touch(dir / ("batch.json.tmp." + gone + ".claim"));
   touch(dir / ("summary.json.tmp." + alive + ".0"));  // this run's own, still being written
-  touch(dir / "trials.csv");                           // results are never touched
-  touch(dir / "notes.tmp.txt");                        // not a temporary's name
+  touch(dir / "trials.csv");                          // results are never touched
+  touch(dir / "notes.tmp.txt");                       // not a temporary's name
   EXPECT_EQ(tov::removeStaleTemporaries(dir.string()), 2);
   EXPECT_FALSE(fs::exists(dir / ("trials.csv.tmp." + gone + ".3")));
   EXPECT_FALSE(fs::exists(dir / ("batch.json.tmp." + gone + ".claim")));
