@@ -265,23 +265,26 @@ void writeTiming(const Batch& b, int threads) {
   writeFileAtomic((b.out / "timing.json").string(), timing.dump(2) + "\n");
 }
 
-/// Runs the batches' jobs through one pool of `threads` threads (0: all cores), rendered jobs
-/// first (the longest), then the others in order; returns the threads used. On SIGINT / SIGTERM
-/// the trials under way finish, no new one starts, and Interrupted is thrown.
+/// Runs the batches' jobs through one pool of `threads` threads (0: all cores); returns the
+/// threads used. The rendered jobs (the longest) start first and run one at a time beside the
+/// others (runJobPoolWithSolos says why). On SIGINT / SIGTERM the trials under way finish, no
+/// new one starts, and Interrupted is thrown.
 int runJobs(const std::vector<std::unique_ptr<Batch>>& batches, int threads) {
   std::vector<std::pair<size_t, size_t>> jobs;  // (batch, job)
-  for (int rendered = 1; rendered >= 0; --rendered)
-    for (size_t b = 0; b < batches.size(); ++b)
-      if (batches[b]->args.render == (rendered == 1))
-        for (size_t t = 0; t < batches[b]->todo.size(); ++t) jobs.emplace_back(b, t);
+  std::vector<bool> rendered;
+  for (size_t b = 0; b < batches.size(); ++b)
+    for (size_t t = 0; t < batches[b]->todo.size(); ++t) {
+      jobs.emplace_back(b, t);
+      rendered.push_back(batches[b]->args.render);
+    }
   const int n = resolveThreads(threads, jobs.size());
   // One mjData per worker and batch (each batch has its own model), made on first use.
   std::vector<std::vector<MjDataPtr>> data(static_cast<size_t>(n));
   for (auto& per_worker : data) per_worker.resize(batches.size());
   std::mutex record_mutex;
   const BatchSignals signals;  // SIGINT / SIGTERM: finish the trials under way, take no new one
-  runJobPool(
-      jobs.size(), n,
+  runJobPoolWithSolos(
+      rendered, n,
       [&](size_t j, int w) {
         Batch& b = *batches[jobs[j].first];
         MjDataPtr& d = data[static_cast<size_t>(w)][jobs[j].first];

@@ -69,3 +69,22 @@ target_compile_definitions(tov_live_cli_tests PRIVATE ${TOV_TEST_DEFS} TOVSIM_EX
 target_link_libraries(tov_live_cli_tests PRIVATE GTest::gtest GTest::gtest_main)
 add_dependencies(tov_live_cli_tests tovsim)
 gtest_discover_tests(tov_live_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
+# Under ThreadSanitizer: the reproducer of the llvmpipe fence race (tests/osmesa_fence_race.cpp).
+# With llvmpipe's rasterizer threads it reports the race in libOSMesa: the test passes while the
+# installed Mesa has it (once it fails, renders/offscreen_context.cpp's workaround can go). With
+# LP_NUM_THREADS=0, what tovsim sets, there is no report.
+if(TOV_TSAN)
+  add_executable(osmesa_fence_race osmesa_fence_race.cpp)
+  target_link_libraries(osmesa_fence_race PRIVATE PkgConfig::OSMESA Threads::Threads)
+  add_test(NAME threads.osmesa_fence_race_is_mesas COMMAND osmesa_fence_race 2 300 64)
+  set_tests_properties(threads.osmesa_fence_race_is_mesas PROPERTIES
+    ENVIRONMENT "TSAN_OPTIONS=exitcode=0;LP_NUM_THREADS=2"
+    PASS_REGULAR_EXPRESSION "ThreadSanitizer: data race \\(/[^ ]*libOSMesa\\.so"
+    LABELS threads)
+  add_test(NAME threads.osmesa_fence_race_gone_without_rasterizer_threads COMMAND osmesa_fence_race 2 300 64)
+  set_tests_properties(threads.osmesa_fence_race_gone_without_rasterizer_threads PROPERTIES
+    ENVIRONMENT "TSAN_OPTIONS=exitcode=66;LP_NUM_THREADS=0"
+    FAIL_REGULAR_EXPRESSION "ThreadSanitizer"
+    LABELS threads)
+endif()

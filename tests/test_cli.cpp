@@ -362,6 +362,36 @@ TEST(CliRun, ExecutionTwiceWritesTheSameFilesWithTheWallTimesInTiming) {
   std::filesystem::remove_all(base);
 }
 
+TEST(CliSweep, OneAndTwoThreadsGiveTheSameCsv) {
+  const auto base = std::filesystem::temp_directory_path() / ("tov_cli_sweep_threads_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(base);
+  for (const char* threads : {"1", "2"}) {
+    const CliRun r = tovsim("sweep " + scenario("exp2_T2.yaml") + " --both-signs T2 --x 0.5:0.7:3 --y -0.3:-0.1:2" +
+                            " --threads " + threads + " --out " + (base / threads).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string one = fileBytes(base / "1" / "sweep.csv");
+  EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 13);  // the header and 6 placements x 2 paths
+  EXPECT_EQ(one, fileBytes(base / "2" / "sweep.csv"));
+  std::filesystem::remove_all(base);
+}
+
+// The main job's pool with its videos on two workers, as a user runs it, at small sizes: run by
+// the ThreadSanitizer build (the tsan test preset), where any report fails tovsim.
+TEST(CliThreads, ReproduceWithVideosOnTwoThreads) {
+  const auto base = std::filesystem::temp_directory_path() / ("tov_cli_reproduce_videos_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(base);
+  const CliRun r = tovsim("reproduce --trials 1 --study-trials 1 --cue-trials 1 --sweep-points 2 --threads 2 --out " +
+                          base.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* path : {"T1", "T2", "T3"})
+    for (const char* condition : {"unguided", "guided"}) {
+      const auto video = base / "videos" / path / ("trial_0_" + std::string(condition) + ".mp4");
+      EXPECT_GT(std::filesystem::exists(video) ? std::filesystem::file_size(video) : 0u, 10000u) << video;
+    }
+  std::filesystem::remove_all(base);
+}
+
 /// Runs `tovsim run` and fails the test on a non-zero exit.
 void runOk(const std::string& args) {
   const CliRun r = tovsim("run " + args);

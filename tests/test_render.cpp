@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -211,6 +212,26 @@ TEST_F(RenderTest, TwoRenderersOnOneThreadKeepTheirOwnContexts) {
   Renderer b(model_.get(), 160, 120);
   b.render(data_.get(), CameraPreset::top(kBox, 0.8));
   EXPECT_EQ(a.render(data_.get(), boxFront()).pixels, first.pixels);
+}
+
+TEST_F(RenderTest, TwoThreadsRenderingAtOnceGetTheFramesOfOne) {
+  // As reproduce's pool does: a renderer per worker, made, used and destroyed while the other
+  // worker renders. Each worker's frames must be those of a renderer alone.
+  const RgbImage alone = Renderer(model_.get(), kW, kH).render(data_.get(), boxFront());
+  std::vector<int> mismatches(2, 0);
+  std::vector<std::thread> workers;
+  for (int w = 0; w < 2; ++w)
+    workers.emplace_back([&, w] {
+      MjDataPtr d = makeData(model_.get());  // one mjData per thread
+      mj_forward(model_.get(), d.get());
+      for (int round = 0; round < 4; ++round) {
+        Renderer r(model_.get(), kW, kH);
+        for (int frame = 0; frame < 5; ++frame) mismatches[w] += r.render(d.get(), boxFront()).pixels != alone.pixels;
+      }
+    });
+  for (std::thread& t : workers) t.join();
+  EXPECT_EQ(mismatches[0], 0);
+  EXPECT_EQ(mismatches[1], 0);
 }
 
 TEST_F(RenderTest, FrameLargerThanTheModelsOffscreenBufferIsAClearError) {
