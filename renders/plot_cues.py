@@ -1,4 +1,4 @@
-"""The cue-law study of `tovsim reproduce` (issue 12): a figure and the report's table from the
+"""The cue-law study of `tovsim reproduce`: a figure and the report's table from the
 summaries of DIR/cues/T* (the virtual people) and DIR/cues_passive/T* (a passive follower from
 each person's grasp) in summary.json. Used by plot_figures.py.
 """

@@ -553,7 +553,7 @@ def scene_section(out, s):
 
 
 def panda_section(s):
-    """The larger study on both robots (issue 13): the Viper against the Panda, the same virtual people."""
+    """The larger study on both robots: the Viper against the Panda, the same virtual people."""
     L = [f"## Beyond the paper: the Viper against a redundant arm (Franka Emika Panda), "
          f"{s['settings']['study_trials']} virtual operators per path and condition\n"]
     L.append("The Panda (7 joints) runs under the redundancy resolution of docs/redundant_tov.md (minimum-norm "

@@ -23,7 +23,7 @@ inline constexpr Named<OperatorKind> kOperatorKindNames[] = {
     {OperatorKind::kPassive, "passive"}, {OperatorKind::kScripted, "scripted"}, {OperatorKind::kHuman, "human"}};
 
 /// A trial's cue condition. guided takes the scenario's cue law and objective; the others fix them
-/// (issue 12's study): guided_raw the paper's eq. (19) on H, guided_admissible the admissible law
+/// (the cue-law study): guided_raw the paper's eq. (19) on H, guided_admissible the admissible law
 /// on H, guided_effort the admissible law on the torque effort (so that against guided_admissible
 /// only the objective differs).
 enum class CueCondition { kUnguided, kGuided, kGuidedRaw, kGuidedAdmissible, kGuidedEffort };

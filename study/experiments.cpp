@@ -14,7 +14,7 @@ namespace {
 // The paper's three post-grasp paths of experiment 2, in the identified scene (docs/design.md
 // section 8).
 const std::vector<ExperimentScenario> kExp2Paths = {{"T1", "exp2_T1"}, {"T2", "exp2_T2"}, {"T3", "exp2_T3"}};
-// The same paths with the Franka Emika Panda, a 7-joint arm (issue 13), in its own identified scene.
+// The same paths with the Franka Emika Panda, a 7-joint arm, in its own identified scene.
 const std::vector<ExperimentScenario> kPandaPaths = {
     {"T1", "panda_exp2_T1"}, {"T2", "panda_exp2_T2"}, {"T3", "panda_exp2_T3"}};
 

@@ -12,9 +12,9 @@
 //   DIR/exp2/T*/                    experiment 2, `trials` per path and condition
 //   DIR/study/T*/                   the same with `study_trials` virtual operators
 //   DIR/panda_study/T*/             the same people with the Franka Emika Panda, a 7-joint arm
-//                                   (issue 13), in its own identified scene
+//                                   in its own identified scene
 //   DIR/cues/T*/, cues_passive/T*/  the cue-law study: `cue_trials` people, and passive followers
-//                                   from their grasps, per path and condition (issue 12)
+//                                   from their grasps, per path and condition
 //   DIR/videos/T*/                  one video per path and condition (unless --no-video)
 //   DIR/sweep/coarse/, sweep/zoom/  the placement sweeps of the scene identification (tovsim
 //                                   sweep: T1, T2 with both signs, T3), the zoom around the
@@ -381,7 +381,7 @@ void reproducePaper(const ReproduceArgs& args) {
   const std::vector<StudyArgs> exp2 = experiment2Batches(dir, out, "exp2", args.trials, args.seed, true);
   const std::vector<StudyArgs> study =
       experiment2Batches(dir, out, "study", args.study_trials, args.seed + 1000, false);
-  // The same study with the Panda: the same virtual people (seed), the Panda's scene (issue 13).
+  // The same study with the Panda: the same virtual people (seed), the Panda's scene.
   const std::vector<StudyArgs> panda =
       experiment2Batches(dir, out, "panda_study", args.study_trials, args.seed + 1000, false);
   // The cue-law study: the people and the passive followers meet the same persons (seed).

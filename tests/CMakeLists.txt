@@ -26,7 +26,7 @@ tov_layer_tests(tov_study_tests tov_study
   test_grasp_optimizer.cpp test_records.cpp test_effort_measured.cpp test_job_pool.cpp)
 
 tov_layer_tests(tov_live_tests tov_live test_live_protocol.cpp)
-# The Panda (a 7-joint arm) through IK, the slave and the execution (issue 13 part 3).
+# The Panda (a 7-joint arm) through IK, the slave and the execution.
 tov_layer_tests(tov_panda_tests tov_config test_panda_execution.cpp)
 
 # Allocation test in its own binary: it replaces the global operator new.

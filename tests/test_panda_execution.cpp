@@ -1,5 +1,5 @@
-// The Franka Emika Panda, a 7-joint arm, through IK, the slave and the execution in MuJoCo (issue 13
-// part 3): every one of them on the TOV's redundancy resolution (docs/design.md section 5).
+// The Franka Emika Panda, a 7-joint arm, through IK, the slave and the execution in MuJoCo: every
+// one of them on the TOV's redundancy resolution (docs/design.md section 5).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
