@@ -297,6 +297,7 @@ nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int t
   SweepArgs args;
   args.x = resampled(args.x);
   args.y = resampled(args.y);
+  const nlohmann::json coarse = {{"x", args.x}, {"y", args.y}};
   for (size_t i = 0; i < experiment("sweep").scenarios.size(); ++i)
     args.scenarios.push_back(scenarioFile(dir, "sweep", i));
   args.both_signs = {"T2"};
@@ -309,8 +310,9 @@ nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int t
     o << c - half << ":" << c + half << ":" << n;
     return o.str();
   };
-  args.x = resampled(range(p[0], 0.08, 9));
-  args.y = resampled(range(p[1], 0.08, 9));
+  const int zoom_points = points > 0 ? points : 9;
+  args.x = range(p[0], 0.08, zoom_points);
+  args.y = range(p[1], 0.08, zoom_points);
   args.out_dir = out + "/sweep/zoom";
   sweepPlacements(args);
   j["scenario_placement"] = {p[0], p[1]};
@@ -321,7 +323,7 @@ nlohmann::json sceneSweeps(const std::string& dir, const std::string& out, int t
     const Pose7 h = loadScenario(handpicked.string()).object.pose;
     j["handpicked_placement"] = {h[0], h[1]};
   }
-  j["coarse"] = {{"x", resampled(SweepArgs{}.x)}, {"y", resampled(SweepArgs{}.y)}};
+  j["coarse"] = coarse;
   j["zoom"] = {{"x", args.x}, {"y", args.y}};
   return j;
 }
