@@ -14,7 +14,8 @@ namespace {
 /// llvmpipe (Mesa 22.3, Debian 12) rasterizes on threads of its own, shared by every context,
 /// and their fences race with the rendering thread: lp_fence_signal unlocks a fence's mutex that
 /// the rendering thread may already have destroyed and freed, having read the fence's count
-/// without that mutex (lp_fence_signalled). ThreadSanitizer reports it in every run that renders;
+/// without that mutex (lp_fence_signalled); the rasterizer holds no reference to the fence it
+/// signals, so nothing orders its unlock before the free. ThreadSanitizer reports it in every run that renders;
 /// tests/osmesa_fence_race.cpp shows it with OSMesa alone. With LP_NUM_THREADS=0 llvmpipe has no
 /// rasterizer threads: each context rasterizes on the thread that renders, and the race is gone.
 /// Mesa reads the variable once, when the first context creates its screen, so it is set when

@@ -70,21 +70,24 @@ target_link_libraries(tov_live_cli_tests PRIVATE GTest::gtest GTest::gtest_main)
 add_dependencies(tov_live_cli_tests tovsim)
 gtest_discover_tests(tov_live_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
-# Under ThreadSanitizer: the reproducer of the llvmpipe fence race (tests/osmesa_fence_race.cpp).
-# With llvmpipe's rasterizer threads it reports the race in libOSMesa: the test passes while the
-# installed Mesa has it (once it fails, renders/offscreen_context.cpp's workaround can go). With
-# LP_NUM_THREADS=0, what tovsim sets, there is no report.
+# Under ThreadSanitizer: the reproducer of the llvmpipe fence race (tests/osmesa_fence_race.cpp),
+# with no suppressions. With llvmpipe's rasterizer threads it reports a race that involves one of
+# them ("llvmpipe-N"): the test passes while the installed Mesa has it (once it fails,
+# renders/offscreen_context.cpp's workaround can go). With LP_NUM_THREADS=0, what tovsim sets, no
+# report involves a rasterizer thread. What remains there, now and then, is a fence freed by the
+# context that drops its last reference: ordered by Mesa's acquire-release reference count, which
+# TSan cannot see in an uninstrumented library (tests/tsan.supp says more).
 if(TOV_TSAN)
   add_executable(osmesa_fence_race osmesa_fence_race.cpp)
   target_link_libraries(osmesa_fence_race PRIVATE PkgConfig::OSMESA Threads::Threads)
   add_test(NAME threads.osmesa_fence_race_is_mesas COMMAND osmesa_fence_race 2 300 64)
   set_tests_properties(threads.osmesa_fence_race_is_mesas PROPERTIES
     ENVIRONMENT "TSAN_OPTIONS=exitcode=0;LP_NUM_THREADS=2"
-    PASS_REGULAR_EXPRESSION "ThreadSanitizer: data race \\(/[^ ]*libOSMesa\\.so"
+    PASS_REGULAR_EXPRESSION "Thread T[0-9]+ 'llvmpipe-[0-9]+'"
     LABELS threads)
   add_test(NAME threads.osmesa_fence_race_gone_without_rasterizer_threads COMMAND osmesa_fence_race 2 300 64)
   set_tests_properties(threads.osmesa_fence_race_gone_without_rasterizer_threads PROPERTIES
-    ENVIRONMENT "TSAN_OPTIONS=exitcode=66;LP_NUM_THREADS=0"
-    FAIL_REGULAR_EXPRESSION "ThreadSanitizer"
+    ENVIRONMENT "TSAN_OPTIONS=exitcode=0;LP_NUM_THREADS=0"
+    FAIL_REGULAR_EXPRESSION "'llvmpipe-[0-9]+'"
     LABELS threads)
 endif()

@@ -1,7 +1,8 @@
 // Off-screen rendering speed (Google Benchmark): milliseconds per 640x480 frame of the Viper s850
 // model (mjv_updateScene + mjr_render + mjr_readPixels + the vertical flip), OSMesa / llvmpipe.
 // Every benchmark runs 5 repetitions and reports mean, median, stddev and cv; the target is a
-// median under 40 ms. llvmpipe's thread count is LP_NUM_THREADS (default: the number of cores).
+// median under 40 ms. llvmpipe's rasterizer thread count is LP_NUM_THREADS: 0 (none)
+// unless the environment sets it (renders/offscreen_context.cpp says why).
 //
 //   ./build/release/tests/tov_render_bench
 #include <cstdlib>
@@ -127,7 +128,7 @@ int main(int argc, char** argv) {
     const tov::OffscreenContext probe(tov::viper().model.get(), tov::kWidth, tov::kHeight);
     benchmark::AddCustomContext("gl_renderer", probe.glRenderer());
     const char* threads = std::getenv("LP_NUM_THREADS");
-    benchmark::AddCustomContext("LP_NUM_THREADS", threads != nullptr ? threads : "unset (= cores)");
+    benchmark::AddCustomContext("LP_NUM_THREADS", threads != nullptr ? threads : "unset");
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -215,8 +216,9 @@ TEST_F(RenderTest, TwoRenderersOnOneThreadKeepTheirOwnContexts) {
 }
 
 TEST_F(RenderTest, TwoThreadsRenderingAtOnceGetTheFramesOfOne) {
-  // As reproduce's pool does: a renderer per worker, made, used and destroyed while the other
-  // worker renders. Each worker's frames must be those of a renderer alone.
+  // As a user's own pool may do (reproduce's renders one job at a time): a renderer per worker,
+  // made, used and destroyed while the other worker renders. Each worker's frames must be those
+  // of a renderer alone.
   const RgbImage alone = Renderer(model_.get(), kW, kH).render(data_.get(), boxFront());
   std::vector<int> mismatches(2, 0);
   std::vector<std::thread> workers;
@@ -232,6 +234,27 @@ TEST_F(RenderTest, TwoThreadsRenderingAtOnceGetTheFramesOfOne) {
   for (std::thread& t : workers) t.join();
   EXPECT_EQ(mismatches[0], 0);
   EXPECT_EQ(mismatches[1], 0);
+}
+
+TEST_F(RenderTest, LlvmpipeRasterizesOnTheRenderingThreadWithNoThreadsOfItsOwn) {
+  // renders/offscreen_context.cpp sets LP_NUM_THREADS=0 before any context exists, so that
+  // llvmpipe's fence race with its rasterizer threads (tests/osmesa_fence_race.cpp) cannot
+  // happen. Mesa names those threads "llvmpipe-N"; none may exist once a frame is rendered.
+  const char* requested = std::getenv("LP_NUM_THREADS");
+  ASSERT_NE(requested, nullptr);
+  ASSERT_STREQ(requested, "0") << "the test's environment asked llvmpipe for threads";
+  Renderer r(model_.get(), kW, kH);
+  r.render(data_.get(), boxFront());
+  int threads = 0;
+  std::vector<std::string> rasterizers;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    ++threads;
+    std::string name;
+    std::getline(std::ifstream(task.path() / "comm"), name);
+    if (name.rfind("llvmpipe", 0) == 0) rasterizers.push_back(name);
+  }
+  EXPECT_GE(threads, 1);
+  EXPECT_TRUE(rasterizers.empty()) << rasterizers.size() << " rasterizer threads, first " << rasterizers.front();
 }
 
 TEST_F(RenderTest, FrameLargerThanTheModelsOffscreenBufferIsAClearError) {
