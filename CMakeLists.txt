@@ -8,13 +8,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOV_BUILD_BENCHMARKS "Build the tovsim_bench target" ON)
-option(TOV_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang): everything with ASan and UBSan" OFF)
+option(TOV_FUZZ "Also build the libFuzzer harnesses of fuzz/ (clang; implies TOV_SANITIZE)" OFF)
 option(TOV_TSAN "Build with ThreadSanitizer (the multi-threaded tests; tests/tsan.supp)" OFF)
 
-if(TOV_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-elseif(TOV_SANITIZE)
+if(TOV_SANITIZE OR TOV_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 elseif(TOV_TSAN)
@@ -168,10 +165,17 @@ target_link_libraries(tovsim PRIVATE tov_live CLI11::CLI11)
 
 # ---- libFuzzer harnesses (scripts/fuzz.sh) ----
 if(TOV_FUZZ)
+  # libFuzzer's coverage only where the fuzzed parsers live (the scenario and pose loader, the
+  # batch records, the live packets): on the numeric libraries it would slow the unit tests of
+  # the same build 2x. The unit tests get the sanitizer runtime's no-op coverage callbacks.
+  foreach(lib tov_config tov_study tov_live)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
   foreach(harness fuzz_scenario fuzz_pose fuzz_record fuzz_live_packet)
     add_executable(${harness} fuzz/${harness}.cpp)
     target_compile_definitions(${harness} PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
     target_link_libraries(${harness} PRIVATE tov_live)
+    target_compile_options(${harness} PRIVATE -fsanitize=fuzzer-no-link)
     target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -1,4 +1,5 @@
-// `tovsim reproduce [--out DIR] [--no-video] [--trials N] [--study-trials N] [--cue-trials N] [--sweep-points N]`:
+// `tovsim reproduce [--out DIR] [--no-video] [--trials N] [--study-trials N] [--cue-trials N] [--sweep-points N]
+// [--video-fps F]`:
 // every experiment of the registry into one folder (study/reproduce.hpp).
 #include <memory>
 
@@ -31,6 +32,9 @@ Command addReproduceCommand(CLI::App& app) {
   cmd->add_option("--sweep-points", args->sweep_points,
                   "placements per axis of the scene-identification sweeps (0: 11 x 11, zoom 9 x 9)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--video-fps", args->video_config.fps, "video frames per second of simulated time (fewer: a quick run)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   return {cmd, [args, no_video] {
             return guardedCommand([&] {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds and runs every test, timing each phase:
 #   - Release: all targets, all tests but the ThreadSanitizer-only one, by label (unit, cli, lint);
-#   - ASan + UBSan: the unit-test binaries, their tests;
+#   - ASan + UBSan (clang): the unit-test binaries and the libFuzzer harnesses, one build; the
+#     unit tests;
 #   - ThreadSanitizer: the multi-threaded tests (the job pool, the thread-count determinism tests,
 #     the sweep's threads, two renderers at once, reproduce with its videos on two threads); any
 #     report fails, and the reports are counted;
@@ -38,7 +39,8 @@ phase release-tests-unit ctest --preset release -j "$jobs" -L '^unit$'
 phase release-tests-cli ctest --preset release -j "$jobs" -L '^cli$'
 phase release-tests-other ctest --preset release -j "$jobs" -LE '^(unit|cli)$'  # lint, and any unlabelled
 
-# The unit tests are all that runs under ASan: their binaries only.
+# The unit tests are all that runs under ASan, with the fuzzers (scripts/fuzz.sh builds those
+# in the same tree, on the libraries built here): their binaries only.
 unit_binaries=(tov_core_tests tov_operators_tests tov_sim_tests tov_config_tests tov_render_tests tov_study_tests
   tov_live_tests tov_panda_tests tov_alloc_tests)
 phase asan-build bash scripts/build.sh asan "${unit_binaries[@]}"

@@ -209,7 +209,7 @@ HapticTrialResult runBatchJob(const Batch& b, mjData* d, size_t t) {
   if (!b.args.render) return runHapticJob(*b.ex, d, b.cue_model, job, b.args.seed);
   try {  // the video (ffmpeg, the GL context) can fail too
     TrialVideo renderer(b.ex->scene, b.args.out_dir + "/trial_" + jobStem(job), hapticOverlays(*b.ex->path),
-                        TrialVideoConfig::closeUp());
+                        b.args.video);
     HapticTrialResult r =
         runHapticJob(*b.ex, d, b.cue_model, job, b.args.seed,
                      [&](const mjData* dd, double time, const Cue& cue) { renderer.observe(dd, time, cue); });

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "renders/trial_video.hpp"
 #include "study/haptic_results.hpp"
 
 namespace tov {
@@ -25,6 +26,7 @@ struct StudyArgs {
   int shard_index = 0;     ///< K of K/N, 0-based
   int shard_count = 1;     ///< N
   bool render = false;     ///< a video and a still per trial
+  TrialVideoConfig video = TrialVideoConfig::closeUp();  ///< a rendered batch's frames
   bool quiet = false;      ///< no progress lines on stderr
   bool traces = true;      ///< write trace_*.csv and execution_*.csv (large studies skip them)
 };

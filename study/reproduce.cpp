@@ -242,16 +242,19 @@ nlohmann::json experiment1(const std::string& dir, const std::string& out, int t
             {"angle_deg_max", angles.empty() ? 0.0 : *std::max_element(angles.begin(), angles.end())}}}};
 }
 
-/// The batches of experiment 2 on T1-T3: out/<sub>/T*, `trials` per path and condition.
+/// The batches of experiment 2 on T1-T3: out/<sub>/T*, `trials` per path and condition; with
+/// `video`, each trial rendered with it.
 std::vector<StudyArgs> experiment2Batches(const std::string& dir, const std::string& out, const std::string& sub,
-                                          int trials, std::uint64_t seed, bool traces, bool render = false) {
+                                          int trials, std::uint64_t seed, bool traces,
+                                          const TrialVideoConfig* video = nullptr) {
   std::vector<StudyArgs> batches;
   for (size_t i = 0; i < experiment(sub).scenarios.size(); ++i) {
     StudyArgs args = experimentBatch(dir, out, sub, i);
     args.trials = trials;
     args.seed = seed;
     args.traces = traces;
-    args.render = render;
+    args.render = video != nullptr;
+    if (video != nullptr) args.video = *video;
     batches.push_back(args);
   }
   return batches;
@@ -396,7 +399,7 @@ void reproducePaper(const ReproduceArgs& args) {
   all.insert(all.end(), cues_passive.begin(), cues_passive.end());
   all.insert(all.end(), panda.begin(), panda.end());
   if (args.video) {
-    const std::vector<StudyArgs> videos = experiment2Batches(dir, out, "videos", 1, args.seed, true, true);
+    const std::vector<StudyArgs> videos = experiment2Batches(dir, out, "videos", 1, args.seed, true, &args.video_config);
     all.insert(all.end(), videos.begin(), videos.end());
   }
   const std::vector<StudyOutcome> outcomes = runStudies(all, args.threads);
@@ -414,7 +417,8 @@ void reproducePaper(const ReproduceArgs& args) {
   std::cerr << "reproduce: experiment 2, the larger study, the cue-law study, the Panda study"
             << (args.video ? " and the videos" : "") << " done\n";
   summary["settings"] = {{"trials", args.trials}, {"study_trials", args.study_trials}, {"cue_trials", args.cue_trials},
-                         {"seed", args.seed},     {"sweep_points", args.sweep_points}, {"video", args.video}};
+                         {"seed", args.seed},     {"sweep_points", args.sweep_points}, {"video", args.video},
+                         {"video_fps", args.video_config.fps}};
   writeFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
   // Figures and report.md from the files above.
   const std::string script = std::string(TOV_SOURCE_DIR) + "/renders/plot_figures.py";

@@ -5,12 +5,15 @@
 #include <cstdint>
 #include <string>
 
+#include "renders/trial_video.hpp"
+
 namespace tov {
 
 struct ReproduceArgs {
   std::string out_dir = "out/paper";
   std::string scenarios_dir;  ///< default: the source tree's scenarios/
   bool video = true;
+  TrialVideoConfig video_config = TrialVideoConfig::closeUp();  ///< the videos' frames (size, rate, camera)
   int trials = 6;          ///< experiment 2: trials per path and condition (the paper's six)
   int study_trials = 100;  ///< the larger study: virtual operators per path and condition
   int cue_trials = 20;     ///< the cue-law study: operators (and passive followers) per path and condition

@@ -381,7 +381,7 @@ TEST(CliSweep, OneAndTwoThreadsGiveTheSameCsv) {
 TEST(CliThreads, ReproduceWithVideosOnTwoThreads) {
   const auto base = std::filesystem::temp_directory_path() / ("tov_cli_reproduce_videos_" + std::to_string(::getpid()));
   std::filesystem::remove_all(base);
-  const CliRun r = tovsim("reproduce --trials 1 --study-trials 1 --cue-trials 1 --sweep-points 2 --threads 2 --out " +
+  const CliRun r = tovsim("reproduce --trials 1 --study-trials 1 --cue-trials 1 --sweep-points 2 --video-fps 4 --threads 2 --out " +
                           base.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* path : {"T1", "T2", "T3"})
@@ -389,6 +389,7 @@ TEST(CliThreads, ReproduceWithVideosOnTwoThreads) {
       const auto video = base / "videos" / path / ("trial_0_" + std::string(condition) + ".mp4");
       EXPECT_GT(std::filesystem::exists(video) ? std::filesystem::file_size(video) : 0u, 10000u) << video;
     }
+  EXPECT_EQ(nlohmann::json::parse(fileBytes(base / "summary.json"))["settings"]["video_fps"], 4.0);
   std::filesystem::remove_all(base);
 }
 
