@@ -33,7 +33,8 @@ Command addReproduceCommand(CLI::App& app) {
                   "placements per axis of the scene-identification sweeps (0: 11 x 11, zoom 9 x 9)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--video-fps", args->video_config.fps, "video frames per second of simulated time (fewer: a quick run)")
+  cmd->add_option("--video-fps", args->video_config.fps,
+                  "video frames per second of simulated time (fewer: a quick run)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   return {cmd, [args, no_video] {

@@ -21,14 +21,14 @@ struct StudyArgs {
   std::string scenario;
   std::string out_dir = "out/run";  ///< `tovsim run`'s default
   int trials = 1;
-  std::uint64_t seed = 1;  ///< operator k is seeded from (seed, k)
-  int threads = 0;         ///< 0: all cores
-  int shard_index = 0;     ///< K of K/N, 0-based
-  int shard_count = 1;     ///< N
-  bool render = false;     ///< a video and a still per trial
+  std::uint64_t seed = 1;                                ///< operator k is seeded from (seed, k)
+  int threads = 0;                                       ///< 0: all cores
+  int shard_index = 0;                                   ///< K of K/N, 0-based
+  int shard_count = 1;                                   ///< N
+  bool render = false;                                   ///< a video and a still per trial
   TrialVideoConfig video = TrialVideoConfig::closeUp();  ///< a rendered batch's frames
-  bool quiet = false;      ///< no progress lines on stderr
-  bool traces = true;      ///< write trace_*.csv and execution_*.csv (large studies skip them)
+  bool quiet = false;                                    ///< no progress lines on stderr
+  bool traces = true;  ///< write trace_*.csv and execution_*.csv (large studies skip them)
 };
 
 struct StudyOutcome {

@@ -399,7 +399,8 @@ void reproducePaper(const ReproduceArgs& args) {
   all.insert(all.end(), cues_passive.begin(), cues_passive.end());
   all.insert(all.end(), panda.begin(), panda.end());
   if (args.video) {
-    const std::vector<StudyArgs> videos = experiment2Batches(dir, out, "videos", 1, args.seed, true, &args.video_config);
+    const std::vector<StudyArgs> videos =
+        experiment2Batches(dir, out, "videos", 1, args.seed, true, &args.video_config);
     all.insert(all.end(), videos.begin(), videos.end());
   }
   const std::vector<StudyOutcome> outcomes = runStudies(all, args.threads);
@@ -416,8 +417,12 @@ void reproducePaper(const ReproduceArgs& args) {
   summary["panda_study"] = experiment2Summary(panda, {outcomes.begin() + 12, outcomes.begin() + 15}, "panda_study");
   std::cerr << "reproduce: experiment 2, the larger study, the cue-law study, the Panda study"
             << (args.video ? " and the videos" : "") << " done\n";
-  summary["settings"] = {{"trials", args.trials}, {"study_trials", args.study_trials}, {"cue_trials", args.cue_trials},
-                         {"seed", args.seed},     {"sweep_points", args.sweep_points}, {"video", args.video},
+  summary["settings"] = {{"trials", args.trials},
+                         {"study_trials", args.study_trials},
+                         {"cue_trials", args.cue_trials},
+                         {"seed", args.seed},
+                         {"sweep_points", args.sweep_points},
+                         {"video", args.video},
                          {"video_fps", args.video_config.fps}};
   writeFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
   // Figures and report.md from the files above.

@@ -381,8 +381,9 @@ TEST(CliSweep, OneAndTwoThreadsGiveTheSameCsv) {
 TEST(CliThreads, ReproduceWithVideosOnTwoThreads) {
   const auto base = std::filesystem::temp_directory_path() / ("tov_cli_reproduce_videos_" + std::to_string(::getpid()));
   std::filesystem::remove_all(base);
-  const CliRun r = tovsim("reproduce --trials 1 --study-trials 1 --cue-trials 1 --sweep-points 2 --video-fps 4 --threads 2 --out " +
-                          base.string());
+  const CliRun r =
+      tovsim("reproduce --trials 1 --study-trials 1 --cue-trials 1 --sweep-points 2 --video-fps 4 --threads 2 --out " +
+             base.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* path : {"T1", "T2", "T3"})
     for (const char* condition : {"unguided", "guided"}) {
