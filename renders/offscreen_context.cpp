@@ -15,12 +15,12 @@ namespace {
 /// and their fences race with the rendering thread: lp_fence_signal unlocks a fence's mutex that
 /// the rendering thread may already have destroyed and freed, having read the fence's count
 /// without that mutex (lp_fence_signalled); the rasterizer holds no reference to the fence it
-/// signals, so nothing orders its unlock before the free. ThreadSanitizer reports it in every run that renders;
-/// tests/osmesa_fence_race.cpp shows it with OSMesa alone. With LP_NUM_THREADS=0 llvmpipe has no
-/// rasterizer threads: each context rasterizes on the thread that renders, and the race is gone.
-/// Mesa reads the variable once, when the first context creates its screen, so it is set when
-/// this library is loaded, before main and before any thread exists (setenv is not safe against
-/// a concurrent getenv). A value the user set is kept.
+/// signals, so nothing orders its unlock before the free. ThreadSanitizer reports it in every run
+/// that renders; tests/osmesa_fence_race.cpp shows it with OSMesa alone. With LP_NUM_THREADS=0
+/// llvmpipe has no rasterizer threads: each context rasterizes on the thread that renders, and
+/// the race is gone. Mesa reads the variable once, when the first context creates its screen, so
+/// it is set when this library is loaded, before main and before any thread exists (setenv is not
+/// safe against a concurrent getenv). A value the user set is kept.
 [[maybe_unused]] const bool kNoRasterizerThreads = [] {
   return ::setenv("LP_NUM_THREADS", "0", /*overwrite=*/0) == 0;
 }();
