@@ -7,10 +7,12 @@
 // path, and a central finite-difference gradient.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <kdl/chain.hpp>
@@ -441,6 +443,87 @@ BENCHMARK(BM_PhysicsOnlyT2)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
+/// The controls of one recorded trial: per MuJoCo step, the d->ctrl its actuation used.
+struct ControlRecording {
+  std::vector<double> time;               // s
+  std::vector<std::vector<double>> ctrl;  // size nu each
+};
+ControlRecording* g_recording = nullptr;
+
+/// mjcb_control runs at the end of every mj_step1 and every mj_forward, before the trial sets
+/// the step's controls; the first call at a new time sees the controls the step that advanced the
+/// time to it used (nothing writes d->ctrl between mj_step2 and the next call).
+void recordControl(const mjModel* m, mjData* d) {
+  ControlRecording& r = *g_recording;
+  if (!r.time.empty() && r.time.back() == d->time) return;
+  r.time.push_back(d->time);
+  r.ctrl.emplace_back(d->ctrl, d->ctrl + m->nu);
+}
+
+/// The physics of a guided trial alone: the guided trial of `scenario` runs once (untimed) with
+/// every step's controls recorded (mjcb_control); the timed loop resets to the trial's start (home
+/// keyframe, object at T_ro(0), fingers open) and replays those controls through mj_step1 /
+/// mj_step2, so the arm, the gripper and the object meet the same contacts as in the trial. The
+/// trial's overhead over its own physics is BM_GuidedTrial / BM_PhysicsReplay. `replay_error_m`
+/// is the largest |qpos| difference from the trial's final state (the replay's fidelity).
+void physicsReplayBench(benchmark::State& state, const std::string& scenario) {
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(std::string(TOV_SOURCE_DIR) + "/scenarios/" + scenario));
+  const TovModel cue_model = makeTovModel(*ex.path, ex.scenario().haptic.cue_tov);
+  const mjModel* m = ex.scene.model.get();
+  mjData* d = ex.data.get();
+  ControlRecording rec;
+  TrialProfile profile;
+  g_recording = &rec;
+  mjcb_control = recordControl;
+  guidedTrial(ex, cue_model, CueCondition::kGuided, &profile);
+  mjcb_control = nullptr;
+  g_recording = nullptr;
+  // Entry 0 is the start's (no step before it); step k's controls are entry k + 1, and the last
+  // step's are still in d->ctrl if no call followed it.
+  if (static_cast<long>(rec.ctrl.size()) == profile.physics_steps) rec.ctrl.emplace_back(d->ctrl, d->ctrl + m->nu);
+  rec.ctrl.erase(rec.ctrl.begin());
+  rec.ctrl.resize(static_cast<size_t>(profile.physics_steps));
+  const std::vector<double> trial_qpos(d->qpos, d->qpos + m->nq);
+  const Pose7 p = poseToArray(ex.path->sample(0.0).T_ro);
+  auto reset = [&] {
+    mj_resetDataKeyframe(m, d, ex.scene.home_key);
+    for (int i = 0; i < 7; ++i) d->qpos[ex.scene.object_qpos + i] = p[i];
+    for (int k = 0; k < 2; ++k) d->qpos[ex.scene.finger_qpos[k]] = 0.0;
+    mj_forward(m, d);
+  };
+  double sim_time = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    reset();
+    state.ResumeTiming();
+    for (const std::vector<double>& u : rec.ctrl) {
+      mj_step1(m, d);
+      std::copy(u.begin(), u.end(), d->ctrl);
+      mj_step2(m, d);
+    }
+    sim_time += static_cast<double>(rec.ctrl.size()) * m->opt.timestep;
+  }
+  double error = 0.0;
+  for (int i = 0; i < m->nq; ++i) error = std::max(error, std::abs(d->qpos[i] - trial_qpos[i]));
+  state.counters["real_time_factor"] = benchmark::Counter(sim_time, benchmark::Counter::kIsRate);
+  state.counters["physics_steps"] = static_cast<double>(rec.ctrl.size());
+  state.counters["replay_error_m"] = error;
+}
+void BM_PhysicsReplayT1(benchmark::State& state) { physicsReplayBench(state, "exp2_T1.yaml"); }
+BENCHMARK(BM_PhysicsReplayT1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+void BM_PhysicsReplayT2(benchmark::State& state) { physicsReplayBench(state, "exp2_T2.yaml"); }
+BENCHMARK(BM_PhysicsReplayT2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
 /// Console output as usual, and a record of each benchmark's median (or only) real time.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -468,6 +551,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
     // A guided trial against the bare physics of the same steps (the floor): at most 2.
     ratio("BM_GuidedTrialT1", "BM_PhysicsOnlyT1");
     ratio("BM_GuidedTrialT2", "BM_PhysicsOnlyT2");
+    // The trial's overhead over its own physics (the same steps, controls and contacts): at most 1.3.
+    ratio("BM_GuidedTrialT1", "BM_PhysicsReplayT1");
+    ratio("BM_GuidedTrialT2", "BM_PhysicsReplayT2");
+    ratio("BM_PhysicsReplayT2", "BM_PhysicsOnlyT2");
   }
 
  private:
