@@ -64,6 +64,7 @@ target_link_libraries(tov_core PUBLIC Eigen3::Eigen)
 # ---- operators: virtual people at the master (core only, no MuJoCo). ----
 add_library(tov_operators STATIC
   operators/human_operator.cpp
+  operators/operator_registry.cpp
 )
 target_link_libraries(tov_operators PUBLIC tov_core)
 

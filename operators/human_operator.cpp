@@ -171,4 +171,14 @@ Vec6 HumanOperator::handWrench(const OperatorInput& in) {
 
 OperatorState HumanOperator::state() const { return {phase_, target_, phase_ == kClose}; }
 
+std::unique_ptr<HumanOperator> makePerson(const OperatorContext& c, bool yields) {
+  HumanParams params = *c.options.human;
+  params.yield.enabled = yields;
+  return std::make_unique<HumanOperator>(params, c.intended, c.admissibility, c.coupling, c.dt, c.seed);
+}
+
+std::unique_ptr<Operator> makeHumanOperator(const OperatorContext& c) { return makePerson(c, c.cues_on); }
+
+std::unique_ptr<Operator> makeScriptedOperator(const OperatorContext& c) { return makePerson(c, false); }
+
 }  // namespace tov

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/grasp_admissibility.hpp"
@@ -20,6 +21,7 @@
 #include "core/random.hpp"
 #include "core/schema.hpp"
 #include "operators/operator.hpp"
+#include "operators/operator_context.hpp"
 
 namespace tov {
 
@@ -210,5 +212,14 @@ class ScriptedOperator final : public HumanOperator {
       : HumanOperator(scriptedParams({hand, reach, HumanNoise{}, YieldPolicy{}}), target, admissibility, coupling, dt,
                       0) {}
 };
+
+/// Trial c.seed's person of the scenario's `human` file (c.options.human), yielding to the cue if
+/// `yields`.
+std::unique_ptr<HumanOperator> makePerson(const OperatorContext& c, bool yields);
+/// The registry's `human` (operators/operator_registry.hpp): the person yields when the cue is on.
+std::unique_ptr<Operator> makeHumanOperator(const OperatorContext& c);
+/// The registry's `scripted`: the person of a noise-free file (config/scenario.cpp makes it so),
+/// never yielding.
+std::unique_ptr<Operator> makeScriptedOperator(const OperatorContext& c);
 
 }  // namespace tov

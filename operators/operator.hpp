@@ -2,8 +2,11 @@
 // tick, from what a person could perceive (docs/design.md section 6).
 #pragma once
 
+#include <memory>
+
 #include "core/haptic_cue.hpp"
 #include "core/master_device.hpp"
+#include "operators/operator_context.hpp"
 
 namespace tov {
 
@@ -49,5 +52,10 @@ class PassiveFollower final : public Operator {
  private:
   double b_t_, b_r_;
 };
+
+/// The registry's `passive` (operators/operator_registry.hpp): the scenario's dampings.
+inline std::unique_ptr<Operator> makePassiveFollower(const OperatorContext& c) {
+  return std::make_unique<PassiveFollower>(c.options.passive_damping_translation, c.options.passive_damping_rotation);
+}
 
 }  // namespace tov

@@ -13,14 +13,11 @@
 #include "core/grasp_admissibility.hpp"
 #include "core/schema.hpp"
 #include "operators/human_operator.hpp"
+#include "operators/operator_registry.hpp"
 #include "sim/execution.hpp"
 #include "sim/haptic_loop.hpp"
 
 namespace tov {
-
-enum class OperatorKind { kPassive, kScripted, kHuman };
-inline constexpr Named<OperatorKind> kOperatorKindNames[] = {
-    {OperatorKind::kPassive, "passive"}, {OperatorKind::kScripted, "scripted"}, {OperatorKind::kHuman, "human"}};
 
 /// A trial's cue condition. guided takes the scenario's cue law and objective; the others fix them
 /// (the cue-law study): guided_raw the paper's eq. (19) on H, guided_admissible the admissible law

@@ -17,29 +17,30 @@ std::vector<HapticJob> hapticJobs(const Scenario& sc, int trials) {
 
 namespace {
 
-/// Trial k's virtual person (the scenario's human file, seeded from (seed, k)).
-std::unique_ptr<HumanOperator> makePerson(const ExecutionSetup& ex, const HumanParams& params, const HapticJob& job,
-                                          std::uint64_t seed) {
+/// Trial k's operator context: its person seeded from (seed, k), heading for the scenario's
+/// intended grasp.
+OperatorContext operatorContext(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed) {
   const Scenario& sc = ex.scenario();
   const HapticScenario& h = sc.haptic;
-  const Pose intended = poseFromArray(h.intended_grasp ? *h.intended_grasp : sc.grasp);
-  return std::make_unique<HumanOperator>(params, intended, makeAdmissibility(ex), h.loop.coupling, 1.0 / h.loop.rate,
-                                         streamSeed(seed, static_cast<std::uint64_t>(job.trial)));
+  OperatorContext c;
+  c.intended = poseFromArray(h.intended_grasp ? *h.intended_grasp : sc.grasp);
+  c.admissibility = makeAdmissibility(ex);
+  c.coupling = h.loop.coupling;
+  c.dt = 1.0 / h.loop.rate;
+  c.seed = streamSeed(seed, static_cast<std::uint64_t>(job.trial));
+  c.cues_on = cuesOn(job.condition);
+  c.options = {&h.human, h.passive_damping_translation, h.passive_damping_rotation};
+  return c;
 }
 
 }  // namespace
 
 std::unique_ptr<Operator> makeOperator(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed) {
-  const HapticScenario& h = ex.scenario().haptic;
-  if (h.op == OperatorKind::kPassive)
-    return std::make_unique<PassiveFollower>(h.passive_damping_translation, h.passive_damping_rotation);
-  HumanParams params = h.human;
-  params.yield.enabled = h.op == OperatorKind::kHuman && cuesOn(job.condition);
-  return makePerson(ex, params, job, seed);
+  return operatorEntry(ex.scenario().haptic.op).make(operatorContext(ex, job, seed));
 }
 
 Pose7 intendedStart(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed) {
-  return poseToArray(makePerson(ex, ex.scenario().haptic.human, job, seed)->initialTarget());
+  return poseToArray(makePerson(operatorContext(ex, job, seed), false)->initialTarget());
 }
 
 HapticTrialResult failedTrial(CueCondition condition, const std::string& what) {
