@@ -119,6 +119,7 @@ add_library(tov_study STATIC
   study/haptic_batch.cpp
   study/haptic_results.cpp
   study/haptic_study.cpp
+  study/batch_folder.cpp
   study/grasp_search.cpp
   study/placement_sweep.cpp
   study/experiments.cpp
@@ -140,6 +141,7 @@ add_library(tov_live STATIC
   live/live_device.cpp
   live/input_devices.cpp
   live/live_session.cpp
+  live/live_recorder.cpp
   live/live_window.cpp
 )
 target_link_libraries(tov_live PUBLIC tov_study PRIVATE glfw X11::X11)

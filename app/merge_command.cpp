@@ -1,11 +1,11 @@
-// `tovsim merge OUT SHARD...`: joins the shard folders of one haptic batch (study/haptic_study.hpp).
+// `tovsim merge OUT SHARD...`: joins the shard folders of one haptic batch (study/batch_folder.hpp).
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/command.hpp"
-#include "study/haptic_study.hpp"
+#include "study/batch_folder.hpp"
 
 namespace tov {
 
@@ -17,7 +17,7 @@ Command addMergeCommand(CLI::App& app) {
   cmd->add_option("shards", *shards, "the shard folders (tovsim run --shard K/N --out ...)")->required();
   return {cmd, [out, shards] {
             return guardedCommand([&] {
-              mergeStudies(*out, *shards);
+              mergeShards(*out, *shards);
               std::cerr << "merged " << shards->size() << " shards into " << *out << "\n";
               return kExitOk;
             });

@@ -12,6 +12,7 @@
 #include "config/scenario.hpp"
 #include "core/atomic_file.hpp"
 #include "live/input_devices.hpp"
+#include "live/live_recorder.hpp"
 #include "live/realtime_clock.hpp"
 #include "study/execution_batch.hpp"
 #include "study/haptic_results.hpp"
@@ -26,36 +27,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-/// Where the session writes its trials (the files of a batch of virtual operators).
-class LiveRecorder {
- public:
-  /// `joints`: the arm's, for the execution trace's columns.
-  LiveRecorder(std::string dir, int joints) : dir_(std::move(dir)), joints_(joints) {
-    if (!dir_.empty()) fs::create_directories(fs::path(dir_) / "jobs");
-  }
-  void record(int trial, HapticTrialResult& r, bool executes) {
-    records_.push_back(makeRecord({trial, r.condition}, r, executes));
-    if (dir_.empty()) return;
-    const std::string stem = std::to_string(trial) + "_" + conditionName(r.condition);
-    const fs::path out(dir_);
-    writeFileAtomic((out / ("trace_" + stem + ".csv")).string(), hapticTraceCsv(r.trace));
-    if (!r.execution_trace.empty())
-      writeFileAtomic((out / ("execution_" + stem + ".csv")).string(), traceCsv(r.execution_trace, joints_));
-    writeFileAtomic((out / "jobs" / (stem + ".json")).string(), recordJson(records_.back()).dump() + "\n");
-    writeFileAtomic((out / "trials.csv").string(), trialsCsv(records_));
-    writeFileAtomic((out / "summary.json").string(), hapticSummaryJson(records_).dump(2) + "\n");
-  }
-  void finish(const nlohmann::json& session) const {
-    if (!dir_.empty()) writeFileAtomic((fs::path(dir_) / "live.json").string(), session.dump(2) + "\n");
-  }
-  int count() const { return static_cast<int>(records_.size()); }
-
- private:
-  std::string dir_;
-  int joints_;
-  std::vector<TrialRecord> records_;
-};
 
 enum class Outcome { kClose, kExecute, kReset, kQuit, kTimeout };
 

@@ -1,11 +1,7 @@
-// A batch of haptic trials on disk (`tovsim run` with a haptic scenario, `tovsim merge`):
-//   OUT/batch.json                  what the batch is (scenario, seed, trials, conditions, shard)
-//   OUT/jobs/<k>_<condition>.json   one record per finished trial, written atomically
-//   OUT/trace_<k>_<condition>.csv   its haptic trace; execution_<k>_<condition>.csv
-//   OUT/trials.csv, OUT/summary.json  made from the records only (same bytes however it ran)
-//   OUT/timing.json                 wall time, threads, real-time factor of this run
-// A rerun into the same folder resumes: finished trials are loaded, not redone. A shard K/N runs
-// the trials k with k % N == K; merging the N shard folders gives the unsharded files.
+// A batch of haptic trials on disk (`tovsim run` with a haptic scenario): its folder's files are
+// study/batch_folder.hpp's. A rerun into the same folder resumes: finished trials are loaded, not
+// redone. A shard K/N runs the trials k with k % N == K; merging the N shard folders
+// (mergeShards) gives the unsharded files.
 #pragma once
 
 #include <cstdint>
@@ -50,9 +46,5 @@ std::vector<StudyOutcome> runStudies(const std::vector<StudyArgs>& studies, int 
 
 /// Parses "K/N" (0 <= K < N). Throws ConfigError naming `what`.
 void parseShard(const std::string& text, const std::string& what, int& index, int& count);
-
-/// Joins shard folders of one batch into `out_dir` (records, traces, trials.csv, summary.json).
-/// Throws ConfigError if they are not the shards of one batch or trials are missing.
-void mergeStudies(const std::string& out_dir, const std::vector<std::string>& shard_dirs);
 
 }  // namespace tov

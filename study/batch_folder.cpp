@@ -1,0 +1,232 @@
+#include "study/batch_folder.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include "config/yaml_strict.hpp"
+#include "core/atomic_file.hpp"
+#include "study/execution_batch.hpp"
+
+namespace tov {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kBatchFile = "batch.json";
+constexpr const char* kJobsFolder = "jobs";
+/// The prefixes of a trial's own files beside its record: its traces and its video.
+constexpr const char* kTracePrefix = "trace_";
+constexpr const char* kExecutionPrefix = "execution_";
+constexpr const char* kVideoPrefix = "trial_";
+
+nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(readFileBytes(p.string())); }
+
+void writeJsonFile(const fs::path& p, const nlohmann::json& j) { writeFileAtomic(p.string(), j.dump(2) + "\n"); }
+
+/// The batch description without the shard (what all shards of one batch share).
+nlohmann::json withoutShard(nlohmann::json j) {
+  j.erase("shard");
+  return j;
+}
+
+/// Job order: trial-major, conditions in the batch's order (`conditions`: batch.json's).
+void sortRecords(std::vector<TrialRecord>& records, const nlohmann::json& conditions) {
+  auto rank = [&](CueCondition c) {
+    for (size_t i = 0; i < conditions.size(); ++i)
+      if (conditions[i].get<std::string>() == conditionName(c)) return static_cast<int>(i);
+    return 99;
+  };
+  std::sort(records.begin(), records.end(), [&](const TrialRecord& a, const TrialRecord& b) {
+    return a.trial != b.trial ? a.trial < b.trial : rank(a.condition) < rank(b.condition);
+  });
+}
+
+/// A shard folder's batch.json and its shard K of N.
+struct Shard {
+  nlohmann::json batch;
+  int index = 0, count = 0;
+};
+
+/// Shard folder `dir`'s description (`out`: the merge's folder, which it must not be).
+Shard readShard(const std::string& dir, const fs::path& out) {
+  const fs::path batch_file = fs::path(dir) / kBatchFile;
+  if (!fs::exists(batch_file)) throw ConfigError(dir + ": no batch.json: not a batch folder");
+  if (fs::exists(out) && fs::equivalent(out, dir)) throw ConfigError(dir + ": merge into a new folder, not a shard's");
+  Shard s;
+  try {
+    s.batch = readJson(batch_file);
+    s.index = s.batch.at("shard").at(0).get<int>();
+    s.count = s.batch.at("shard").at(1).get<int>();
+    s.batch.at("trials").get<int>();
+    s.batch.at("conditions").size();
+  } catch (const std::exception&) {
+    throw ConfigError(batch_file.string() + ": unreadable or not a batch description");
+  }
+  return s;
+}
+
+/// Shard `s`'s records (each checked to be one of its trials), copied into out/jobs and appended
+/// to `records`; then its trials' files, copied into `out`.
+void mergeShard(const std::string& dir, const Shard& s, const fs::path& out, std::vector<TrialRecord>& records) {
+  const int trials = s.batch["trials"].get<int>();
+  if (fs::exists(fs::path(dir) / kJobsFolder))
+    for (const auto& entry : fs::directory_iterator(fs::path(dir) / kJobsFolder)) {
+      if (entry.path().extension() != ".json") continue;
+      TrialRecord rec;
+      try {
+        rec = recordFromJson(readJson(entry.path()));
+      } catch (const std::exception& e) {
+        throw ConfigError(entry.path().string() + ": " + e.what());
+      }
+      if (rec.trial < 0 || rec.trial >= trials || rec.trial % s.count != s.index)
+        throw ConfigError(entry.path().string() + ": trial " + std::to_string(rec.trial) +
+                          " does not belong to shard " + std::to_string(s.index) + "/" + std::to_string(s.count));
+      records.push_back(rec);
+      fs::create_directories(out / kJobsFolder);
+      fs::copy_file(entry.path(), out / kJobsFolder / entry.path().filename(), fs::copy_options::overwrite_existing);
+    }
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() &&
+        (name.rfind(kTracePrefix, 0) == 0 || name.rfind(kExecutionPrefix, 0) == 0 || name.rfind(kVideoPrefix, 0) == 0))
+      fs::copy_file(entry.path(), out / name, fs::copy_options::overwrite_existing);
+  }
+}
+
+/// The merged records, checked complete (`batch`: the shards' common description) and in job order.
+void checkAndSortMerged(std::vector<TrialRecord>& records, const nlohmann::json& batch) {
+  const int expected = batch["trials"].get<int>() * static_cast<int>(batch["conditions"].size());
+  if (static_cast<int>(records.size()) != expected)
+    throw ConfigError("merge: " + std::to_string(records.size()) + " of " + std::to_string(expected) +
+                      " trials finished; rerun the unfinished shards (they resume)");
+  sortRecords(records, batch["conditions"]);
+  for (size_t i = 1; i < records.size(); ++i)
+    if (records[i].trial == records[i - 1].trial && records[i].condition == records[i - 1].condition)
+      throw ConfigError("merge: trial " + std::to_string(records[i].trial) + " " + conditionName(records[i].condition) +
+                        " appears twice");
+}
+
+}  // namespace
+
+std::string readFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string BatchFolder::stem(const HapticJob& job) {
+  return std::to_string(job.trial) + "_" + conditionName(job.condition);
+}
+
+std::string BatchFolder::videoStem(const HapticJob& job) const { return dir_ + "/" + kVideoPrefix + stem(job); }
+
+void BatchFolder::create() const { fs::create_directories(fs::path(dir_) / kJobsFolder); }
+
+void BatchFolder::claim(const nlohmann::json& batch) const {
+  const fs::path out(dir_);
+  const fs::path batch_file = out / kBatchFile;
+  // A temporary hard-linked into place: link() fails if the name exists.
+  fs::create_directories(out);
+  const fs::path claim = out / (std::string(kBatchFile) + ".tmp." + std::to_string(::getpid()) + ".claim");
+  writeFileAtomic(claim.string(), batch.dump(2) + "\n");
+  const bool claimed = ::link(claim.c_str(), batch_file.c_str()) == 0;
+  const int link_error = errno;
+  fs::remove(claim);
+  if (claimed) return;
+  if (link_error != EEXIST)
+    throw std::runtime_error(batch_file.string() + ": cannot create (" + std::strerror(link_error) + ")");
+  nlohmann::json existing;
+  try {
+    existing = readJson(batch_file);
+  } catch (const std::exception&) {
+    throw ConfigError(batch_file.string() + ": unreadable; remove it or choose another --out");
+  }
+  if (existing != batch)
+    throw ConfigError(dir_ + " holds another batch (" + existing.dump() + "); choose another --out or remove it");
+}
+
+void BatchFolder::removeStaleTemporaries() const {
+  tov::removeStaleTemporaries(dir_);
+  tov::removeStaleTemporaries((fs::path(dir_) / kJobsFolder).string());
+}
+
+std::optional<TrialRecord> BatchFolder::finished(const HapticJob& job) const {
+  const fs::path f = fs::path(dir_) / kJobsFolder / (stem(job) + ".json");
+  if (!fs::exists(f)) return std::nullopt;
+  try {
+    return recordFromJson(readJson(f));
+  } catch (const std::exception&) {
+    return std::nullopt;  // cannot happen with atomic writes, but a disk can fill
+  }
+}
+
+void BatchFolder::writeTrial(const TrialRecord& record, const HapticTrialResult& result, int joints,
+                             bool traces) const {
+  const fs::path out(dir_);
+  const std::string s = stem({record.trial, record.condition});
+  if (traces) writeFileAtomic((out / (kTracePrefix + s + ".csv")).string(), hapticTraceCsv(result.trace));
+  if (traces && !result.execution_trace.empty())
+    writeFileAtomic((out / (kExecutionPrefix + s + ".csv")).string(), traceCsv(result.execution_trace, joints));
+  writeFileAtomic((out / kJobsFolder / (s + ".json")).string(), recordJson(record).dump() + "\n");
+}
+
+void BatchFolder::writeTables(const std::vector<TrialRecord>& records, const nlohmann::json& batch) const {
+  const fs::path out(dir_);
+  writeFileAtomic((out / "trials.csv").string(), trialsCsv(records));
+  nlohmann::json summary = hapticSummaryJson(records);
+  if (!batch.is_null()) {
+    summary["scenario"] = batch["name"];
+    summary["seed"] = batch["seed"];
+    summary["trials"] = batch["trials"];
+  }
+  writeJsonFile(out / "summary.json", summary);
+}
+
+void BatchFolder::writeTiming(const nlohmann::json& timing) const { writeJson("timing.json", timing); }
+
+void BatchFolder::writeJson(const std::string& name, const nlohmann::json& j) const {
+  writeJsonFile(fs::path(dir_) / name, j);
+}
+
+void mergeShards(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
+  if (shard_dirs.empty()) throw ConfigError("merge: no shard folders given");
+  if (fs::exists(fs::path(out_dir) / kBatchFile))
+    throw ConfigError(out_dir + " already holds a batch; merge into a new folder");
+  fs::create_directories(out_dir);
+  const fs::path out(out_dir);
+  nlohmann::json common;
+  int count = -1;
+  std::set<int> shards;
+  std::vector<TrialRecord> records;
+  for (const std::string& dir : shard_dirs) {
+    const Shard s = readShard(dir, out);
+    if (common.is_null())
+      common = withoutShard(s.batch);
+    else if (withoutShard(s.batch) != common)
+      throw ConfigError(dir + ": a shard of another batch");
+    if (count >= 0 && s.count != count) throw ConfigError(dir + ": shard count " + std::to_string(s.count) + " differs");
+    count = s.count;
+    if (!shards.insert(s.index).second)
+      throw ConfigError(dir + ": shard " + std::to_string(s.index) + " given twice");
+    mergeShard(dir, s, out, records);
+  }
+  if (static_cast<int>(shards.size()) != count)
+    throw ConfigError("merge: " + std::to_string(shards.size()) + " of " + std::to_string(count) + " shards given");
+  checkAndSortMerged(records, common);
+  nlohmann::json batch = common;
+  batch["shard"] = {0, 1};
+  writeJsonFile(out / kBatchFile, batch);
+  BatchFolder(out_dir).writeTables(records, batch);
+}
+
+}  // namespace tov
