@@ -214,10 +214,10 @@ void mergeShards(const std::string& out_dir, const std::vector<std::string>& sha
       common = withoutShard(s.batch);
     else if (withoutShard(s.batch) != common)
       throw ConfigError(dir + ": a shard of another batch");
-    if (count >= 0 && s.count != count) throw ConfigError(dir + ": shard count " + std::to_string(s.count) + " differs");
+    if (count >= 0 && s.count != count)
+      throw ConfigError(dir + ": shard count " + std::to_string(s.count) + " differs");
     count = s.count;
-    if (!shards.insert(s.index).second)
-      throw ConfigError(dir + ": shard " + std::to_string(s.index) + " given twice");
+    if (!shards.insert(s.index).second) throw ConfigError(dir + ": shard " + std::to_string(s.index) + " given twice");
     mergeShard(dir, s, out, records);
   }
   if (static_cast<int>(shards.size()) != count)

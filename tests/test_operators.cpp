@@ -1,7 +1,10 @@
 // Virtual operators without MuJoCo: the scripted reach against an ideal slave (the gripper moves
 // exactly by Lambda times the master twist), and the noise terms of the human one by one: reaction
-// delay, tremor band and amplitude, per-trial spread, and seeding.
+// delay, tremor band and amplitude, per-trial spread, and seeding; and the operator registry: every
+// entry builds the operator its name stands for, and names and kinds find their entries.
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,6 +14,7 @@
 #include "core/tov.hpp"
 #include "core/units.hpp"
 #include "operators/human_operator.hpp"
+#include "operators/operator_registry.hpp"
 
 namespace tov {
 namespace {
@@ -177,6 +181,90 @@ TEST(HumanOperator, YieldsToAPerceivedCueAndIgnoresOneBelowThreshold) {
     else
       EXPECT_GT(moved, 0.02);  // 2 cm/s per N for ~1.9 s, less the aim limit at 4.5 cm
   }
+}
+
+/// A trial's context on the box problem, with the noise-modelled person `human`.
+OperatorContext boxContext(const HumanParams& human, bool cues_on) {
+  OperatorContext c;
+  c.intended = intuitive();
+  c.admissibility = boxProblem();
+  c.coupling = Coupling{1.5, 1.0};
+  c.dt = kDt;
+  c.seed = 7;
+  c.cues_on = cues_on;
+  c.options = {&human, 4.0, 0.02};
+  return c;
+}
+
+/// The hand wrenches of `op` over `ticks` ticks of the ideal loop, from a start off the grasp, with
+/// a constant 1 N cue along x (above the person's threshold: a yielding person follows it).
+std::vector<double> wrenches(Operator& op, const OperatorContext& c, int ticks) {
+  IdealLoop loop;
+  loop.coupling = c.coupling;
+  loop.T_og = perturbGrasp(intuitive(), (Vec6() << 0.03, -0.02, 0.25, 0.05, -0.05, 0.2).finished());
+  Cue cue;
+  cue.wrench << 1.0, 0, 0, 0, 0, 0;
+  std::vector<double> all;
+  for (int k = 0; k < ticks; ++k) {
+    const Vec6 w = loop.step(op, &cue);
+    all.insert(all.end(), w.data(), w.data() + 6);
+  }
+  return all;
+}
+
+TEST(OperatorRegistry, EachEntryBuildsTheOperatorItsNameStandsFor) {
+  const HumanParams human;  // noisy, so that the seed and the yielding show
+  for (const bool cues_on : {false, true}) {
+    SCOPED_TRACE(cues_on ? "cues on" : "cues off");
+    const OperatorContext c = boxContext(human, cues_on);
+    HumanParams still = human, yielding = human;
+    still.yield.enabled = false;
+    yielding.yield.enabled = cues_on;
+    PassiveFollower passive(4.0, 0.02);
+    HumanOperator scripted(still, c.intended, c.admissibility, c.coupling, c.dt, c.seed);
+    HumanOperator person(yielding, c.intended, c.admissibility, c.coupling, c.dt, c.seed);
+    const std::vector<double> expected_passive = wrenches(passive, c, 3000);
+    const std::vector<double> expected_scripted = wrenches(scripted, c, 3000);
+    const std::vector<double> expected_human = wrenches(person, c, 3000);
+    // The references tell the kinds apart: the human yields to the cue where the scripted does not.
+    EXPECT_EQ(cues_on, expected_human != expected_scripted);
+    EXPECT_EQ(wrenches(*operatorEntry(OperatorKind::kPassive).make(c), c, 3000), expected_passive);
+    EXPECT_EQ(wrenches(*operatorEntry(OperatorKind::kScripted).make(c), c, 3000), expected_scripted);
+    EXPECT_EQ(wrenches(*operatorEntry(OperatorKind::kHuman).make(c), c, 3000), expected_human);
+    // The person aims where a batch's start_at_intended starts: the context's person, spread and all.
+    EXPECT_EQ(makePerson(c, false)->initialTarget().matrix(), scripted.initialTarget().matrix());
+  }
+}
+
+TEST(OperatorRegistry, EveryEntryBuildsAnOperatorThatRuns) {
+  const HumanParams human;
+  for (const OperatorEntry& e : kOperators)
+    for (const bool cues_on : {false, true}) {
+      SCOPED_TRACE(e.name);
+      const OperatorContext c = boxContext(human, cues_on);
+      const std::unique_ptr<Operator> op = e.make(c);
+      ASSERT_TRUE(op);
+      const std::vector<double> w = wrenches(*op, c, 500);
+      for (double x : w) ASSERT_TRUE(std::isfinite(x));
+      EXPECT_GE(op->state().phase, -1);
+    }
+}
+
+TEST(OperatorRegistry, NamesRoundTripAndEachKindFindsItsEntry) {
+  ASSERT_EQ(std::size(kOperatorKindNames), std::size(kOperators));
+  for (std::size_t i = 0; i < std::size(kOperators); ++i) {
+    const OperatorEntry& e = kOperators[i];
+    SCOPED_TRACE(e.name);
+    EXPECT_EQ(&operatorEntry(e.kind), &e);
+    EXPECT_EQ(static_cast<std::size_t>(e.kind), i);
+    const OperatorKind* back = valueIn(kOperatorKindNames, e.name);
+    ASSERT_NE(back, nullptr);
+    EXPECT_EQ(*back, e.kind);
+    EXPECT_STREQ(nameIn(kOperatorKindNames, e.kind), e.name);
+    EXPECT_NE(e.make, nullptr);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_STRNE(kOperators[j].name, e.name) << "a name twice";
+  }
+  EXPECT_THROW(operatorEntry(static_cast<OperatorKind>(std::size(kOperators))), std::invalid_argument);
 }
 
 }  // namespace

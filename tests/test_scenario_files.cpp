@@ -138,5 +138,16 @@ TEST(ShippedScenarios, EveryFileReadIsRecorded) {
                                                 test::sourcePath("scenarios/operators/noise_human.yaml")}));
 }
 
+TEST(ShippedScenarios, EveryOperatorsOptionsAreASectionOfTheHapticKeys) {
+  // The registry's options column names keys the scenario schema has (HapticScenario::Serialize).
+  const auto keys = keysOf("exp2_T1.yaml");
+  for (const OperatorEntry& e : kOperators) {
+    if (*e.options == '\0') continue;
+    const std::string prefix = std::string("haptic.") + e.options + ".";
+    const auto it = keys.lower_bound(prefix);
+    EXPECT_TRUE(it != keys.end() && it->first.rfind(prefix, 0) == 0) << e.name << ": no keys " << prefix << "*";
+  }
+}
+
 }  // namespace
 }  // namespace tov

@@ -1,5 +1,6 @@
 // Every scenario file loads and runs (a registry smoke test, in the manner of MJPC's): the TOV
-// evaluation of its grasp, and, shortened, its MuJoCo execution or haptic trial.
+// evaluation of its grasp, and, shortened, its MuJoCo execution or haptic trial. Likewise every
+// registered operator (operators/operator_registry.hpp), named in a scenario, runs a haptic trial.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -89,6 +90,33 @@ TEST_F(ScenarioSmoke, EditingABaseMakesADifferentBatch) {
   EXPECT_EQ(runStudy(args).resumed, 2);
   std::ofstream(base, std::ios::app) << "# an edit\n";
   EXPECT_THROW(runStudy(args), ConfigError);
+  fs::remove_all(dir);
+}
+
+TEST_F(ScenarioSmoke, EveryRegisteredOperatorRunsAHapticTrial) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("tov_operator_smoke_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const OperatorEntry& e : kOperators) {
+    SCOPED_TRACE(e.name);
+    // The name as a scenario spells it, through the loader.
+    const fs::path file = dir / (std::string(e.name) + ".yaml");
+    std::ofstream(file) << "base: " << test::sourcePath("scenarios/exp2_T1.yaml") << "\n"
+                        << "haptic:\n  operator: " << e.name << "\n  max_approach_time: 0.3\n  execute: false\n";
+    const Scenario sc = loadScenario(file.string());
+    ASSERT_EQ(sc.haptic.op, e.kind);
+    const ExecutionSetup ex = makeExecutionSetup(sc);
+    const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
+    for (CueCondition c : sc.haptic.conditions) {
+      const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, c}, 1);
+      const HapticTrialResult r = runHapticTrial(hapticTrialSetup(ex), ex.data.get(), cue_model, *op, c);
+      EXPECT_NEAR(r.approach_time, 0.3, 1e-9);
+      ASSERT_FALSE(r.trace.empty());
+      EXPECT_EQ(r.trace.back().operator_phase, op->state().phase);  // the trace shows this operator
+    }
+    expectNoDataWarnings(ex.data.get());
+  }
   fs::remove_all(dir);
 }
 
