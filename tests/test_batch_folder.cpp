@@ -221,7 +221,7 @@ TEST(BatchFolder, MergedShardsAreTheUnshardedFolder) {
   EXPECT_THROW(mergeShards((dir / "bad1").string(), {s0, s1}), ConfigError);
   EXPECT_THROW(mergeShards((dir / "bad2").string(), {s0, s1, s1}), ConfigError);
   EXPECT_THROW(mergeShards((dir / "merged").string(), {s0, s1, s2}), ConfigError);  // it holds a batch
-  writeBatch(BatchFolder((dir / "other").string()), 1, 3, 2);  // another seed's shard 1
+  writeBatch(BatchFolder((dir / "other").string()), 1, 3, 2);                       // another seed's shard 1
   EXPECT_THROW(mergeShards((dir / "bad3").string(), {s0, (dir / "other").string(), s2}), ConfigError);
   // A record in the wrong shard, or one missing: refused.
   fs::copy_file(dir / "shard1" / "jobs" / "1_guided.json", dir / "shard0" / "jobs" / "1_guided.json");
@@ -239,7 +239,8 @@ TEST(BatchFolder, AWriteThatFailsLeavesEveryFileAsItWas) {
   const auto before = tree(dir);
   // Tables and traces larger than the file size limit of a child process: each write fails.
   std::vector<TrialRecord> many;
-  for (int k = 0; k < 100; ++k) many.push_back(makeRecord({k, CueCondition::kGuided}, syntheticResult(k, CueCondition::kGuided), true));
+  for (int k = 0; k < 100; ++k)
+    many.push_back(makeRecord({k, CueCondition::kGuided}, syntheticResult(k, CueCondition::kGuided), true));
   const HapticTrialResult long_trace = syntheticResult(7, CueCondition::kGuided, 200);
   const TrialRecord rec = makeRecord({7, CueCondition::kGuided}, long_trace, true);
   const int limit = 4096;  // bytes; every file of the batch above is smaller
