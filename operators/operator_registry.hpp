@@ -2,7 +2,7 @@
 // tasks.cc: per operator its kind, its name, the `haptic:` key of its options and its factory.
 // The scenario's name table (kOperatorKindNames) is made from this table, so a name is written
 // once. A new operator is its own files (a subclass of operators/operator.hpp with a factory taking
-// the OperatorContext) plus its enumerator and its line in kOperators below.
+// the OperatorContext) plus three lines here: its header's include, its enumerator and its entry.
 #pragma once
 
 #include <cstddef>
