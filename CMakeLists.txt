@@ -64,6 +64,7 @@ target_link_libraries(tov_core PUBLIC Eigen3::Eigen)
 # ---- operators: virtual people at the master (core only, no MuJoCo). ----
 add_library(tov_operators STATIC
   operators/human_operator.cpp
+  operators/operator_registry.cpp
 )
 target_link_libraries(tov_operators PUBLIC tov_core)
 
@@ -118,6 +119,7 @@ add_library(tov_study STATIC
   study/haptic_batch.cpp
   study/haptic_results.cpp
   study/haptic_study.cpp
+  study/batch_folder.cpp
   study/grasp_search.cpp
   study/placement_sweep.cpp
   study/experiments.cpp
@@ -139,6 +141,7 @@ add_library(tov_live STATIC
   live/live_device.cpp
   live/input_devices.cpp
   live/live_session.cpp
+  live/live_recorder.cpp
   live/live_window.cpp
 )
 target_link_libraries(tov_live PUBLIC tov_study PRIVATE glfw X11::X11)
