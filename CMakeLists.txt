@@ -77,6 +77,8 @@ add_library(tov_sim STATIC
   sim/torque_effort.cpp
   sim/haptic_loop.cpp
   sim/haptic_trial.cpp
+  sim/haptic_trial_system.cpp
+  sim/trial_loop.cpp
 )
 target_link_libraries(tov_sim PUBLIC tov_core tov_operators mujoco::mujoco)
 

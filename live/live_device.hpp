@@ -1,7 +1,7 @@
 // A person's input device in a live session (`tovsim live --device`): either a real master whose
 // handle state the loop reads (a MasterSource: the UDP bridge), or an input that pushes the
 // simulated master handle with a hand wrench (an Operator: keyboard, mouse, SpaceMouse). Either
-// way it also gives the session's buttons (LiveButton bits).
+// way it also gives the session's buttons (LiveButton bits, each a trial's button: buttonBit).
 #pragma once
 
 #include <cstdint>
@@ -11,8 +11,24 @@
 #include "live/udp_bridge.hpp"
 #include "operators/master_source.hpp"
 #include "operators/operator.hpp"
+#include "sim/trial_button.hpp"
 
 namespace tov {
+
+/// The LiveButton bit (the wire's value) of a trial's button.
+constexpr std::uint32_t buttonBit(TrialButton button) {
+  switch (button) {
+    case TrialButton::kClose:
+      return kButtonClose;
+    case TrialButton::kExecute:
+      return kButtonExecute;
+    case TrialButton::kReset:
+      return kButtonReset;
+    case TrialButton::kQuit:
+      return kButtonQuit;
+  }
+  return 0;
+}
 
 class LiveDevice : public Operator {
  public:

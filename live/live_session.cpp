@@ -1,8 +1,11 @@
 #include "live/live_session.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -13,6 +16,8 @@
 #include "core/atomic_file.hpp"
 #include "live/input_devices.hpp"
 #include "live/realtime_clock.hpp"
+#include "sim/haptic_trial_system.hpp"
+#include "sim/trial_loop.hpp"
 #include "study/execution_batch.hpp"
 #include "study/haptic_results.hpp"
 #include "study/interrupt.hpp"
@@ -56,8 +61,6 @@ class LiveRecorder {
   int joints_;
   std::vector<TrialRecord> records_;
 };
-
-enum class Outcome { kClose, kExecute, kReset, kQuit, kTimeout };
 
 }  // namespace
 
@@ -108,145 +111,143 @@ LiveReport runLive(const LiveOptions& o, LiveDevice& device, LiveView* view, con
   return LiveSession(o).run(device, view, stop);
 }
 
-LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomic<bool>* stop) {
-  const LiveOptions& o = o_;
-  const ExecutionSetup& ex = *ex_;
-  const Scenario& sc = ex.scenario();
-  const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
-  const HapticTrialSetup setup = hapticTrialSetup(ex);
-  MjDataPtr data = makeData(ex.scene.model.get());
-  mjData* d = data.get();
-  HapticLoopConfig loop_cfg = conditionLoop(sc.haptic.loop, o.condition);
-  loop_cfg.duration = o.duration;
-  const double dt = 1.0 / loop_cfg.rate;
+namespace {
 
-  const bool realtime = o.realtime && requestRealTimePriority();
-  LiveRecorder recorder(o.record_dir, ex.scene.chain.dof());
-  RealTimeClock clock(dt);
-  const Clock::time_point session_start = Clock::now();
-  // A stop (SIGINT, SIGTERM, the window closed) ends the session as quit does; the duration ends an
-  // approach as a timeout.
-  auto stopped = [&] { return stopSignal() != 0 || (stop && stop->load()); };
-  auto timeUp = [&] { return secondsSince(session_start) > o.duration || stopped(); };
-  const Pose T_ro0 = ex.path->sample(0.0).T_ro;
-  std::uint32_t view_buttons = 0;
-  auto buttons = [&] {
-    if (view) view_buttons |= view->takeButtons();
-    const std::uint32_t b = device.buttons() | view_buttons;
-    view_buttons = 0;
-    return b;
-  };
-  const long publish_every = std::max(1L, std::lround(loop_cfg.rate / 60.0));
-  LiveHud hud;
-  hud.condition = conditionName(o.condition);
-  bool quit = false;
-  int trial = 0;
+/// A trial's buttons in the order the session presses them, the first one the trial takes winning:
+/// in the approach close and execute win over reset and quit; once closed, quit and reset win over
+/// execute.
+constexpr TrialButton kApproachButtons[] = {TrialButton::kExecute, TrialButton::kClose, TrialButton::kReset,
+                                            TrialButton::kQuit};
+constexpr TrialButton kClosedButtons[] = {TrialButton::kQuit, TrialButton::kReset, TrialButton::kExecute,
+                                          TrialButton::kClose};
 
-  while (!quit && recorder.count() < o.trials && !timeUp()) {
-    HapticTrialResult result;
-    result.condition = o.condition;
-    if (!startHapticTrial(setup, d, result)) throw ConfigError(sc.file + ": " + result.reason);
-    HapticLoop loop(ex.scene, d, *ex.path, cue_model, device, loop_cfg, setup.controller, &setup.admissibility,
-                    setup.cue_effort);
-    if (MasterSource* source = device.masterSource()) loop.setMasterSource(source);
-
-    // Wait for the device: the trial's clock starts at its first word.
-    hud.phase = "waiting";
-    if (!o.quiet && !device.ready()) std::cerr << "live: waiting for the device (" << device.name() << ")\n";
-    clock.restart();
-    long k = 0;
-    while (!device.ready() && !timeUp()) {
-      clock.wait();
-      device.poll();
-      if (view && ++k % publish_every == 0) view->publish(d, hud);
-    }
-    if (!device.ready()) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "%s: no valid packet from the device in %g s (--duration)", device.name().c_str(),
-                    o.duration);
-      throw std::runtime_error(buf);
-    }
-
-    // The approach, one haptic tick per deadline.
-    result.trace.reserve(
-        loop_cfg.trace_every > 0 ? static_cast<std::size_t>(o.duration * loop_cfg.rate / loop_cfg.trace_every) + 2 : 0);
-    hud.phase = "approach";
-    Outcome outcome = Outcome::kTimeout;
-    for (k = 0;; ++k) {
-      clock.wait();
-      device.poll();
-      loop.tick();
-      const std::uint32_t b = buttons();
-      if (loop_cfg.trace_every > 0 && k % loop_cfg.trace_every == 0) result.trace.push_back(loop.traceRow());
-      if (view && k % publish_every == 0) {
-        hud.t = loop.time();
-        hud.H = loop.tov().H;
-        hud.feasible = loop.tov().feasible;
-        hud.force = loop.cue().wrench.head<3>().norm();
-        hud.cue_force = loop.cue().wrench.head<3>();
-        hud.admissible = checkGrasp(setup.admissibility, loop.grasp()).admissible();
-        hud.tcp = (T_ro0 * loop.grasp()).translation();
-        hud.ticks = clock.ticks();
-        hud.missed = clock.missed();
-        view->publish(d, hud);
-      }
-      if (b & kButtonQuit || stopped()) outcome = Outcome::kQuit;
-      if (b & kButtonReset) outcome = Outcome::kReset;
-      if (b & kButtonClose) outcome = Outcome::kClose;
-      if (b & kButtonExecute) outcome = Outcome::kExecute;
-      if (outcome != Outcome::kTimeout || timeUp()) break;
-    }
-    if (outcome == Outcome::kQuit) break;  // an unfinished approach is not a trial
-    if (outcome == Outcome::kReset) {
-      // Wait for the button's release, so that one press abandons one trial.
-      while ((buttons() & kButtonReset) && !timeUp()) {
-        clock.wait();
-        device.idle(loop.time(), kFlagClosed);
-      }
-      continue;
-    }
-    endHapticApproach(loop, outcome != Outcome::kTimeout, result);
-    TovData tov(ex.scene.chain, setup.model);
-    VecQ q;
-    scoreHapticGrasp(setup, d, result, tov, q);
-    hud.phase = "closed";
-    hud.admissible = result.admissibility.admissible();
-
-    // Closed: wait for execute (unless given already), reset or quit.
-    while (outcome == Outcome::kClose && !timeUp()) {
-      clock.wait();
-      device.idle(loop.time(), kFlagClosed);
-      const std::uint32_t b = buttons();
-      if (b & kButtonExecute) outcome = Outcome::kExecute;
-      if (b & kButtonReset) outcome = Outcome::kReset;
-      if (b & kButtonQuit || stopped()) outcome = Outcome::kQuit;
-      if (view && ++k % publish_every == 0) view->publish(d, hud);
-    }
-    const bool execute = outcome == Outcome::kExecute;
-    if (execute && canExecute(result)) {
-      hud.phase = "executing";
-      // In a window the execution is paced to the wall clock (the person watches it); headless it
-      // runs at full speed.
-      const Clock::time_point exec_start = Clock::now();
-      const double t0 = result.approach_time;
-      executeHapticGrasp(setup, d, result, tov, q,
-                         view ? HapticObserver([&](const mjData* dd, double t, const Cue&) {
-                           hud.t = t;
-                           view->publish(dd, hud);
-                           std::this_thread::sleep_until(exec_start + std::chrono::duration_cast<Clock::duration>(
-                                                                          std::chrono::duration<double>(t - t0)));
-                         })
-                              : HapticObserver());
-      clock.restart();  // the execution ran off the tick grid
-    }
-    recorder.record(trial++, result, execute);
-    if (!o.quiet)
-      std::cerr << "live: trial " << trial - 1 << " " << conditionName(o.condition) << ": " << result.reason << ", H "
-                << (result.feasible ? std::to_string(result.H) : std::string("-")) << ", approach "
-                << result.approach_time << " s\n";
-    if (outcome == Outcome::kQuit) quit = true;
+/// What the session adds to the trial loop: the device before each step (polled; told idle while no
+/// haptic tick runs), its and the view's buttons after it, the session's time, and the view.
+class LiveHooks final : public TrialHooks {
+ public:
+  LiveHooks(const LiveOptions& o, LiveDevice& device, LiveView* view, const mjData* d, const RealTimeClock& clock,
+            const HapticTrialSetup& setup, const std::atomic<bool>* stop)
+      : o_(o),
+        device_(device),
+        view_(view),
+        d_(d),
+        clock_(clock),
+        admissibility_(setup.admissibility),
+        T_ro0_(setup.path.sample(0.0).T_ro),
+        publish_every_(std::max(1L, std::lround(setup.haptic.loop.rate / 60.0))),
+        stop_(stop) {
+    hud_.condition = conditionName(o.condition);
   }
 
+  void beforeStep(HapticTrial& trial) override;
+  void afterStep(HapticTrial& trial) override;
+  /// The view's observer: the execution's frames, paced to the wall clock (the person watches it).
+  void observe(const mjData* d, double t);
+
+  /// A stop (SIGINT, SIGTERM, the window closed) ends the session as quit does.
+  bool stopped() const { return stopSignal() != 0 || (stop_ && stop_->load()); }
+  /// The session's duration has passed, or a stop came.
+  bool timeUp() const { return secondsSince(start_) > o_.duration || stopped(); }
+  /// Quit was taken: the session ends with this trial.
+  bool quit() const { return quit_; }
+
+ private:
+  const LiveOptions& o_;
+  LiveDevice& device_;
+  LiveView* view_;
+  const mjData* d_;
+  const RealTimeClock& clock_;
+  const GraspAdmissibility& admissibility_;
+  const Pose T_ro0_;
+  const long publish_every_;  // steps between views (about 60 a second)
+  const std::atomic<bool>* stop_;
+  const Clock::time_point start_ = Clock::now();
+  LiveHud hud_;
+  long steps_ = 0;
+  bool quit_ = false;
+  bool releasing_ = false;  // a reset was taken: the next approach begins once it is released
+  bool executing_ = false;  // this step is the execution
+  Clock::time_point exec_start_{};
+  double exec_t0_ = 0.0;  // s, the trial's time at the execution's start
+
+  /// The device's buttons held now and the view's pressed since the last call (LiveButton bits).
+  std::uint32_t buttons() { return device_.buttons() | (view_ ? view_->takeButtons() : 0u); }
+  void press(HapticTrial& trial);
+  void publish(const HapticTrial& trial);
+};
+
+void LiveHooks::beforeStep(HapticTrial& trial) {
+  switch (trial.phase()) {
+    case HapticPhase::kWaiting:
+      // One press of reset abandons one approach: the next begins once the button is released.
+      releasing_ = releasing_ && (buttons() & kButtonReset);
+      if (releasing_) return device_.idle(trial.loop().time(), kFlagClosed);
+      device_.poll();
+      if (device_.ready()) trial.begin();  // the trial's clock starts at the device's first word
+      return;
+    case HapticPhase::kApproach:
+      return device_.poll();
+    case HapticPhase::kClosed:
+      return device_.idle(trial.loop().time(), kFlagClosed);
+    case HapticPhase::kExecuting:
+      hud_.phase = hapticPhaseName(HapticPhase::kExecuting);
+      executing_ = true;
+      exec_start_ = Clock::now();
+      exec_t0_ = trial.result().approach_time;
+      return;
+    case HapticPhase::kDone:
+      return;
+  }
+}
+
+void LiveHooks::afterStep(HapticTrial& trial) {
+  executing_ = false;
+  if (view_ && !trial.done() && steps_++ % publish_every_ == 0) publish(trial);
+  if (trial.phase() == HapticPhase::kApproach || trial.phase() == HapticPhase::kClosed) press(trial);
+  // The time ends an approach as a timeout (scored, not executed); an execution asked for goes ahead.
+  if (timeUp()) trial.expire();
+}
+
+void LiveHooks::press(HapticTrial& trial) {
+  const bool approach = trial.phase() == HapticPhase::kApproach;
+  const std::uint32_t held = buttons() | (stopped() ? kButtonQuit : 0u);
+  for (TrialButton b : approach ? kApproachButtons : kClosedButtons) {
+    if (!(held & buttonBit(b)) || !trial.press(b)) continue;
+    quit_ = b == TrialButton::kQuit;
+    releasing_ = approach && b == TrialButton::kReset;
+    return;
+  }
+}
+
+void LiveHooks::publish(const HapticTrial& trial) {
+  hud_.phase = hapticPhaseName(trial.phase());
+  if (trial.phase() == HapticPhase::kApproach) {
+    const HapticLoop& loop = trial.loop();
+    hud_.t = loop.time();
+    hud_.H = loop.tov().H;
+    hud_.feasible = loop.tov().feasible;
+    hud_.force = loop.cue().wrench.head<3>().norm();
+    hud_.cue_force = loop.cue().wrench.head<3>();
+    hud_.admissible = checkGrasp(admissibility_, loop.grasp()).admissible();
+    hud_.tcp = (T_ro0_ * loop.grasp()).translation();
+  }
+  if (trial.phase() == HapticPhase::kClosed) hud_.admissible = trial.result().admissibility.admissible();
+  hud_.ticks = clock_.ticks();
+  hud_.missed = clock_.missed();
+  view_->publish(d_, hud_);
+}
+
+void LiveHooks::observe(const mjData* d, double t) {
+  if (!executing_) return;
+  hud_.t = t;
+  view_->publish(d, hud_);
+  std::this_thread::sleep_until(
+      exec_start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t - exec_t0_)));
+}
+
+/// The session's report, also written to live.json.
+LiveReport sessionReport(const LiveOptions& o, const RealTimeClock& clock, LiveRecorder& recorder, bool realtime,
+                         const LiveDevice& device, double rate) {
   LiveReport report;
   report.ticks = clock.ticks();
   report.missed = clock.missed();
@@ -259,7 +260,7 @@ LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomi
   recorder.finish({{"scenario", fs::absolute(o.scenario).lexically_normal().string()},
                    {"device", o.device},
                    {"condition", conditionName(o.condition)},
-                   {"rate_hz", loop_cfg.rate},
+                   {"rate_hz", rate},
                    {"ticks", report.ticks},
                    {"missed", report.missed},
                    {"missed_percent", report.missed_percent},
@@ -269,6 +270,54 @@ LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomi
                    {"trials", report.trials},
                    {"device_report", report.device}});
   return report;
+}
+
+std::string silentDevice(const LiveDevice& device, double duration) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s: no valid packet from the device in %g s (--duration)", device.name().c_str(),
+                duration);
+  return buf;
+}
+
+}  // namespace
+
+LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomic<bool>* stop) {
+  const ExecutionSetup& ex = *ex_;
+  const Scenario& sc = ex.scenario();
+  const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
+  const HapticTrialSetup setup = hapticTrialSetup(ex);
+  MjDataPtr data = makeData(ex.scene.model.get());
+  const double rate = sc.haptic.loop.rate;
+
+  const bool realtime = o_.realtime && requestRealTimePriority();
+  LiveRecorder recorder(o_.record_dir, ex.scene.chain.dof());
+  RealTimeClock clock(1.0 / rate);
+  LiveHooks hooks(o_, device, view, data.get(), clock, setup, stop);
+  HapticTrialOptions options;
+  options.master = device.masterSource();
+  options.max_approach_time = o_.duration;  // the session's time (expire) ends it first
+  options.await_execute = true;
+  if (view) options.observer = [&hooks](const mjData* d, double t, const Cue&) { hooks.observe(d, t); };
+
+  while (!hooks.quit() && recorder.count() < o_.trials && !hooks.timeUp()) {
+    HapticTrial trial(setup, data.get(), cue_model, device, o_.condition, options);
+    if (!o_.quiet && !trial.done() && !device.ready())
+      std::cerr << "live: waiting for the device (" << device.name() << ")\n";
+    clock.restart();
+    runTrialLoop(trial, clock, hooks);
+    if (trial.error()) std::rethrow_exception(trial.error());
+    HapticTrialResult result = trial.takeResult();
+    if (result.outcome == TrialOutcome::kStartUnreachable) throw ConfigError(sc.file + ": " + result.reason);
+    if (!device.ready()) throw std::runtime_error(silentDevice(device, o_.duration));
+    if (result.outcome == TrialOutcome::kAbandoned) break;  // an unfinished approach is not a trial
+    const int k = recorder.count();
+    recorder.record(k, result, result.outcome == TrialOutcome::kExecuted || result.outcome == TrialOutcome::kRefused);
+    if (!o_.quiet)
+      std::cerr << "live: trial " << k << " " << conditionName(o_.condition) << ": " << result.reason << ", H "
+                << (result.feasible ? std::to_string(result.H) : std::string("-")) << ", approach "
+                << result.approach_time << " s\n";
+  }
+  return sessionReport(o_, clock, recorder, realtime, device, rate);
 }
 
 }  // namespace tov

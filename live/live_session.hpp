@@ -5,11 +5,11 @@
 // execution_<k>_<condition>.csv, jobs/<k>_<condition>.json, trials.csv and summary.json, plus
 // live.json (the session: device, ticks, missed deadlines).
 //
-// A trial: reset to the scenario's start; wait for the device (a UDP master's first packet: the
+// A trial (sim/haptic_trial_system.hpp, on the trial loop of sim/trial_loop.hpp with the wall
+// clock): reset to the scenario's start; wait for the device (a UDP master's first packet: the
 // trial's t = 0); the approach until the person presses close (or execute), or the session's
 // duration passes; the grasp is scored; execute runs the post-grasp path (at full speed headless, on
-// the wall clock in a window), reset
-// abandons it, quit ends the session; then the next trial.
+// the wall clock in a window), reset abandons it, quit ends the session; then the next trial.
 #pragma once
 
 #include <atomic>
@@ -44,7 +44,7 @@ struct LiveHud {
   bool feasible = false;
   double force = 0.0;  ///< N, |f| of the cue
   bool admissible = false;
-  const char* phase = "";                             ///< waiting | approach | closed | executing
+  const char* phase = "";                             ///< the trial's (hapticPhaseName)
   Vec3 tcp = Vec3::Zero(), cue_force = Vec3::Zero();  ///< world frame (m, N)
   long ticks = 0, missed = 0;
 };

@@ -1,5 +1,5 @@
 // Fixed-rate ticks on the steady clock: sleep until each tick's deadline, count the ticks whose
-// work ran past the next deadline (missed), and report them.
+// work ran past the next deadline (missed), and report them: the clock of `tovsim live`'s trial loop.
 #pragma once
 
 #include <algorithm>
@@ -7,6 +7,8 @@
 #include <thread>
 
 #include <sched.h>
+
+#include "sim/trial_loop.hpp"
 
 namespace tov {
 
@@ -19,7 +21,7 @@ inline bool requestRealTimePriority(int priority = 20) {
   return sched_setscheduler(0, SCHED_FIFO, &p) == 0;
 }
 
-class RealTimeClock {
+class RealTimeClock final : public TickClock {
  public:
   using Clock = std::chrono::steady_clock;
 
@@ -36,7 +38,7 @@ class RealTimeClock {
   /// Ends the previous tick (counting it missed if its work ran past this tick's deadline) and
   /// sleeps until this tick's deadline. A late tick is not skipped: the following ones catch up, so
   /// that the loop's time stays on the wall clock.
-  void wait() {
+  void wait() override {
     if (running_) {
       const Clock::time_point now = Clock::now();
       const auto late = now - (next_ + period_);

@@ -183,37 +183,4 @@ HapticTraceRow HapticLoop::traceRow() {
   return row;
 }
 
-bool HapticLoop::runUntil(const std::function<bool()>& stop, std::vector<HapticTraceRow>* trace,
-                          const std::function<void()>& on_step) {
-  const long ticks = std::lround(cfg_.duration * cfg_.rate);
-  for (long k = 0; k < ticks; ++k) {
-    tick();
-    const bool stopped = stop && stop();
-    if (trace && cfg_.trace_every > 0 && k % cfg_.trace_every == 0) trace->push_back(traceRow());
-    if (on_step && (k + 1) % ticks_per_step_ == 0) on_step();
-    if (stopped) return true;
-  }
-  return false;
-}
-
-HapticLoopResult runHapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
-                               Operator& op, const HapticLoopConfig& cfg,
-                               const SlaveControllerConfig& controller_config, const GraspAdmissibility* admissibility,
-                               const EffortModel* effort) {
-  HapticLoop loop(scene, d, path, tov_model, op, cfg, controller_config, admissibility, effort);
-  HapticLoopResult result;
-  loop.runUntil(
-      [&] {
-        if (!loop.tov().feasible) ++result.infeasible_ticks;
-        return false;
-      },
-      &result.trace);
-  mj_forward(scene.model.get(), d);
-  const VecQ q = armQ(scene, d);
-  ChainData cd(scene.chain);
-  forwardKinematics(scene.chain, cd, q);
-  result.T_og_final = path.sample(0.0).T_ro.inverse() * cd.T_w_tcp;
-  return result;
-}
-
 }  // namespace tov

@@ -4,9 +4,7 @@
 // under the operator's hand and the cue; the grasp chosen is the relative pose at the end.
 #pragma once
 
-#include <functional>
 #include <optional>
-#include <vector>
 
 #include "core/cue_law.hpp"
 #include "core/cue_objective.hpp"
@@ -75,12 +73,6 @@ struct HapticTraceRow {
   int operator_phase = -1;
 };
 
-struct HapticLoopResult {
-  std::vector<HapticTraceRow> trace;
-  Pose T_og_final = Pose::Identity();
-  int infeasible_ticks = 0;
-};
-
 /// The loop, one haptic tick at a time. All workspaces are allocated at construction; tick()
 /// allocates nothing.
 class HapticLoop {
@@ -99,13 +91,6 @@ class HapticLoop {
   /// config.cue_rate, when an evaluation is due); without cues, never (see traceRow).
   void tick();
 
-  /// Ticks until config.duration has passed, or until `stop` (if given), asked right after each
-  /// tick, says so; returns whether it did. After tick k (from 0) a trace row goes to `trace`
-  /// (if given) when k % config.trace_every == 0, and `on_step` (if given) is called after each
-  /// MuJoCo step. The one loop of every haptic run.
-  bool runUntil(const std::function<bool()>& stop, std::vector<HapticTraceRow>* trace,
-                const std::function<void()>& on_step = {});
-
   /// Takes the master's state from `source` (a real device; null: the simulated master device, the
   /// default) from the next tick on. With a source, the operator's handWrench is not called (the
   /// person's hand acts on the real handle); its state() still says when to close. `source` must
@@ -116,6 +101,10 @@ class HapticLoop {
   void setProfile(TrialProfile* profile) { profile_ = profile; }
 
   double time() const { return k_ * dt_; }
+  /// Ticks so far.
+  long ticks() const { return k_; }
+  /// Whether the last tick ran a MuJoCo step.
+  bool stepped() const { return k_ > 0 && k_ % ticks_per_step_ == 0; }
   const HapticLoopConfig& config() const { return cfg_; }
   const MasterDeviceState& master() const { return master_; }
   /// The cue's TOV at the slave's pose of the last evaluation (tick() or traceRow()).
@@ -177,12 +166,5 @@ class HapticLoop {
   void simulateMaster();  // the operator's hand wrench and the master device model (eq. 17)
   void stepSlave();       // the tick's end: MuJoCo when a step is due
 };
-
-/// Runs the loop from the arm's current state in `d` (the gripper near the object, its pose
-/// relative to T_ro(0) being the current grasp). The TOV model must be for the same path.
-HapticLoopResult runHapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
-                               Operator& op, const HapticLoopConfig& config,
-                               const SlaveControllerConfig& controller_config,
-                               const GraspAdmissibility* admissibility = nullptr, const EffortModel* effort = nullptr);
 
 }  // namespace tov

@@ -89,8 +89,36 @@ struct HapticScenario {
   }
 };
 
+/// How a trial ended (HapticTrial; the record's status follows from it, study/haptic_results.cpp).
+enum class TrialOutcome {
+  /// The chosen grasp was executed (execution.arrived says whether the object arrived).
+  kExecuted,
+  /// The chosen grasp was scored and not executed, as asked: haptic.execute false, or (live) reset
+  /// or quit once closed.
+  kScored,
+  /// Execution was asked and refused: the grasp inadmissible or infeasible, or refused by the
+  /// execution itself (execution.refused).
+  kRefused,
+  /// The time ran out (HapticTrial::expire: live's session) before execution was asked; scored.
+  kTimedOut,
+  /// Quit in the approach, or the time ran out before it began: no grasp. A trial still running
+  /// reads so too.
+  kAbandoned,
+  /// The start grasp is out of reach (reason says so): nothing ran.
+  kStartUnreachable,
+  /// The trial threw: only condition and reason ("error: <what>") are set.
+  kError,
+};
+inline constexpr Named<TrialOutcome> kTrialOutcomeNames[] = {
+    {TrialOutcome::kExecuted, "executed"},   {TrialOutcome::kScored, "scored"},
+    {TrialOutcome::kRefused, "refused"},     {TrialOutcome::kTimedOut, "timed_out"},
+    {TrialOutcome::kAbandoned, "abandoned"}, {TrialOutcome::kStartUnreachable, "start_unreachable"},
+    {TrialOutcome::kError, "error"}};
+inline const char* trialOutcomeName(TrialOutcome o) { return nameIn(kTrialOutcomeNames, o); }
+
 struct HapticTrialResult {
   CueCondition condition = CueCondition::kGuided;
+  TrialOutcome outcome = TrialOutcome::kAbandoned;
   Pose T_og = Pose::Identity();  ///< the chosen grasp (TCP relative to T_ro(0)) at closing
   double approach_time = 0.0;    ///< s from the start to closing
   bool operator_closed = false;  ///< the operator settled (else the approach timed out)
@@ -131,28 +159,20 @@ struct HapticTrialSetup {
   const EffortModel* cue_effort = nullptr;
 };
 
-/// Runs one trial in `d` (a data of setup.scene.model) with `op`. `cue_model` is the TOV model
-/// of the cue (the scenario's haptic cue_tov). `profile`, if given, receives the per-phase wall
-/// times.
+/// Whether the scored grasp can be executed (admissible and feasible).
+bool canExecute(const HapticTrialResult& result);
+
+/// A trial that could not run: outcome error, reason "error: <what>", nothing else set.
+HapticTrialResult failedTrial(CueCondition condition, const std::string& what);
+
+/// Runs one trial in `d` (a data of setup.scene.model) with `op`: a HapticTrial
+/// (sim/haptic_trial_system.hpp) on the simulated clock, closed when the operator settles (its
+/// state's wants_to_close) or the approach times out, then executed as haptic.execute says.
+/// `cue_model` is the TOV model of the cue (the scenario's haptic cue_tov). `observer` is called at
+/// every MuJoCo step; `profile`, if given, receives the per-phase wall times. A trial that throws a
+/// std::exception returns failedTrial.
 HapticTrialResult runHapticTrial(const HapticTrialSetup& setup, mjData* d, const TovModel& cue_model, Operator& op,
                                  CueCondition condition, const HapticObserver& observer = nullptr,
                                  TrialProfile* profile = nullptr);
-
-/// The phases of runHapticTrial, for a loop run elsewhere (a person at a real master, live/):
-/// step 1, resets `d` to the trial's start (false, with result.reason, if the start grasp is out
-/// of reach);
-bool startHapticTrial(const HapticTrialSetup& setup, mjData* d, HapticTrialResult& result);
-/// step 2's end, after the loop ran: whether the operator closed, the approach time, the cue
-/// counts and (with traces on) the trace row of the state at closing;
-void endHapticApproach(HapticLoop& loop, bool closed, HapticTrialResult& result);
-/// step 3, the chosen grasp as the arm holds it now (result.T_og, admissibility, H, effort, reason),
-/// leaving its TOV in `tov` (a data of setup.model) and the arm's configuration in `q`;
-void scoreHapticGrasp(const HapticTrialSetup& setup, mjData* d, HapticTrialResult& result, TovData& tov, VecQ& q);
-/// whether the scored grasp can be executed (admissible and feasible);
-bool canExecute(const HapticTrialResult& result);
-/// step 4, close the gripper and execute the post-grasp path from the current state (tov, q: from
-/// scoreHapticGrasp). Sets result.execution, executed, reason.
-void executeHapticGrasp(const HapticTrialSetup& setup, mjData* d, HapticTrialResult& result, TovData& tov,
-                        const VecQ& q, const HapticObserver& observer = nullptr, TrialProfile* profile = nullptr);
 
 }  // namespace tov

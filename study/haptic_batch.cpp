@@ -42,13 +42,6 @@ Pose7 intendedStart(const ExecutionSetup& ex, const HapticJob& job, std::uint64_
   return poseToArray(makePerson(ex, ex.scenario().haptic.human, job, seed)->initialTarget());
 }
 
-HapticTrialResult failedTrial(CueCondition condition, const std::string& what) {
-  HapticTrialResult r;
-  r.condition = condition;
-  r.reason = "error: " + what;
-  return r;
-}
-
 HapticTrialResult runHapticJob(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, const HapticJob& job,
                                std::uint64_t seed, const HapticObserver& observer) {
   try {

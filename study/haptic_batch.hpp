@@ -30,10 +30,8 @@ std::unique_ptr<Operator> makeOperator(const ExecutionSetup& ex, const HapticJob
 /// of a scenario with haptic.start_at_intended.
 Pose7 intendedStart(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed);
 
-/// A trial that could not run: reason "error: <what>".
-HapticTrialResult failedTrial(CueCondition condition, const std::string& what);
-
-/// One job with its own operator; a trial that throws becomes failedTrial (the batch goes on).
+/// One job with its own operator; a trial that throws, or whose operator or start cannot be made,
+/// becomes failedTrial (sim/haptic_trial.hpp; the batch goes on).
 HapticTrialResult runHapticJob(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, const HapticJob& job,
                                std::uint64_t seed, const HapticObserver& observer = nullptr);
 

@@ -112,6 +112,29 @@ Stats stats(const std::vector<double>& v) {
   return s;
 }
 
+namespace {
+
+/// TrialRecord::status from how the trial ended: a trial that chose a grasp is ok if it was to be
+/// executed (`executes`) and was executed and arrived, or else if the grasp could be executed.
+const char* recordStatus(const HapticTrialResult& r, bool executes) {
+  switch (r.outcome) {
+    case TrialOutcome::kError:
+      return "error";
+    case TrialOutcome::kStartUnreachable:
+    case TrialOutcome::kAbandoned:
+      return "failed";  // no grasp was chosen
+    case TrialOutcome::kExecuted:
+    case TrialOutcome::kScored:
+    case TrialOutcome::kRefused:
+    case TrialOutcome::kTimedOut:
+      break;
+  }
+  const bool ok = executes ? (r.executed && r.execution.arrived) : canExecute(r);
+  return ok ? "ok" : "failed";
+}
+
+}  // namespace
+
 TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& r, bool executes) {
   const ExecutionResult& e = r.execution;
   TrialRecord rec;
@@ -139,9 +162,7 @@ TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& r, bool ex
   rec.effort_valid = r.effort_valid;
   rec.effort = r.effort;
   rec.effort_measured = e.effort_measured;
-  const bool error = r.reason.rfind("error:", 0) == 0;
-  const bool ok = executes ? (r.executed && e.arrived) : (rec.admissible && r.feasible);
-  rec.status = error ? "error" : ok ? "ok" : "failed";
+  rec.status = recordStatus(r, executes);
   return rec;
 }
 

@@ -2,6 +2,7 @@
 // the slave follows in MuJoCo; H falls monotonically and the joint-velocity integral with it.
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,27 @@ namespace tov {
 namespace {
 
 class PassiveFollowerLoop : public test::MujocoTest {};
+
+struct HapticLoopResult {
+  std::vector<HapticTraceRow> trace;
+  int infeasible_ticks = 0;
+};
+
+/// The loop for config.duration from the arm's current state in `d`: a trace row after every
+/// trace_every-th tick from the first, and the ticks whose cue TOV was infeasible.
+HapticLoopResult runHapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model,
+                               Operator& op, const HapticLoopConfig& cfg,
+                               const SlaveControllerConfig& controller_config) {
+  HapticLoop loop(scene, d, path, tov_model, op, cfg, controller_config);
+  HapticLoopResult result;
+  const long ticks = std::lround(cfg.duration * cfg.rate);
+  for (long k = 0; k < ticks; ++k) {
+    loop.tick();
+    if (!loop.tov().feasible) ++result.infeasible_ticks;
+    if (cfg.trace_every > 0 && k % cfg.trace_every == 0) result.trace.push_back(loop.traceRow());
+  }
+  return result;
+}
 
 TEST_F(PassiveFollowerLoop, HFallsMonotonicallyFromFiveStartingGrasps) {
   Scenario sc = loadScenario(test::sourcePath("scenarios/execute_T1.yaml"));
