@@ -58,8 +58,8 @@ class HapticTrial {
   /// `op` the operator (with options.master, only its state() is read). All of them outlive the
   /// trial. A std::exception thrown in the trial (here or in any member below) ends it with outcome
   /// error (failedTrial) and is kept in error().
-  HapticTrial(const HapticTrialSetup& setup, mjData* d, const TovModel& cue_model, Operator& op,
-              CueCondition condition, HapticTrialOptions options = {});
+  HapticTrial(const HapticTrialSetup& setup, mjData* d, const TovModel& cue_model, Operator& op, CueCondition condition,
+              HapticTrialOptions options = {});
   HapticTrial(const HapticTrial&) = delete;
   HapticTrial& operator=(const HapticTrial&) = delete;
 

@@ -199,7 +199,7 @@ TEST_F(SteppedTrial, QuitEndsWithoutATrial) {
   const HapticTrialResult& r = trial.result();
   EXPECT_EQ(r.outcome, TrialOutcome::kAbandoned);
   EXPECT_FALSE(r.operator_closed);
-  EXPECT_EQ(r.approach_time, 0.0);                             // no approach ended
+  EXPECT_EQ(r.approach_time, 0.0);                            // no approach ended
   EXPECT_EQ(r.admissibility.fault, GraspFault::kNotChecked);  // no grasp scored
   EXPECT_TRUE(r.reason.empty());
   EXPECT_FALSE(trial.press(TrialButton::kExecute));
@@ -212,9 +212,8 @@ TEST_F(SteppedTrial, QuitEndsWithoutATrial) {
 TEST_F(SteppedTrial, TheApproachTimesOutAfterItsTicksWithTheOperatorNotClosed) {
   HapticScenario h = ex_.scenario().haptic;
   h.execute = false;
-  const HapticTrialSetup s{setup_.scene,      setup_.path,          setup_.model,  setup_.seed_q,    h,
-                           setup_.execution,  setup_.controller,    setup_.admissibility, setup_.effort,
-                           setup_.cue_effort};
+  const HapticTrialSetup s{setup_.scene,     setup_.path,       setup_.model,         setup_.seed_q, h,
+                           setup_.execution, setup_.controller, setup_.admissibility, setup_.effort, setup_.cue_effort};
   PassiveFollower follower;
   HapticTrialOptions options;
   options.max_approach_time = 0.1;  // s: 100 ticks at 1 kHz

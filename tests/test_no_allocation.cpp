@@ -18,6 +18,7 @@
 #include "live/udp_bridge.hpp"
 #include "mujoco_test.hpp"
 #include "sim/haptic_loop.hpp"
+#include "sim/trial_loop.hpp"
 #include "study/grasp_search.hpp"
 #include "study/haptic_batch.hpp"
 
@@ -245,6 +246,40 @@ TEST_F(NoAllocationHaptic, GuidedHumanTickAllocatesNothing) {
     EXPECT_GT(cue_ticks, 1000) << name << ": the cue was on for too few ticks to test its path";
     EXPECT_GE(op->state().phase, kSettle) << name;
   }
+}
+
+/// Counts the heap allocations of the approach's steps 2..`steps` on the trial loop, then quits.
+class CountApproachAllocations final : public TrialHooks {
+ public:
+  explicit CountApproachAllocations(long steps) : steps_(steps) {}
+  void afterStep(HapticTrial& trial) override {
+    if (++k_ == 1) before_ = g_allocations.load();
+    if (k_ < steps_) return;
+    allocations = g_allocations.load() - before_;
+    trace_rows = static_cast<long>(trial.result().trace.size());
+    trial.press(TrialButton::kQuit);
+  }
+  long allocations = -1, trace_rows = 0;
+
+ private:
+  long steps_, k_ = 0, before_ = 0;
+};
+
+TEST_F(NoAllocationHaptic, TheTrialLoopsApproachAllocatesNothing) {
+  // A guided passive follower from the home pose: the trial's steps on the loop (a tick, the
+  // trace rows in the room reserved at begin, the hooks) allocate nothing.
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(test::sourcePath("scenarios/exp2_T1.yaml")));
+  const TovModel cue_model = makeTovModel(*ex.path, ex.scenario().haptic.cue_tov);
+  const HapticTrialSetup setup = hapticTrialSetup(ex);
+  PassiveFollower follower;
+  HapticTrial trial(setup, ex.data.get(), cue_model, follower, CueCondition::kGuided);
+  trial.begin();
+  SimulatedClock clock;
+  CountApproachAllocations hooks(2001);
+  runTrialLoop(trial, clock, hooks);
+  EXPECT_EQ(hooks.allocations, 0) << "heap allocations during 2000 steps of the approach";
+  EXPECT_EQ(hooks.trace_rows, 2001 / ex.scenario().haptic.loop.trace_every + 1);
+  EXPECT_EQ(trial.result().outcome, TrialOutcome::kAbandoned);
 }
 
 TEST(NoAllocationCounter, CountsAllocations) {
