@@ -75,8 +75,8 @@ class HapticTrial {
   /// executing, or done refused if the grasp cannot be executed); reset and quit end it scored.
   /// Waiting: quit abandons. Otherwise nothing.
   bool press(TrialButton button);
-  /// The time is up: a waiting trial is abandoned, an approach ends (not closed) and is scored, and
-  /// either ends timed out. An execution asked for goes ahead.
+  /// The time is up. Waiting, the trial is abandoned; in the approach it ends (not closed), is scored
+  /// and ends timed out, as a closed trial does. An execution asked for goes ahead.
   void expire();
 
   HapticPhase phase() const { return phase_; }
