@@ -121,6 +121,13 @@ add_library(tov_study STATIC
   study/grasp_search.cpp
   study/placement_sweep.cpp
   study/experiments.cpp
+  study/experiment_paper.cpp
+  study/experiment_intuitive.cpp
+  study/experiment_execution.cpp
+  study/experiment_planar.cpp
+  study/experiment_exp1.cpp
+  study/experiment_scene.cpp
+  study/experiment_batches.cpp
   study/reproduce.cpp
 )
 target_compile_definitions(tov_study PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")

@@ -24,7 +24,7 @@ import plot_sweep  # noqa: E402
 
 PATHS = ["T1", "T2", "T3"]
 COLOURS = {"unguided": "#4c72b0", "guided": "#dd8452"}
-PAPER = {"T1": (40, 25), "T2": (87, 63), "T3": (0, 0)}
+NUMBER_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
 
 
 def rows(path):
@@ -413,6 +413,25 @@ def fmt(v, digits=1):
     return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
 
 
+def spelled(n):
+    """A small count in words, as the report's prose writes it."""
+    return NUMBER_WORDS[n] if 0 <= n < len(NUMBER_WORDS) else str(n)
+
+
+def paper(s):
+    """The paper's experiment 2 per path, as tovsim writes it into summary.json (exp2.<path>.paper):
+    the H and mean joint speed reductions, the trials per condition, a note where it gives no number."""
+    return {path: s["exp2"][path]["paper"] for path in PATHS}
+
+
+def paper_numbers(p, note_each=False):
+    """'H / joint speed' of the paper's reductions on one path, or its note in their place (once, or
+    for each of the two with `note_each`)."""
+    if "note" in p:
+        return f"{p['note']} / {p['note']}" if note_each else p["note"]
+    return f"{p['H_reduction_pct']} / {p['jointvel_reduction_pct']}"
+
+
 def study_against_paper(out, s):
     """The larger study's reductions with 95 % CIs against the paper and the best achievable."""
     L = ["### The study against the paper\n",
@@ -423,12 +442,12 @@ def study_against_paper(out, s):
         r = reduction_ci(out, "study", path)
         cis[path] = r
         o = s.get("optimum", {}).get(path)
-        best = f"{fmt(o['H_reduction_pct'])} / {fmt(o['jointvel_reduction_pct'])}" if o else "n/a"
-        paper = "about 0 / about 0" if path == "T3" else f"{PAPER[path][0]} / {PAPER[path][1]}"
+        best = f"{fmt(o['reduction_H_pct'])} / {fmt(o['reduction_jvi_pct'])}" if o else "n/a"
+        theirs = paper_numbers(paper(s)[path], note_each=True)
         ue = r["unguided_executable"]
         sig = "n/a" if ue["sigma_min"] is None else " / ".join(f"{v:.3f}" for v in ue["sigma_min"])
         L.append(f"| {path} | {fmt(r['H']['pct'])} ({fmt(r['H']['ci95'][0])} to {fmt(r['H']['ci95'][1])}) | "
-                 f"{fmt(r['speed']['pct'])} ({fmt(r['speed']['ci95'][0])} to {fmt(r['speed']['ci95'][1])}) | {paper} | "
+                 f"{fmt(r['speed']['pct'])} ({fmt(r['speed']['ci95'][0])} to {fmt(r['speed']['ci95'][1])}) | {theirs} | "
                  f"{best} | {ue['n']}/{ue['of']} | {sig} | {r['arrived']['unguided']}/{r['executed']['unguided']} / "
                  f"{r['arrived']['guided']}/{r['executed']['guided']} |")
     L.append("\nCIs: percentile bootstrap over the virtual people (4000 resamples, both conditions of a person "
@@ -446,9 +465,10 @@ def differences(s, cis):
     o = s.get("optimum", {})
     if not all(o.get(p) for p in PATHS):
         return []
+    theirs = paper(s)
 
     def share(path, key):
-        best = o[path]["H_reduction_pct" if key == "H" else "jointvel_reduction_pct"]
+        best = o[path]["reduction_H_pct" if key == "H" else "reduction_jvi_pct"]
         got = cis[path][key]["pct"]
         return f"{got:.1f} % of a possible {best:.1f} %"
     t2 = cis["T2"]["unguided_executable"]
@@ -456,26 +476,27 @@ def differences(s, cis):
     tilt = math.degrees(math.acos(max(-1.0, min(1.0, -quat_to_R(*g[3:])[2, 2]))))
     return [
         "**The differences, explained.**\n",
-        f"- *T1* (paper 40 / 25): the virtual people cut H by {share('T1', 'H')} and the joint speed by "
+        f"- *T1* (paper {paper_numbers(theirs['T1'])}): the virtual people cut H by {share('T1', 'H')} and the joint speed by "
         f"{share('T1', 'speed')} (*best achievable*: the admissible optimum). "
-        + (f"No admissible grasp reaches the paper's 40 % on T1 here (at most {o['T1']['H_reduction_pct']:.1f} %): "
+        + (f"No admissible grasp reaches the paper's {theirs['T1']['H_reduction_pct']} % on T1 here (at most "
+           f"{o['T1']['reduction_H_pct']:.1f} %): "
            "T1's potential falls towards the far edge of the reach, where T3's is smallest, and the score trades "
-           "the two (maps). " if o["T1"]["H_reduction_pct"] < PAPER["T1"][0] else "") +
+           "the two (maps). " if o["T1"]["reduction_H_pct"] < theirs["T1"]["H_reduction_pct"] else "") +
         "The "
         "joint-speed reduction is smaller than the H reduction for the optimum itself: H weighs the "
         "ellipsoid radius squared, the joint speed only its square root.",
-        f"- *T2* (paper 87 / 63): {t2['n']} of {t2['of']} unguided grasps are executable, none of them with "
+        f"- *T2* (paper {paper_numbers(theirs['T2'])}): {t2['n']} of {t2['of']} unguided grasps are executable, none of them with "
         f"sigma_min above {t2['sigma_min'][2]:.3f} along its path (median {t2['sigma_min'][1]:.3f}; the others: "
         + (", ".join(f"{n} {k}" for k, n in sorted(cis["T2"]["unguided_not_executable"].items())) or "none") +
         "): the paper's 'always passing very "
-        f"close to a kinematic singularity'. The optimum removes {o['T2']['H_reduction_pct']:.1f} % of H (the paper's "
-        f"people 87 %), but the virtual people reach {share('T2', 'H')}, and for the joint speed "
+        f"close to a kinematic singularity'. The optimum removes {o['T2']['reduction_H_pct']:.1f} % of H (the paper's "
+        f"people {theirs['T2']['H_reduction_pct']} %), but the virtual people reach {share('T2', 'H')}, and for the joint speed "
         f"{share('T2', 'speed')}: the optimum tilts the approach by {tilt:.0f} deg from vertical, "
         "while the cue's torque (cue_gains.rotation) moves the noise-modelled person's hand by a few degrees "
         "only; the translational cue takes the grasp to the 5 cm centre-offset limit instead (Fig. 6). "
         "The paper's people went further than the virtual ones do.",
-        f"- *T3* (paper about 0): H falls by {share('T3', 'H')}. The paper's 'no significant effect' came from "
-        "six trials per condition; with 100 paired virtual people a reduction of this size is highly significant. The "
+        f"- *T3* (paper {paper_numbers(theirs['T3'])}): H falls by {share('T3', 'H')}. The paper's 'no significant "
+        f"effect' came from {spelled(theirs['T3']['trials'])} trials per condition; with 100 paired virtual people a reduction of this size is highly significant. The "
         "criterion's T3 bound (at most 5 % to gain) holds nowhere where the intuitive grasp can follow all "
         "three paths: the admissible optimum always finds a grasp at least this much cheaper on T3 "
         "(the T3 map); it is smallest near the far edge of the reach, where T1's potential runs out and the box's far "
@@ -588,7 +609,8 @@ def report(out, summary, st, fig3):
     s = summary
     L = []
     L.append("# tovsim reproduce: Ghalamzan et al., IROS 2017\n")
-    L.append(f"Settings: {s['settings']['trials']} trials per path and condition for experiment 2 (the paper's six), "
+    L.append(f"Settings: {s['settings']['trials']} trials per path and condition for experiment 2 (the paper's "
+             f"{spelled(paper(s)['T1']['trials'])}), "
              f"{s['settings']['study_trials']} virtual operators per path and condition for the larger study, seed "
              f"{s['settings']['seed']}. Every number below is in `summary.json`, `stats.json` and the CSV files.\n")
     L.append("## Experiment 2: guided against unguided grasping\n")
@@ -597,10 +619,10 @@ def report(out, summary, st, fig3):
     for path in PATHS:
         e = s["exp2"][path]
         c = e["conditions"]
-        paper = "about 0" if path == "T3" else f"{PAPER[path][0]} / {PAPER[path][1]}"
         o = s.get("optimum", {}).get(path)
-        best = f"{fmt(o['H_reduction_pct'])} / {fmt(o['jointvel_reduction_pct'])}" if o else "n/a"
-        L.append(f"| {path} | {fmt(e.get('H_reduction_pct'))} | {fmt(e.get('jointvel_reduction_pct'))} | {paper} | "
+        best = f"{fmt(o['reduction_H_pct'])} / {fmt(o['reduction_jvi_pct'])}" if o else "n/a"
+        L.append(f"| {path} | {fmt(e.get('H_reduction_pct'))} | {fmt(e.get('jointvel_reduction_pct'))} | "
+                 f"{paper_numbers(e['paper'])} | "
                  f"{best} | "
                  f"{c['unguided']['feasible']}/{c['unguided']['trials']} / {c['guided']['feasible']}/{c['guided']['trials']} |")
     L.append("\n*Best achievable*: the admissible optimum of `tovsim optimize` (projected gradient from the intuitive "

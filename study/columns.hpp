@@ -10,8 +10,10 @@
 // precision(10) does, booleans as 1 / 0, and text as it is or quoted; the JSON is nlohmann's.
 // Where a value does not exist (H of an infeasible grasp), the column's `exists` says so and its
 // CSV cells are empty; the JSON keeps the record's field as it is (never NaN), so a record reads
-// back exactly. A JSON record that holds its CSV row (jobs/*.json) reads the columns without a
-// JSON key back from that row (readCsvOnly).
+// back exactly; a summary's JSON (summaryJson, never read back) has null there instead. A column
+// made `exactly()` writes its numbers as the JSON does (the shortest text that reads back to the
+// same double) instead of to 10 significant digits. A JSON record that holds its CSV row (jobs/*.json) reads the
+// columns without a JSON key back from that row (readCsvOnly).
 #pragma once
 
 #include <array>
@@ -56,6 +58,7 @@ struct Column {
   const char* const* suffixes = nullptr;  ///< a run's cell names, csv + suffix; null: one cell
   int cells = 1;                          ///< CSV cells in the header (a run: one per suffix)
   bool quoted = false;                    ///< text CSV-quoted (free text may hold commas)
+  bool exact = false;                     ///< numbers as nlohmann::json dumps them, not to 10 digits
 
   /// This column, its CSV cells empty where `e` is false.
   Column when(bool (*e)(const R&)) const {
@@ -83,6 +86,12 @@ struct Column {
   Column quote() const {
     Column c = *this;
     c.quoted = true;
+    return c;
+  }
+  /// This number column, its CSV cells written as the JSON writes the numbers.
+  Column exactly() const {
+    Column c = *this;
+    c.exact = true;
     return c;
   }
 };
@@ -126,13 +135,21 @@ void writeRow(std::ostream& out, const Columns<R>& columns, const R& r) {
       for (int i = 0; i < c.cells; ++i) cell();
       continue;
     }
+    auto number = [&](double x) {
+      if (c.exact)
+        cell() << nlohmann::json(x).dump();
+      else
+        cell() << x;
+    };
     std::visit(
         [&](const auto& v) {
           using T = std::decay_t<decltype(v)>;
           if constexpr (std::is_same_v<T, Numbers>) {
-            for (int i = 0; i < v.size; ++i) cell() << v.data[i];
+            for (int i = 0; i < v.size; ++i) number(v.data[i]);
           } else if constexpr (std::is_same_v<T, std::string>) {
             cell() << (c.quoted ? csvQuote(v) : v);
+          } else if constexpr (std::is_same_v<T, double>) {
+            number(v);
           } else {
             cell() << v;
           }
@@ -237,6 +254,16 @@ nlohmann::json toJson(const Columns<R>& columns, const R& r) {
         },
         c.get(r));
   }
+  return j;
+}
+
+/// The record as a summary's JSON object: every column with a key, null where `exists` says the
+/// value does not exist. Not read back (fromJson wants the record's fields).
+template <class R>
+nlohmann::json summaryJson(const Columns<R>& columns, const R& r) {
+  nlohmann::json j = toJson(columns, r);
+  for (const Column<R>& c : columns)
+    if (c.json && c.exists && !c.exists(r)) j[c.json] = nullptr;
   return j;
 }
 

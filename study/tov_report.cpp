@@ -54,7 +54,7 @@ json evalJson(const TovSetup& setup, const TovData& d, const Pose& T_og, const E
   out["failed_s"] = d.feasible ? json(nullptr) : json(d.failed_s);
   out["H"] = d.feasible ? finiteOrNull(d.H) : json(nullptr);
   out["grad"] = d.feasible && model.options.gradient != GradientMethod::kNone ? vectorJson(d.grad) : json(nullptr);
-  out["avg_radius"] = d.feasible ? finiteOrNull(d.mean_radius) : json(nullptr);
+  out["mean_radius"] = d.feasible ? finiteOrNull(d.mean_radius) : json(nullptr);
   out["joint_velocity_integral"] = d.feasible ? finiteOrNull(d.joint_velocity_integral) : json(nullptr);
   const bool have_sigma = d.min_singular_sample >= 0;
   out["min_singular_value"] = have_sigma ? finiteOrNull(d.min_singular_value) : json(nullptr);
@@ -67,7 +67,7 @@ json evalJson(const TovSetup& setup, const TovData& d, const Pose& T_og, const E
   out["ik_iterations"] = d.ik_iterations;
   out["units"] = {{"H", "1 (h = |J^-1 u_bar|^2, mixed m/rad)"},
                   {"grad", "per m (3), per rad (3), object frame"},
-                  {"avg_radius", "ellipsoid radius along u_bar"},
+                  {"mean_radius", "ellipsoid radius along u_bar"},
                   {"joint_velocity_integral", "rad"},
                   {"q", "rad"}};
   if (effort) {

@@ -15,7 +15,7 @@ namespace tov {
 nlohmann::json finiteOrNull(double x);
 nlohmann::json poseJson(const Pose& T);
 
-/// The `tovsim eval --json` document. Infeasible evaluations have H, grad, avg_radius and
+/// The `tovsim eval --json` document. Infeasible evaluations have H, grad, mean_radius and
 /// joint_velocity_integral null, `reason` and `failed_s` set, and samples up to the failing one.
 /// With `effort` (a scenario with an `execution` section), also `effort` (E, s with W in
 /// 1/(N m)^2) and `effort_grad` (dE/dx, object frame), null where not computed.

@@ -17,6 +17,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "test_files.hpp"
+
 namespace {
 
 struct CliRun {
@@ -61,7 +63,7 @@ TEST(Cli, EvalJsonHasEveryKeyOfTheDesign) {
   const CliRun r = tovsim("eval " + scenario("exp2_T1.yaml") + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  for (const char* key : {"H", "grad", "grasp", "feasible", "reason", "avg_radius", "joint_velocity_integral",
+  for (const char* key : {"H", "grad", "grasp", "feasible", "reason", "mean_radius", "joint_velocity_integral",
                           "min_singular_value", "robot", "samples"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["grad"].size(), 6u);
@@ -181,6 +183,80 @@ int poolRecords(const std::filesystem::path& dir) {
   return n;
 }
 
+/// What a quick reproduce run wrote into `out`: the summary's parts, the figures, the report's
+/// sections and the scene identification.
+void expectReproduceResults(const std::string& out) {
+  std::ifstream in(out + "/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* p : {"T1", "T2", "T3"}) {
+    EXPECT_TRUE(j["intuitive"].contains(p)) << p;
+    EXPECT_TRUE(j["execution"][p]["arrived"].get<bool>()) << p;
+    for (const char* key : {"H_reduction_pct", "jointvel_reduction_pct"}) {
+      EXPECT_TRUE(j["exp2"][p].contains(key)) << p << " " << key;
+      EXPECT_TRUE(j["study"][p].contains(key)) << p << " " << key;
+      EXPECT_TRUE(j["panda_study"][p].contains(key)) << p << " " << key;
+    }
+    EXPECT_EQ(j["panda_study"][p]["conditions"]["guided"]["trials"], 3);
+    EXPECT_EQ(j["exp2"][p]["conditions"]["guided"]["trials"], 2);
+    EXPECT_EQ(j["study"][p]["conditions"]["unguided"]["trials"], 3);
+    for (const char* sub : {"cues", "cues_passive"})
+      for (const char* c : {"unguided", "guided_raw", "guided_admissible", "guided_effort"})
+        EXPECT_EQ(j[sub][p]["conditions"][c]["trials"], 2) << sub << " " << p << " " << c;
+  }
+  EXPECT_LT(j["exp1"]["H_end"].get<double>(), j["exp1"]["H_start"].get<double>());
+  expectAllFinite(j);
+  for (const char* f :
+       {"fig2_planar_line", "fig3_planar_arc", "fig4_exp1", "fig5_exp2", "fig6_grasps", "ablation_gradient", "cues"})
+    for (const char* ext : {".png", ".pdf"})
+      EXPECT_TRUE(std::filesystem::exists(out + "/figures/" + f + ext)) << f << ext;
+  std::ifstream report_in(out + "/report.md");
+  std::stringstream report;
+  report << report_in.rdbuf();
+  EXPECT_NE(report.str().find("| path | H reduction % | mean joint speed reduction % | paper's numbers"),
+            std::string::npos);
+  EXPECT_NE(report.str().find("figures/fig5_exp2.png"), std::string::npos);
+  EXPECT_NE(report.str().find("| path | robot | H unguided | H guided | H reduction % |"), std::string::npos);
+  EXPECT_NE(report.str().find("| path | condition | passive follower: admissible end |"), std::string::npos);
+  // The scene identification: both sweeps, the criterion's ranking, the maps and the section.
+  for (const char* sub : {"coarse", "zoom"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/sweep/" + sub + "/identify.csv")) << sub;
+    EXPECT_TRUE(std::filesystem::exists(out + "/sweep/" + sub + "/figures/sweep_T2m90.png")) << sub;
+  }
+  EXPECT_NE(report.str().find("## Identifying the paper's scene"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out + "/figures/fig6_paper.png"));
+  for (const char* p : {"T1", "T2", "T3"}) EXPECT_GT(j["optimum"][p]["reduction_H_pct"].get<double>(), 0.0) << p;
+}
+
+/// summary.json carries the paper's numbers (section VI-B), and renders/plot_figures.py takes them
+/// from there: other numbers in their place come out in the report drawn again.
+void expectThePapersNumbersFromTheSummary(const std::string& out) {
+  nlohmann::json j = nlohmann::json::parse(tov::test::fileText(out + "/summary.json"));
+  const nlohmann::json paper = {
+      {"T1", {{"H_reduction_pct", 40}, {"jointvel_reduction_pct", 25}, {"trials", 6}}},
+      {"T2", {{"H_reduction_pct", 87}, {"jointvel_reduction_pct", 63}, {"trials", 6}}},
+      {"T3", {{"H_reduction_pct", 0}, {"jointvel_reduction_pct", 0}, {"trials", 6}, {"note", "about 0"}}}};
+  for (const char* p : {"T1", "T2", "T3"}) EXPECT_EQ(j["exp2"][p]["paper"], paper[p]) << p;
+  const std::string report = tov::test::fileText(out + "/report.md");
+  for (const char* shown :
+       {"| 40 / 25 |", "| 87 / 63 |", "| about 0 |", "| about 0 / about 0 |", "(the paper's six)", "(paper 40 / 25)",
+        "(paper 87 / 63)", "(paper about 0)", "the paper's people 87 %", "came from six trials"})
+    EXPECT_NE(report.find(shown), std::string::npos) << shown;
+
+  j["exp2"]["T1"]["paper"] = {{"H_reduction_pct", 41}, {"jointvel_reduction_pct", 26}, {"trials", 5}};
+  j["exp2"]["T2"]["paper"]["H_reduction_pct"] = 88;
+  j["exp2"]["T3"]["paper"]["note"] = "nil";
+  j["exp2"]["T3"]["paper"]["trials"] = 4;
+  std::ofstream(out + "/summary.json") << j.dump(2) << "\n";
+  const std::string cmd = "/usr/bin/python3 " + std::string(TOV_SOURCE_DIR) + "/renders/plot_figures.py " + out;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string again = tov::test::fileText(out + "/report.md");
+  for (const char* shown : {"| 41 / 26 |", "| 88 / 63 |", "| nil |", "| nil / nil |", "(the paper's five)",
+                            "(paper 41 / 26)", "(paper nil)", "the paper's people 88 %", "came from four trials"})
+    EXPECT_NE(again.find(shown), std::string::npos) << shown;
+  for (const char* gone : {"| 40 / 25 |", "87 / 63", "about 0", "paper's six"})
+    EXPECT_EQ(again.find(gone), std::string::npos) << gone;
+}
+
 TEST(Cli, ReproduceWritesEveryResultAndAKilledRunResumesToTheSameBytes) {
   // Small sizes keep the test quick; the default run is 6 and 100 trials per path and condition.
   // Per process: another checkout's tests may run this test at the same time.
@@ -224,45 +300,8 @@ TEST(Cli, ReproduceWritesEveryResultAndAKilledRunResumesToTheSameBytes) {
   for (const auto& [name, bytes] : b) EXPECT_TRUE(a.count(name)) << "only in the resumed run: " << name;
 
   const std::string out = (base / "a").string();
-  std::ifstream in(out + "/summary.json");
-  const nlohmann::json j = nlohmann::json::parse(in);
-  for (const char* p : {"T1", "T2", "T3"}) {
-    EXPECT_TRUE(j["intuitive"].contains(p)) << p;
-    EXPECT_TRUE(j["execution"][p]["arrived"].get<bool>()) << p;
-    for (const char* key : {"H_reduction_pct", "jointvel_reduction_pct"}) {
-      EXPECT_TRUE(j["exp2"][p].contains(key)) << p << " " << key;
-      EXPECT_TRUE(j["study"][p].contains(key)) << p << " " << key;
-      EXPECT_TRUE(j["panda_study"][p].contains(key)) << p << " " << key;
-    }
-    EXPECT_EQ(j["panda_study"][p]["conditions"]["guided"]["trials"], 3);
-    EXPECT_EQ(j["exp2"][p]["conditions"]["guided"]["trials"], 2);
-    EXPECT_EQ(j["study"][p]["conditions"]["unguided"]["trials"], 3);
-    for (const char* sub : {"cues", "cues_passive"})
-      for (const char* c : {"unguided", "guided_raw", "guided_admissible", "guided_effort"})
-        EXPECT_EQ(j[sub][p]["conditions"][c]["trials"], 2) << sub << " " << p << " " << c;
-  }
-  EXPECT_LT(j["exp1"]["H_end"].get<double>(), j["exp1"]["H_start"].get<double>());
-  expectAllFinite(j);
-  for (const char* f :
-       {"fig2_planar_line", "fig3_planar_arc", "fig4_exp1", "fig5_exp2", "fig6_grasps", "ablation_gradient", "cues"})
-    for (const char* ext : {".png", ".pdf"})
-      EXPECT_TRUE(std::filesystem::exists(out + "/figures/" + f + ext)) << f << ext;
-  std::ifstream report_in(out + "/report.md");
-  std::stringstream report;
-  report << report_in.rdbuf();
-  EXPECT_NE(report.str().find("| path | H reduction % | mean joint speed reduction % | paper's numbers"),
-            std::string::npos);
-  EXPECT_NE(report.str().find("figures/fig5_exp2.png"), std::string::npos);
-  EXPECT_NE(report.str().find("| path | robot | H unguided | H guided | H reduction % |"), std::string::npos);
-  EXPECT_NE(report.str().find("| path | condition | passive follower: admissible end |"), std::string::npos);
-  // The scene identification: both sweeps, the criterion's ranking, the maps and the section.
-  for (const char* sub : {"coarse", "zoom"}) {
-    EXPECT_TRUE(std::filesystem::exists(out + "/sweep/" + sub + "/identify.csv")) << sub;
-    EXPECT_TRUE(std::filesystem::exists(out + "/sweep/" + sub + "/figures/sweep_T2m90.png")) << sub;
-  }
-  EXPECT_NE(report.str().find("## Identifying the paper's scene"), std::string::npos);
-  EXPECT_TRUE(std::filesystem::exists(out + "/figures/fig6_paper.png"));
-  for (const char* p : {"T1", "T2", "T3"}) EXPECT_GT(j["optimum"][p]["H_reduction_pct"].get<double>(), 0.0) << p;
+  expectReproduceResults(out);
+  expectThePapersNumbersFromTheSummary(out);
   std::filesystem::remove_all(base);
 }
 
