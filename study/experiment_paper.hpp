@@ -21,11 +21,9 @@ struct PaperExperiment2 {
   std::string_view note;  ///< "" where the numbers are the paper's
 };
 
+/// T3 had "no significant effect": about 0.
 inline constexpr PaperExperiment2 kPaperExperiment2[] = {
-    {"T1", 40, 25, ""},
-    {"T2", 87, 63, ""},
-    {"T3", 0, 0, "about 0"},  // "no significant effect"
-};
+    {"T1", 40, 25, ""}, {"T2", 87, 63, ""}, {"T3", 0, 0, "about 0"}};
 
 /// The paper's experiment 2 on `path` under the keys of a haptic summary (hapticSummaryJson), and
 /// `trials`. Throws std::out_of_range for a path the paper does not have.

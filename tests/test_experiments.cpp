@@ -85,9 +85,12 @@ TEST(ExperimentRegistry, BatchesFollowReproducesArguments) {
     bool traces, render;
   };
   const std::map<std::string, Expected> expected = {
-      {"exp2", {2, 7, true, false}},         {"study", {3, 1007, false, false}},
-      {"cues", {4, 2007, false, false}},     {"cues_passive", {4, 2007, false, false}},
-      {"panda_study", {3, 1007, false, false}}, {"videos", {1, 7, true, true}},
+      {"exp2", {2, 7, true, false}},
+      {"study", {3, 1007, false, false}},
+      {"cues", {4, 2007, false, false}},
+      {"cues_passive", {4, 2007, false, false}},
+      {"panda_study", {3, 1007, false, false}},
+      {"videos", {1, 7, true, true}},
   };
   for (bool video : {true, false}) {
     ReproduceArgs args = quickArgs("/o");
