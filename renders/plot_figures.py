@@ -476,8 +476,8 @@ def differences(s, cis):
     tilt = math.degrees(math.acos(max(-1.0, min(1.0, -quat_to_R(*g[3:])[2, 2]))))
     return [
         "**The differences, explained.**\n",
-        f"- *T1* (paper {paper_numbers(theirs['T1'])}): the virtual people cut H by {share('T1', 'H')} and the joint speed by "
-        f"{share('T1', 'speed')} (*best achievable*: the admissible optimum). "
+        f"- *T1* (paper {paper_numbers(theirs['T1'])}): the virtual people cut H by {share('T1', 'H')} and the "
+        f"joint speed by {share('T1', 'speed')} (*best achievable*: the admissible optimum). "
         + (f"No admissible grasp reaches the paper's {theirs['T1']['H_reduction_pct']} % on T1 here (at most "
            f"{o['T1']['reduction_H_pct']:.1f} %): "
            "T1's potential falls towards the far edge of the reach, where T3's is smallest, and the score trades "
@@ -485,18 +485,19 @@ def differences(s, cis):
         "The "
         "joint-speed reduction is smaller than the H reduction for the optimum itself: H weighs the "
         "ellipsoid radius squared, the joint speed only its square root.",
-        f"- *T2* (paper {paper_numbers(theirs['T2'])}): {t2['n']} of {t2['of']} unguided grasps are executable, none of them with "
-        f"sigma_min above {t2['sigma_min'][2]:.3f} along its path (median {t2['sigma_min'][1]:.3f}; the others: "
+        f"- *T2* (paper {paper_numbers(theirs['T2'])}): {t2['n']} of {t2['of']} unguided grasps are executable, "
+        f"none of them with sigma_min above {t2['sigma_min'][2]:.3f} along its path (median {t2['sigma_min'][1]:.3f}; the others: "
         + (", ".join(f"{n} {k}" for k, n in sorted(cis["T2"]["unguided_not_executable"].items())) or "none") +
         "): the paper's 'always passing very "
         f"close to a kinematic singularity'. The optimum removes {o['T2']['reduction_H_pct']:.1f} % of H (the paper's "
-        f"people {theirs['T2']['H_reduction_pct']} %), but the virtual people reach {share('T2', 'H')}, and for the joint speed "
-        f"{share('T2', 'speed')}: the optimum tilts the approach by {tilt:.0f} deg from vertical, "
+        f"people {theirs['T2']['H_reduction_pct']} %), but the virtual people reach {share('T2', 'H')}, and for the "
+        f"joint speed {share('T2', 'speed')}: the optimum tilts the approach by {tilt:.0f} deg from vertical, "
         "while the cue's torque (cue_gains.rotation) moves the noise-modelled person's hand by a few degrees "
         "only; the translational cue takes the grasp to the 5 cm centre-offset limit instead (Fig. 6). "
         "The paper's people went further than the virtual ones do.",
         f"- *T3* (paper {paper_numbers(theirs['T3'])}): H falls by {share('T3', 'H')}. The paper's 'no significant "
-        f"effect' came from {spelled(theirs['T3']['trials'])} trials per condition; with 100 paired virtual people a reduction of this size is highly significant. The "
+        f"effect' came from {spelled(theirs['T3']['trials'])} trials per condition; with 100 paired virtual people a "
+        "reduction of this size is highly significant. The "
         "criterion's T3 bound (at most 5 % to gain) holds nowhere where the intuitive grasp can follow all "
         "three paths: the admissible optimum always finds a grasp at least this much cheaper on T3 "
         "(the T3 map); it is smallest near the far edge of the reach, where T1's potential runs out and the box's far "
