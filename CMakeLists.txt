@@ -48,6 +48,7 @@ add_library(tov_core STATIC
   core/se3.cpp
   core/chain.cpp
   core/ik.cpp
+  core/joint_path.cpp
   core/object_path.cpp
   core/tov.cpp
   core/tov_redundant.cpp

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "core/joint_path.hpp"
 #include "core/small_lu.hpp"
-#include "core/tov_redundant.hpp"
 
 namespace tov {
 
@@ -56,8 +56,9 @@ IkResult solveIkImpl(const Chain& chain, ChainData& cd, const TaskSpace& task, c
 
 IkResult solveIk(const Chain& chain, ChainData& chain_data, const TaskSpace& task, const IkOptions& options,
                  const Pose& target, VecQ& q) {
-  // A redundant arm: the redundancy resolution's projection, the TOV's own (docs/design.md 5).
-  if (chain.dof() == 7 && task.isSpatial()) return projectOntoPose(chain, chain_data, options, target, q);
+  // A redundant arm: the resolution's projection, the joint path's own (docs/design.md 5).
+  if (jointResolution(chain, task) == JointResolution::kRedundant)
+    return projectOntoPose(chain, chain_data, options, target, q);
   switch (task.size) {
     case 6:
       return solveIkImpl<6>(chain, chain_data, task, options, target, q);

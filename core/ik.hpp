@@ -1,8 +1,8 @@
 // Inverse kinematics of a Chain: Newton iterations on the TCP body Jacobian, from a seed.
 //
-// Used along a path by continuation (each sample seeded with the previous one), so that the whole
-// joint path stays on one IK branch. Joint limits are checked by the caller on the converged
-// solution (a limit crossing is a property of the grasp, not an IK failure).
+// Used along a path by the continuation of core/joint_path.hpp (each sample seeded from the
+// previous one), so that the whole joint path stays on one IK branch. Joint limits are checked by the caller on the
+// converged solution (a limit crossing is a property of the grasp, not an IK failure).
 #pragma once
 
 #include "core/chain.hpp"
@@ -31,10 +31,11 @@ struct IkResult {
 
 /// Solves for q such that the TCP reaches T_w_tcp_target in the selected task components; the
 /// task must have as many components as the chain has joints, or be the spatial task for a
-/// 7-joint chain: then the solution is the redundancy resolution's projection (projectOntoPose in
-/// core/tov_redundant.hpp: the closest point to the seed on the pose's self-motion manifold, as
-/// the TOV's grasp configuration). `q` is the seed on input and the solution on output. On return, `chain_data` holds
-/// the FK and the body Jacobian at the returned q (whatever the status). Allocates nothing: the workspace is fixed-size
+/// 7-joint chain (jointResolution; std::invalid_argument otherwise): then the solution is the
+/// redundant resolution's projection (projectOntoPose in core/joint_path.hpp: the closest point to
+/// the seed on the pose's self-motion manifold, as the joint path's grasp configuration). `q` is
+/// the seed on input and the solution on output. On return, `chain_data` holds the FK and the body
+/// Jacobian at the returned q (whatever the status). Allocates nothing: the workspace is fixed-size
 /// on the stack.
 IkResult solveIk(const Chain& chain, ChainData& chain_data, const TaskSpace& task, const IkOptions& options,
                  const Pose& T_w_tcp_target, VecQ& q);

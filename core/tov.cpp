@@ -1,20 +1,18 @@
 #include "core/tov.hpp"
 
-#include "core/small_lu.hpp"
-#include "core/tov_redundant.hpp"
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <utility>
 
 #include <Eigen/SVD>
+
+#include "core/small_lu.hpp"
+#include "core/tov_redundant.hpp"
 
 namespace tov {
 
 const char* quadratureName(Quadrature q) { return nameIn(kQuadratureNames, q); }
 const char* gradientName(GradientMethod g) { return nameIn(kGradientMethodNames, g); }
-const char* infeasibilityName(Infeasibility reason) { return nameIn(kInfeasibilityNames, reason); }
 
 TovModel makeTovModel(const ObjectPath& path, const TovOptions& options) {
   const int n = options.samples;
@@ -31,6 +29,7 @@ TovModel makeTovModel(const ObjectPath& path, const TovOptions& options) {
 
   TovModel model;
   model.options = options;
+  model.continuation = options;
   const double ds = 1.0 / (n - 1);
   for (int i = 0; i < n; ++i) {
     const double s = (i == n - 1) ? 1.0 : i * ds;
@@ -51,8 +50,7 @@ TovModel makeTovModel(const ObjectPath& path, const TovOptions& options) {
 }
 
 TovData::TovData(const Chain& chain, const TovModel& model)
-    : q(model.s.size(), VecQ::Zero(chain.dof())),
-      T_rg(model.s.size(), Pose::Identity()),
+    : JointPathData(chain, model),
       h(model.s.size(), 0.0),
       radius(model.s.size(), 0.0),
       joint_speed(model.s.size(), 0.0),
@@ -63,27 +61,16 @@ TovData::TovData(const Chain& chain, const TovModel& model)
       sigma_lower(model.s.size(), 0.0),
       sigma(model.s.size(), -1.0),
       J_task(model.s.size(), MatKQ::Zero(model.options.task.size, chain.dof())),
-      chain(chain),
-      svd(model.options.task.size, chain.dof()),
-      q_prev(model.s.size(), VecQ::Zero(chain.dof())) {
-  const bool redundant = model.options.task.isSpatial() && chain.dof() == 7;  // docs/redundant_tov.md
-  if (chain.dof() != model.options.task.size && !redundant)
-    throw std::invalid_argument(
-        "TOV needs a square Jacobian (or 7 joints for the 6-D task): " + std::to_string(chain.dof()) +
-        " joints for a " + std::to_string(model.options.task.size) + "-D task");
-  if (redundant && model.options.gradient == GradientMethod::kPaper)
+      svd(model.options.task.size, chain.dof()) {
+  if (resolution == JointResolution::kRedundant && model.options.gradient == GradientMethod::kPaper)
     throw std::invalid_argument("the paper's gradient (eq. 16) is defined for square Jacobians only");
 }
-
-namespace {
 
 double exactSigmaMin(TovData& data, int i) {
   data.svd.compute(data.J_task[i]);
   return data.svd.singularValues().minCoeff();
 }
 
-/// Computes the exact minimum of sigma_min over the evaluated samples from as few SVDs as the
-/// bounds allow: sigma_lower_i <= sigma_min_i <= sqrt(K) sigma_lower_i.
 void findMinSingularValue(TovData& data) {
   int best_i = 0;
   for (int i = 1; i < data.jacobians_evaluated; ++i)
@@ -102,8 +89,6 @@ void findMinSingularValue(TovData& data) {
   data.min_singular_sample = best_i;
 }
 
-/// Joint-limit penalty integrand psi(q) = sum_j ((d_j - m) / m)^2 over the joints within m of a
-/// limit (d_j: signed distance to the nearer limit), and its gradient d psi / dq in `g`.
 double limitPenalty(const Chain& chain, double m, const VecQ& q, VecQ& g) {
   double psi = 0.0;
   for (int j = 0; j < chain.dof(); ++j) {
@@ -119,34 +104,13 @@ double limitPenalty(const Chain& chain, double m, const VecQ& q, VecQ& g) {
   return psi;
 }
 
-/// Re-tracks the joint path from sample i-1 to sample i in kSubsteps continuation steps along the
-/// geodesic between the two object poses (exact for screw paths). On success data.q[i] is the
-/// continuously tracked solution and the chain workspace holds its FK and Jacobian.
-bool trackInterval(const Chain& chain, const TovModel& model, TovData& data, int i, const Pose& T_og) {
-  constexpr int kSubsteps = 32;
-  const Pose& A = model.path[i - 1].T_ro;
-  const Pose& B = model.path[i].T_ro;
-  const Vec3 dp = B.translation() - A.translation();
-  const Vec3 dr = so3Log(B.linear() * A.linear().transpose());
-  const TovOptions& opt = model.options;
-  VecQ q = data.q[i - 1];
-  for (int k = 1; k <= kSubsteps; ++k) {
-    const double alpha = static_cast<double>(k) / kSubsteps;
-    const Pose T_ro = k == kSubsteps ? B : makePose(A.translation() + alpha * dp, so3Exp(alpha * dr) * A.linear());
-    VecQ q_prev = q;
-    const IkResult r = solveIk(chain, data.chain, opt.task, opt.ik, T_ro * T_og, q);
-    data.ik_iterations += r.iterations;
-    if (r.status != IkStatus::kConverged) return false;
-    if ((q - q_prev).cwiseAbs().maxCoeff() > opt.max_joint_step) return false;
-  }
-  data.q[i] = q;
-  return true;
-}
+namespace {
 
 /// The evaluation with the task size K fixed at compile time (Eigen::Dynamic for other sizes),
-/// in stages: per path sample, track the IK solution, take the task direction u, the
-/// manipulability h along it, check for a singularity, then the gradients; finally integrate.
-/// The workspaces are fixed-size members: an evaluation allocates nothing.
+/// in stages: per path sample, track the joint path (core/joint_path.hpp), take the task direction
+/// u, the manipulability h along it and dq/ds = |S u| J^-1 u_bar (the next sample's predictor),
+/// check for a singularity, then the gradients; finally integrate. The workspaces are fixed-size
+/// members: an evaluation allocates nothing.
 template <int K>
 class TovEvaluation {
  public:
@@ -161,7 +125,6 @@ class TovEvaluation {
         k_(task_.size),
         position_only_(task_.positionOnly()),
         limit_penalty_(opt_.joint_limit_margin > 0.0),
-        dq_ds_(VecQ::Zero(chain.dof())),
         g_limit_(VecQ::Zero(chain.dof())),
         J_(MatK::Zero(k_, k_)),
         J_prev_(MatK::Zero(k_, k_)),
@@ -179,29 +142,27 @@ class TovEvaluation {
 
   void run(const VecQ& q_start, Seeding seeding) {
     const int N = static_cast<int>(model_.s.size());
-    const bool warm = seeding == Seeding::kWarm && data_.prev_feasible && data_.prev_evaluated == N;
-    if (warm) std::swap(data_.q, data_.q_prev);
-    resetResult();
-    VecQ q = q_start;
+    beginJointPath(model_, data_, q_start, seeding);
+    resetTovResult(data_);
     for (int i = 0; i < N; ++i) {
-      if (i > 0) q = predict(i, warm);
-      if (!track(i, q)) break;
+      data_.sigma[i] = -1.0;
+      if (!trackJointPathSample(chain_, model_, data_, T_og_, i)) break;
       taskDirection(i);
       manipulability(i);
       if (!clearOfSingularity(i)) break;
-      data_.psi[i] = limit_penalty_ ? limitPenalty(chain_, opt_.joint_limit_margin, q, g_limit_) : 0.0;
+      data_.psi[i] = limit_penalty_ ? limitPenalty(chain_, opt_.joint_limit_margin, data_.q[i], g_limit_) : 0.0;
       if (opt_.gradient == GradientMethod::kNone) {
         data_.dh[i].setZero();
         data_.dpsi[i].setZero();
         continue;
       }
+      graspFrames(i);
       if (limit_penalty_) limitPenaltyGradient(i);
       costGradient(i);
     }
-    data_.prev_evaluated = data_.evaluated;
-    data_.prev_feasible = data_.feasible;
+    finishJointPath(data_);
     if (opt_.report_min_singular_value && data_.jacobians_evaluated > 0) findMinSingularValue(data_);
-    integrate();
+    integrateTovSamples(model_, data_);
   }
 
  private:
@@ -210,62 +171,10 @@ class TovEvaluation {
   using VecKf = Eigen::Matrix<double, K, 1, 0, kMax, 1>;
   using MatK6 = Eigen::Matrix<double, K, 6, 0, kMax, 6>;
 
-  void resetResult() { resetTovResult(data_); }
-
-  void fail(int i, Infeasibility reason) { failTovAt(model_, data_, i, reason); }
-
-  /// The IK start at sample i: warm, the last evaluation's solution shifted by this one's change
-  /// at i-1; cold, a first-order step along dq/ds from i-1.
-  VecQ predict(int i, bool warm) const {
-    if (warm) return data_.q_prev[i] + (data_.q[i - 1] - data_.q_prev[i - 1]);
-    return data_.q[i - 1] + (model_.s[i] - model_.s[i - 1]) * dq_ds_;
-  }
-
-  /// Solves the IK at sample i from q (updated in place), telling a continuous fast motion from
-  /// a jump to another branch, and checks the joint limits. False (and the reason recorded) if
-  /// the sample is infeasible.
-  bool track(int i, VecQ& q) {
-    data_.T_rg[i] = model_.path[i].T_ro * T_og_;
-    const IkResult ik = solveIk(chain_, data_.chain, task_, opt_.ik, data_.T_rg[i], q);
-    data_.ik_iterations += ik.iterations;
-    data_.q[i] = q;
-    data_.evaluated = i + 1;
-    data_.sigma[i] = -1.0;
-    if (ik.status != IkStatus::kConverged) {
-      fail(i, Infeasibility::kIkFailed);
-      return false;
-    }
-    int joint = opt_.joint_limits ? chain_.firstLimitViolation(q) : -1;
-    if (joint < 0 && i > 0 && (q - data_.q[i - 1]).cwiseAbs().maxCoeff() > opt_.max_joint_step) {
-      // A large step is either fast but continuous motion (near a singularity) or a jump to
-      // another IK branch: track the interval in small steps to tell which.
-      if (!trackInterval(chain_, model_, data_, i, T_og_)) {
-        fail(i, Infeasibility::kBranchJump);
-        return false;
-      }
-      q = data_.q[i];
-      joint = opt_.joint_limits ? chain_.firstLimitViolation(q) : -1;
-    }
-    if (joint >= 0) {
-      fail(i, Infeasibility::kJointLimit);
-      data_.failed_joint = joint;
-      return false;
-    }
-    return true;
-  }
-
-  /// The gripper twist per unit s in the gripper frame (eq. 10) and its task-space direction.
-  /// A position-only task (planar arms) does not control the TCP orientation: u must then be
-  /// expressed in the actual TCP frame, which depends on q; a full task reaches R_og exactly.
+  /// The joint path's gripper twist per unit s in the gripper frame (eq. 10) and its task-space
+  /// direction.
   void taskDirection(int i) {
-    const PathSample& path = model_.path[i];
-    R_og_ = position_only_ ? Mat3(path.T_ro.linear().transpose() * data_.chain.T_w_tcp.linear()) : Mat3(T_og_.linear());
-    R_go_ = R_og_.transpose();
-    const Vec3 v_o = path.V_o.head<3>();
-    w_o_ = path.V_o.tail<3>();
-    v_go_ = v_o + w_o_.cross(t_og_);  // velocity of the TCP point, object frame
-    u_.head<3>() = R_go_ * v_go_;
-    u_.tail<3>() = R_go_ * w_o_;
+    u_ = data_.u[i];
     for (int a = 0; a < k_; ++a) u_task_[a] = u_[task_.rows[a]];
     u_norm_ = u_task_.norm();
     u_bar_ = u_task_ / u_norm_;
@@ -289,7 +198,7 @@ class TovEvaluation {
     data_.h[i] = h_;
     data_.radius[i] = 1.0 / std::sqrt(h_);
     data_.joint_speed[i] = u_norm_ * std::sqrt(h_);
-    dq_ds_ = u_norm_ * w_;
+    data_.dq_ds[i] = u_norm_ * w_;
   }
 
   /// Singularity check with a guaranteed lower bound on sigma_min(J), cheapest first:
@@ -309,12 +218,24 @@ class TovEvaluation {
     if (!(data_.sigma_lower[i] >= opt_.singular_threshold)) {
       data_.sigma[i] = exactSigmaMin(data_, i);
       if (!(data_.sigma[i] >= opt_.singular_threshold) || !std::isfinite(h_)) {
-        fail(i, Infeasibility::kSingular);
+        failJointPath(model_, data_, i, Infeasibility::kSingular);
         return false;
       }
       data_.sigma_lower[i] = data_.sigma[i];
     }
     return true;
+  }
+
+  /// The frames the gradients map through: R_og of the joint path's u (a position-only task, as
+  /// planar arms have, leaves the TCP orientation free: R_og is then the actual TCP's), and the
+  /// velocity v_go = v_o + w_o x t_og of the TCP point (object frame).
+  void graspFrames(int i) {
+    const PathSample& path = model_.path[i];
+    R_og_ = tcpRotationInObject(task_, path, data_.chain, T_og_);
+    R_go_ = R_og_.transpose();
+    const Vec3 v_o = path.V_o.head<3>();
+    w_o_ = path.V_o.tail<3>();
+    v_go_ = v_o + w_o_.cross(t_og_);
   }
 
   /// d psi/dx = (dq/dx)^T g with dq = J^-1 S G dx, G = blockdiag(R_go, R_go).
@@ -377,8 +298,6 @@ class TovEvaluation {
     data_.dh[i] = 2.0 * dh;
   }
 
-  void integrate() { integrateTovSamples(model_, data_); }
-
   const Chain& chain_;
   const TovModel& model_;
   const TovOptions& opt_;
@@ -390,7 +309,7 @@ class TovEvaluation {
   const bool position_only_;
   const bool limit_penalty_;
   // Carried from sample to sample.
-  VecQ dq_ds_, g_limit_;
+  VecQ g_limit_;
   MatK J_, J_prev_, J_inv_, M_task_;
   // The current sample's intermediates.
   VecKf u_task_, u_bar_, w_, y_, z_, Py_, r_;
@@ -407,23 +326,9 @@ class TovEvaluation {
 }  // namespace
 
 void resetTovResult(TovData& data) {
-  data.feasible = true;
-  data.reason = Infeasibility::kNone;
-  data.failed_sample = -1;
-  data.failed_s = -1.0;
-  data.failed_joint = -1;
-  data.evaluated = 0;
   data.jacobians_evaluated = 0;
-  data.ik_iterations = 0;
   data.min_singular_value = 0.0;
   data.min_singular_sample = -1;
-}
-
-void failTovAt(const TovModel& model, TovData& data, int i, Infeasibility reason) {
-  data.feasible = false;
-  data.reason = reason;
-  data.failed_sample = i;
-  data.failed_s = model.s[i];
 }
 
 void integrateTovSamples(const TovModel& model, TovData& data) {
@@ -447,7 +352,7 @@ void integrateTovSamples(const TovModel& model, TovData& data) {
 
 void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og, const VecQ& q_start,
                  Seeding seeding) {
-  if (chain.dof() != model.options.task.size) return evaluateRedundantTov(chain, model, data, T_og, q_start);
+  if (data.resolution == JointResolution::kRedundant) return evaluateRedundantTov(chain, model, data, T_og, q_start);
   switch (model.options.task.size) {
     case 6:
       return TovEvaluation<6>(chain, model, data, T_og).run(q_start, seeding);

@@ -2,14 +2,16 @@
 // with respect to the grasp (docs/design.md sections 2-3).
 //
 // For a grasp T_og (gripper pose in the object frame) and an object path T_ro(s), the gripper
-// follows T_rg(s) = T_ro(s) T_og; q(s) is its IK by continuation from q(0). At each sample:
+// follows T_rg(s) = T_ro(s) T_og; q(s) is the joint path of core/joint_path.hpp, by continuation
+// from q(0). At each sample:
 //   u  = (R_og^T (v_o + w_o x t_og), R_og^T w_o)   gripper twist per unit s, gripper frame
 //   u_bar = S u / |S u|                             (S: task-space selection, identity in 3-D)
 //   h  = |J^-1 u_bar|^2,  a = 1/sqrt(h),  |dq/ds| = |S u| sqrt(h)
 // and H = integral of h over s in [0, 1] by the model's quadrature.
 //
 // Model/Data split: TovModel is const (path samples and weights, precomputed once), TovData is the
-// preallocated workspace and the outputs. evaluateTov allocates nothing.
+// preallocated workspace and the outputs; they extend the joint path's JointPathModel and
+// JointPathData. evaluateTov allocates nothing.
 #pragma once
 
 #include <vector>
@@ -18,7 +20,7 @@
 
 #include "core/chain.hpp"
 #include "core/enum_names.hpp"
-#include "core/ik.hpp"
+#include "core/joint_path.hpp"
 #include "core/object_path.hpp"
 #include "core/schema.hpp"
 #include "core/task_space.hpp"
@@ -46,59 +48,29 @@ inline constexpr Named<GradientMethod> kGradientMethodNames[] = {
 /// The name files use ("exact", "paper", "none").
 const char* gradientName(GradientMethod g);
 
-/// Why a grasp is infeasible (docs/design.md section 2).
-enum class Infeasibility {
-  kNone,        ///< feasible
-  kIkFailed,    ///< IK did not converge at the failing sample (out of reach)
-  kJointLimit,  ///< the joint path leaves a joint's limits
-  kSingular,    ///< sigma_min(J) under the singular threshold
-  kBranchJump,  ///< consecutive samples more than max_joint_step apart (IK branch change)
-};
-
-inline constexpr Named<Infeasibility> kInfeasibilityNames[] = {
-    {Infeasibility::kNone, "ok"},
-    {Infeasibility::kIkFailed, "ik_failed"},
-    {Infeasibility::kJointLimit, "joint_limit"},
-    {Infeasibility::kSingular, "singular"},
-    {Infeasibility::kBranchJump, "ik_branch_jump"},
-};
-
-/// Stable lowercase identifier of a reason ("ok", "ik_failed", "joint_limit", ...).
-const char* infeasibilityName(Infeasibility reason);
-
 /// TovOptions::joint_limits as files name it.
 inline constexpr Named<bool> kJointLimitNames[] = {{true, "hard"}, {false, "soft"}};
 
-struct TovOptions {
+/// The joint path's options (task, max_joint_step, joint_limits, null_space_gain, ik: the
+/// continuation's, core/joint_path.hpp) and the TOV's own.
+struct TovOptions : JointPathOptions {
   /// Number of samples N of s in [0, 1], endpoints included.
   int samples = 100;
   Quadrature quadrature = Quadrature::kTrapezoid;
   GradientMethod gradient = GradientMethod::kExact;
-  TaskSpace task = TaskSpace::spatial();
   /// A sample with sigma_min(J) below this makes the grasp infeasible (J mixes m/rad and
   /// rad/rad rows; for the Viper s850 a healthy configuration has sigma_min around 0.1-0.3).
   double singular_threshold = 0.01;
   /// A feasible path whose sigma_min falls below this is reported as nearing a singularity.
   double near_singular_threshold = 0.05;
-  /// Largest allowed change of any joint between consecutive samples (rad or m).
-  double max_joint_step = 0.35;
-  /// Whether leaving a joint's range makes the grasp infeasible ("hard" limits). Off ("soft"),
-  /// the joint path may leave the ranges and only the limit penalty below sees them, so a cue
-  /// exists where the real arm would hit a limit and can steer the grasp back into range.
-  bool joint_limits = true;
   /// Joint-limit penalty P = integral over s of sum_j psi(q_j(s)) ds, psi = ((d - m) / m)^2 for a
   /// joint within m of a limit or past it (d: signed distance to the limit, negative past it),
   /// 0 elsewhere. m = joint_limit_margin (rad or m); 0 turns the penalty off. Beyond the paper:
   /// the haptic cue follows the gradient of H + joint_limit_weight * P.
   double joint_limit_margin = 0.0;
   double joint_limit_weight = 0.0;
-  /// Redundant arms only (7 joints, spatial task; docs/redundant_tov.md): gain kappa (rad^2 per
-  /// unit s) of the null-space term -kappa N grad(phi) that drifts the joints toward mid-range
-  /// along the path. 0: the pure minimum-norm (pseudo-inverse) path. Ignored for square chains.
-  double null_space_gain = 0.0;
   /// Compute the exact minimum singular value along the path (costs a few SVDs).
   bool report_min_singular_value = true;
-  IkOptions ik;
 
   /// The keys of a scenario's `tov` section (and of `haptic.cue_tov`).
   template <typename Archive>
@@ -123,40 +95,25 @@ struct TovOptions {
   }
 };
 
-/// Everything about an evaluation that does not depend on the grasp.
-struct TovModel {
+/// Everything about an evaluation that does not depend on the grasp: the joint path's samples
+/// s[0] = 0 .. s[N-1] = 1 and options (`continuation`, from `options`), and the TOV's.
+struct TovModel : JointPathModel {
   TovOptions options;
-  std::vector<double> s;         ///< sample parameters, s[0] = 0, s[N-1] = 1
-  std::vector<double> weight;    ///< quadrature weights, summing to 1
-  std::vector<PathSample> path;  ///< T_ro(s_i) and V_o(s_i)
+  std::vector<double> weight;  ///< quadrature weights, summing to 1
 };
 
 /// Samples the path and builds the quadrature. Throws std::invalid_argument on bad options.
 TovModel makeTovModel(const ObjectPath& path, const TovOptions& options);
 
-/// How evaluateTov seeds the IK at each sample.
-enum class Seeding {
-  /// Sample 0 from q_start, sample i from sample i-1 plus its exact tangent dq/ds * ds.
-  kContinuation,
-  /// From the previous evaluation stored in the same TovData (the haptic-loop case, grasp moved a
-  /// little): sample i from q_prev_i + (q_{i-1} - q_prev_{i-1}). Falls back to continuation if the
-  /// previous evaluation did not cover the whole path.
-  kWarm,
-};
-
-/// Workspace and results of one evaluation.
-struct TovData {
+/// Workspace and results of one evaluation. The joint path's part (JointPathData: q, T_rg, the
+/// failure, `evaluated`, ik_iterations, the chain workspace and the warm start) is the TOV's: a
+/// sample the TOV finds singular fails it with Infeasibility::kSingular.
+struct TovData : JointPathData {
+  /// Throws std::invalid_argument if the chain does not fit the task (jointResolution) or the
+  /// paper's gradient is asked of a redundant arm.
   TovData(const Chain& chain, const TovModel& model);
 
   // ---- results ----
-  bool feasible = false;
-  Infeasibility reason = Infeasibility::kNone;
-  /// Failing sample index and its s (-1 when feasible); the joint concerned for kJointLimit.
-  int failed_sample = -1;
-  double failed_s = -1.0;
-  int failed_joint = -1;
-  /// Samples evaluated (all N when feasible; up to and including the failing one otherwise).
-  int evaluated = 0;
   /// Samples whose Jacobian (and sigma bound) was computed: `evaluated`, less a failing sample
   /// that failed before its Jacobian was looked at.
   int jacobians_evaluated = 0;
@@ -178,12 +135,8 @@ struct TovData {
   /// Smallest sigma_min(J) over the evaluated samples and where (if report_min_singular_value).
   double min_singular_value = 0.0;
   int min_singular_sample = -1;
-  /// Total Newton iterations of the IK over the path.
-  int ik_iterations = 0;
 
   // ---- per sample (size N; valid up to `evaluated`) ----
-  std::vector<VecQ> q;                       ///< joint path q(s_i)
-  std::vector<Pose> T_rg;                    ///< gripper (TCP) path
   std::vector<double> h;                     ///< integrand h(s_i)
   std::vector<double> radius;                ///< a(s_i) = 1/sqrt(h)
   std::vector<double> joint_speed;           ///< |dq/ds|(s_i)
@@ -196,11 +149,7 @@ struct TovData {
   std::vector<MatKQ> J_task;                 ///< selected Jacobian at s_i
 
   // ---- workspace ----
-  ChainData chain;
   Eigen::JacobiSVD<MatKQ> svd;
-  std::vector<VecQ> q_prev;
-  int prev_evaluated = 0;
-  bool prev_feasible = false;
 };
 
 /// Evaluates H, its gradient and the companion metrics for grasp T_og (gripper pose in the object
@@ -209,10 +158,19 @@ struct TovData {
 void evaluateTov(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og, const VecQ& q_start,
                  Seeding seeding = Seeding::kContinuation);
 
-/// The first stage of every evaluation: `data` feasible, with no failure and no counts yet.
+/// The first stage of every evaluation, after beginJointPath: no TOV counts yet.
 void resetTovResult(TovData& data);
-/// Marks `data` infeasible for `reason` at sample i (s = model.s[i]).
-void failTovAt(const TovModel& model, TovData& data, int i, Infeasibility reason);
+
+/// The exact sigma_min of data.J_task[i] (an SVD).
+double exactSigmaMin(TovData& data, int i);
+
+/// The exact minimum of sigma_min over the samples whose Jacobian was evaluated, from as few SVDs as
+/// the bounds allow (sigma_lower_i <= sigma_min_i), into min_singular_value and min_singular_sample.
+void findMinSingularValue(TovData& data);
+
+/// Joint-limit penalty integrand psi(q) = sum_j ((d_j - m) / m)^2 over the joints within m (rad or
+/// m) of a limit (d_j: signed distance to the nearer limit), and its gradient d psi / dq in `g`.
+double limitPenalty(const Chain& chain, double m, const VecQ& q, VecQ& g);
 
 /// H, its gradient and the path metrics (mean radius, joint-velocity integral, limit penalty and
 /// its gradient): the quadrature over the samples of `data`, zeros if it is infeasible. The last

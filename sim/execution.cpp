@@ -1,13 +1,14 @@
 #include "sim/execution.hpp"
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "core/ik.hpp"
+#include "core/joint_path.hpp"
 #include "core/timing_law.hpp"
-#include "core/tov_redundant.hpp"
 #include "core/units.hpp"
 
 namespace tov {
@@ -40,6 +41,16 @@ VecQ armQd(const Scene& scene, const mjData* d) {
 }
 
 double angleDeg(const Mat3& R) { return so3Log(R).norm() * kDegPerRad; }
+
+/// The continuation of the path's joint reference: the spatial task, the default IK and the TOV's
+/// kappa; no limit or branch checks (the trial measures what MuJoCo does).
+JointPathOptions referenceContinuation(double null_space_gain) {
+  JointPathOptions options;
+  options.max_joint_step = std::numeric_limits<double>::infinity();
+  options.joint_limits = false;
+  options.null_space_gain = null_space_gain;
+  return options;
+}
 
 /// The tick counts of the execution's phases (dt = the MuJoCo time step): 0 approach along the
 /// gripper's z, 1 settle and close, 2 the post-grasp path, 3 hold at its end.
@@ -84,7 +95,8 @@ class ExecutionRun {
         qd_path_(VecQ::Zero(n_)),
         qd_prev_(VecQ::Zero(n_)),
         dq_ds_(VecQ::Zero(n_)),
-        kappa_(null_space_gain),
+        resolution_(jointResolution(chain_, TaskSpace::spatial())),
+        continuation_(referenceContinuation(null_space_gain)),
         near_limit_(n_, false),
         margin_(cfg.limit_margin_deg / kDegPerRad),
         approach_twist_((Vec6() << cfg.approach_speed * approach_w_, Vec3::Zero()).finished()) {}
@@ -160,10 +172,12 @@ class ExecutionRun {
     } else if (phase == 1) {
       if (k == schedule_.approach) {
         // Land exactly on the grasp pose's IK (removes resolved-rate integration drift). A
-        // 7-joint arm lands on the TOV's grasp configuration (the self-motion the approach's
-        // resolved rate drifted along is undone), but after a haptic approach where it is.
-        VecQ q_grasp = n_ == 7 && !cfg_.start_from_current_state ? q0_ : controller_.referenceQ();
-        solveIk(chain_, cd_, TaskSpace::spatial(), IkOptions{}, T_grasp_, q_grasp);
+        // redundant arm, whose IK (a projection) depends on its start, lands on the TOV's grasp
+        // configuration (the self-motion the approach's resolved rate drifted along is undone),
+        // but after a haptic approach where it is.
+        const bool redundant = resolution_ == JointResolution::kRedundant;
+        VecQ q_grasp = redundant && !cfg_.start_from_current_state ? q0_ : controller_.referenceQ();
+        solveIk(chain_, cd_, continuation_.task, continuation_.ik, T_grasp_, q_grasp);
         controller_.commandJoints(q_grasp, VecQ::Zero(n_), VecQ::Zero(n_));
       }
       if (k >= schedule_.approach + schedule_.settle) controller_.setGripper(+1);
@@ -179,22 +193,21 @@ class ExecutionRun {
         q_path_ = controller_.referenceQ();
         was_both_ = result_.grasped;
       }
-      // A 7-joint arm: the resolution's predictor over this tick's ds before the projection.
-      if (n_ == 7 && k_path > 0) q_path_ += (timing_.s - s_prev_) * dq_ds_;
-      solveIk(chain_, cd_, TaskSpace::spatial(), IkOptions{}, T_target_, q_path_);
-      // qd = J^-1 u s_dot with u the gripper twist per unit s (gripper frame, eq. 10); 7 joints:
-      // (J^+ u + N k) s_dot.
-      const Vec3 v_o = ps.V_o.head<3>(), w_o = ps.V_o.tail<3>();
-      Vec6 u;
-      u.head<3>() = T_og_.linear().transpose() * (v_o + w_o.cross(T_og_.translation()));
-      u.tail<3>() = T_og_.linear().transpose() * w_o;
-      if (n_ == 7) {
-        redundantJointVelocity(chain_, cd_, kappa_, q_path_, u, dq_ds_);
+      // The joint path at this tick (core/joint_path.hpp, in time instead of N samples in s). The
+      // redundant resolution's path is its Euler scheme: the predictor over this tick's ds before
+      // the projection; a square arm's IK starts from the last tick's solution.
+      const bool redundant = resolution_ == JointResolution::kRedundant;
+      if (redundant && k_path > 0) q_path_ += (timing_.s - s_prev_) * dq_ds_;
+      solveIk(chain_, cd_, continuation_.task, continuation_.ik, T_target_, q_path_);
+      // qd = dq/ds s_dot with u the gripper twist per unit s (gripper frame, eq. 10); the square
+      // resolution, linear in u, solves for u s_dot.
+      const Vec6 u = tcpTwist(ps, T_og_.linear().transpose(), T_og_.translation());
+      if (redundant) {
+        jointVelocity(chain_, resolution_, continuation_, cd_, q_path_, u, dq_ds_);
         qd_path_ = dq_ds_ * timing_.s_dot;
         s_prev_ = timing_.s;
       } else {
-        const Mat6 J = cd_.J;
-        qd_path_ = J.partialPivLu().solve(u * timing_.s_dot);
+        jointVelocity(chain_, resolution_, continuation_, cd_, q_path_, u * timing_.s_dot, qd_path_);
       }
       const VecQ qdd_path = k_path == 0 ? VecQ::Zero(n_) : VecQ((qd_path_ - qd_prev_) / dt_);
       qd_prev_ = qd_path_;
@@ -294,10 +307,11 @@ class ExecutionRun {
   const ExecutionSchedule schedule_;
   SlaveController controller_;
   ExecutionResult result_;
-  // Carried from step to step (dq_ds_, s_prev_: a 7-joint arm's resolution).
+  // Carried from step to step (dq_ds_, s_prev_: the redundant resolution's predictor).
   VecQ q_path_, qd_path_, qd_prev_, dq_ds_, q0_;
   double s_prev_ = 0.0;
-  const double kappa_;
+  const JointResolution resolution_;  // the chain's on the spatial task
+  const JointPathOptions continuation_;
   Pose T_go_start_ = Pose::Identity();
   bool was_both_ = false;
   std::vector<bool> near_limit_;

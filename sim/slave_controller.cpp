@@ -8,18 +8,19 @@
 
 #include <Eigen/Cholesky>
 
-#include "core/tov_redundant.hpp"
+#include "core/joint_path.hpp"
 
 namespace tov {
 
 SlaveController::SlaveController(const Scene& scene, const SlaveControllerConfig& config)
     : scene_(scene),
       config_(config),
+      redundant_(jointResolution(scene.chain, TaskSpace::spatial()) == JointResolution::kRedundant),
       chain_data_(scene.chain),
       q_ref_(VecQ::Zero(scene.chain.dof())),
       qd_ref_(VecQ::Zero(scene.chain.dof())),
       qdd_ref_(VecQ::Zero(scene.chain.dof())),
-      k_(VecQ::Zero(scene.chain.dof())),
+      nk_(VecQ::Zero(scene.chain.dof())),
       acc_(scene.model->nv, 0.0),
       tau_(scene.model->nv, 0.0) {
   if (static_cast<int>(config.max_joint_speed.size()) != scene.chain.dof())
@@ -46,14 +47,10 @@ bool SlaveController::commandTwist(const Vec6& V_w, double dt) {
   const Mat6Q& J = chain_data_.J;
   const Mat6 A = J * J.transpose() + config_.damping * config_.damping * Mat6::Identity();
   VecQ qd = J.transpose() * A.ldlt().solve(V_b);
-  if (n == 7 && config_.null_space_gain > 0.0) {
-    // + N k = k - J^T (J J^T)^-1 J k: the TOV's null-space term (core/tov_redundant.hpp).
-    const Eigen::LLT<Mat6> llt(J * J.transpose());
-    if (llt.info() == Eigen::Success) {
-      jointCenteringTerm(chain, config_.null_space_gain, q_ref_, k_);
-      qd += k_ - J.transpose() * llt.solve(J * k_);
-    }
-  }
+  // + N k(q_ref): the joint path's null-space term (core/joint_path.hpp).
+  if (redundant_ && config_.null_space_gain > 0.0 &&
+      nullSpaceMotion(chain, chain_data_, config_.null_space_gain, q_ref_, nk_))
+    qd += nk_;
 
   bool free = true;
   double scale = 1.0;

@@ -26,9 +26,10 @@ struct SlaveControllerConfig {
   /// commanded joint velocities are scaled down together. The controller throws
   /// std::invalid_argument if the count is not the chain's; scenarios are checked at load.
   std::vector<double> max_joint_speed{3.0, 3.0, 3.0, 5.0, 5.0, 7.0};
-  /// 7-joint chains only: kappa (rad^2/s) of the redundancy resolution's null-space term
-  /// N k(q), k = jointCenteringTerm (core/tov_redundant.hpp), added to the resolved rate. Not a
-  /// scenario key: loadScenario copies tov.null_space_gain here (the TOV's kappa, per second).
+  /// 7-joint chains only: kappa (rad^2/s) of the redundant resolution's null-space term
+  /// N k(q), k = jointCenteringTerm (nullSpaceMotion, core/joint_path.hpp), added to the resolved
+  /// rate. Not a scenario key: loadScenario copies tov.null_space_gain here (the TOV's kappa, per
+  /// second).
   double null_space_gain = 0.0;
   /// Gripper closing force per finger (N).
   double grip_force = 20.0;
@@ -53,7 +54,7 @@ class SlaveController {
 
   /// Resolved rate: moves the reference by the TCP twist V_w = (v, w) in the world frame (v of the
   /// TCP point, m/s; w rad/s) over dt seconds: q_dot = J^T (J J^T + lambda^2 I)^-1 V_tcp, plus for a
-  /// 7-joint chain the null-space term N k(q_ref) of the TOV's redundancy resolution (gain
+  /// 7-joint chain (the redundant resolution) its null-space term N k(q_ref) (gain
   /// null_space_gain). Returns false if a joint speed or position limit cut the motion.
   bool commandTwist(const Vec6& V_w, double dt);
 
@@ -72,8 +73,9 @@ class SlaveController {
  private:
   const Scene& scene_;
   SlaveControllerConfig config_;
+  bool redundant_;  ///< the chain's resolution on the spatial task (jointResolution)
   ChainData chain_data_;
-  VecQ q_ref_, qd_ref_, qdd_ref_, k_;
+  VecQ q_ref_, qd_ref_, qdd_ref_, nk_;
   int gripper_ = 0;
   std::vector<mjtNum> acc_, tau_;
 };

@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 
 #include "core/tov.hpp"
-#include "core/tov_redundant.hpp"
 
 namespace tov {
 
@@ -105,7 +104,9 @@ EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::s
     model.arm_dof.push_back(arm->jnt_dofadr[id]);
   }
   model.object = object;
-  model.ik = IkOptions{};
+  model.continuation.max_joint_step = std::numeric_limits<double>::infinity();
+  model.continuation.joint_limits = false;
+  model.continuation.null_space_gain = options.null_space_gain;
   const int n = options.steps;
   const double dt = model.duration / n;
   for (int k = 0; k <= n; ++k) {
@@ -114,13 +115,14 @@ EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::s
     model.weight.push_back(k == 0 || k == n ? 0.5 * dt : dt);
     model.timing.push_back(minimumJerk(t, model.duration));
     if (k == n) model.timing.back() = TimingSample{1.0, 0.0, 0.0};
-    model.path.push_back(path.sample(model.timing.back().s));
+    model.s.push_back(model.timing.back().s);
+    model.path.push_back(path.sample(model.s.back()));
   }
   return model;
 }
 
 EffortData::EffortData(const Chain& chain_, const EffortModel& model)
-    : m(mj_copyModel(nullptr, model.arm.get())), chain(chain_) {
+    : JointPathData(chain_, model), m(mj_copyModel(nullptr, model.arm.get())) {
   if (!m) throw MujocoError("MuJoCo error: cannot copy the arm model");
   // Inverse dynamics of the free motion: no contacts, joint limits or equalities (the fingers
   // are held at rest); gravity as the options say.
@@ -129,8 +131,6 @@ EffortData::EffortData(const Chain& chain_, const EffortModel& model)
   d = makeData(m.get());
   const size_t N = model.t.size();
   const VecQ zero = VecQ::Zero(chain_.dof());
-  q.assign(N, zero);
-  dq_ds.assign(N, zero);
   qd.assign(N, zero);
   qdd.assign(N, zero);
   tau.assign(N, zero);
@@ -140,7 +140,6 @@ bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& da
                     const VecQ& q_start) {
   const int N = static_cast<int>(model.t.size());
   const int n = chain.dof();
-  data.feasible = false;
   data.failed_step = -1;
   data.E = 0.0;
   data.grad_valid = false;  // a gradient belongs to the grasp evaluateEffortGradient was given
@@ -148,30 +147,10 @@ bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& da
   data.peak_torque = 0.0;
   // The object in the TCP body: T_body_obj = T_body_tcp T_tcp_obj, T_tcp_obj = T_og^-1.
   attachCarriedObject(model.arm.get(), data.m.get(), model.tcp_body, model.T_body_tcp * T_og.inverse(), model.object);
-  // Joint path by IK continuation from q_start, and dq/ds = J^-1 u.
-  const Mat3 Rt = T_og.linear().transpose();
-  VecQ qk = q_start;
-  for (int k = 0; k < N; ++k) {
-    if (k > 0) qk = data.q[k - 1] + (model.timing[k].s - model.timing[k - 1].s) * data.dq_ds[k - 1];
-    const IkResult ik = solveIk(chain, data.chain, TaskSpace::spatial(), model.ik, model.path[k].T_ro * T_og, qk);
-    if (ik.status != IkStatus::kConverged || !qk.allFinite()) {
-      data.failed_step = k;
-      return false;
-    }
-    data.q[k] = qk;
-    const Vec3 v_o = model.path[k].V_o.head<3>(), w_o = model.path[k].V_o.tail<3>();
-    Vec6 u;
-    u.head<3>() = Rt * (v_o + w_o.cross(T_og.translation()));
-    u.tail<3>() = Rt * w_o;
-    if (n == 7) {  // the TOV's redundancy resolution: J^+ u + N k(q)
-      if (!redundantJointVelocity(chain, data.chain, model.options.null_space_gain, qk, u, data.dq_ds[k])) {
-        data.failed_step = k;
-        return false;
-      }
-    } else {
-      const Mat6 J = data.chain.J;
-      data.dq_ds[k] = J.partialPivLu().solve(u);
-    }
+  // The joint path from q_start and its dq/ds.
+  if (!followJointPath(chain, model, data, T_og, q_start)) {
+    data.failed_step = data.failed_sample;
+    return false;
   }
   // qd = dq/ds s_dot; qdd = dq/ds s_ddot + d(dq/ds)/ds s_dot^2 (three-point differences on the
   // non-uniform s grid; s_dot = 0 at both ends, where the term vanishes).
@@ -211,12 +190,12 @@ bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& da
     E += model.weight[k] * e;
   }
   if (!std::isfinite(E)) {
+    data.feasible = false;
     data.failed_step = N - 1;
     return false;
   }
   data.E = E;
   data.peak_torque = peak;
-  data.feasible = true;
   return true;
 }
 

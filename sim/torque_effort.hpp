@@ -1,24 +1,24 @@
 // The torque-level effort of a grasp (docs/design.md section 2, "Torque effort"): the joint torques
 // MuJoCo's inverse dynamics needs to carry the object along its path with the execution's timing,
 //   E = integral over t in [0, T] of tau(t)^T W tau(t) dt,
-// with the arm's joint path from IK continuation (as evaluateTov), qd = J^-1 u s_dot,
-// qdd = J^-1 u s_ddot + d(J^-1 u)/ds s_dot^2 (for a 7-joint arm the TOV's redundancy resolution:
-// J^-1 u is J^+ u + N k(q), the continuation its predictor and projection, docs/design.md 5;
-// the s-derivative by three-point differences on the
-// time grid's s values), and tau = mj_inverse on a private copy of the arm model whose TCP body
-// carries the object's mass and inertia at the grasp (composite inertial, parallel-axis theorem).
+// with the arm's joint path q(s) and dq/ds of core/joint_path.hpp (followJointPath: the TOV's
+// continuation and resolution, J^-1 u or, for a 7-joint arm, J^+ u + N k(q), docs/design.md 5),
+// qd = dq/ds s_dot, qdd = dq/ds s_ddot + d(dq/ds)/ds s_dot^2 (the s-derivative by three-point
+// differences on the time grid's s values), and tau = mj_inverse on a private copy of the arm
+// model whose TCP body carries the object's mass and inertia at the grasp (composite inertial,
+// parallel-axis theorem).
 //
 // Model/Data split in the manner of Pinocchio: EffortModel is const (the arm model, the time grid,
-// the path samples, the carried object), EffortData the preallocated workspace (its own mjModel
-// copy, whose TCP body's inertial the evaluation rewrites for the grasp, and an mjData) and the
-// outputs. evaluateEffort allocates nothing.
+// the joint path's samples, the carried object), EffortData the preallocated workspace (its own
+// mjModel copy, whose TCP body's inertial the evaluation rewrites for the grasp, and an mjData)
+// and the outputs; they extend JointPathModel and JointPathData. evaluateEffort allocates nothing.
 #pragma once
 
 #include <array>
 #include <vector>
 
 #include "core/chain.hpp"
-#include "core/ik.hpp"
+#include "core/joint_path.hpp"
 #include "core/object_path.hpp"
 #include "core/schema.hpp"
 #include "core/timing_law.hpp"
@@ -72,8 +72,11 @@ CarriedObject carriedObjectOfBody(const mjModel* m, int body);
 void attachCarriedObject(const mjModel* base, mjModel* m, int body, const Pose& T_body_obj,
                          const CarriedObject& object);
 
-/// Everything about the effort that does not depend on the grasp.
-struct EffortModel {
+/// Everything about the effort that does not depend on the grasp. The joint path's samples are the
+/// grid's s(t_k) and T_ro(s(t_k)), V_o(s(t_k)); its continuation the default IK on the spatial task
+/// with neither joint limits nor branch detection (the effort of whatever path the IK follows) and
+/// options.null_space_gain.
+struct EffortModel : JointPathModel {
   EffortOptions options;
   double duration = 0.0;  ///< s (resolved)
   MjModelPtr arm;         ///< the arm model as loaded (robot.model)
@@ -84,8 +87,6 @@ struct EffortModel {
   std::vector<double> t;             ///< time grid, t[0] = 0, t[steps] = T
   std::vector<double> weight;        ///< trapezoid weights in time (s), summing to T
   std::vector<TimingSample> timing;  ///< minimum-jerk s(t) at the grid
-  std::vector<PathSample> path;      ///< T_ro(s(t)) and V_o(s(t))
-  IkOptions ik;
 };
 
 /// Builds the model: copies `arm`, resolves the chain's joints and `tcp_site` in it, samples the
@@ -95,12 +96,13 @@ struct EffortModel {
 EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::string& tcp_site, const ObjectPath& path,
                             const CarriedObject& object, const EffortOptions& options, double execution_duration);
 
-/// Workspace and results of one evaluation.
-struct EffortData {
+/// Workspace and results of one evaluation; the joint path's part holds q and dq/ds per grid point.
+struct EffortData : JointPathData {
   EffortData(const Chain& chain, const EffortModel& model);
 
   // ---- results ----
-  bool feasible = false;  ///< false: the IK failed at step `failed_step` (E and grad zero)
+  /// `feasible` false: the joint path failed at grid point `failed_step` (or E is not finite,
+  /// failed_step the last point); E and grad zero.
   int failed_step = -1;
   double E = 0.0;            ///< integral of tau^T W tau dt (s, with W in 1/(N m)^2)
   Vec6 grad = Vec6::Zero();  ///< dE/dx, x = (dt, dtheta) object frame (s per m, s per rad)
@@ -108,12 +110,11 @@ struct EffortData {
   double peak_torque = 0.0;  ///< N m, largest |tau_i| over the grid
 
   // ---- per grid point (size steps + 1) ----
-  std::vector<VecQ> q, dq_ds, qd, qdd, tau;
+  std::vector<VecQ> qd, qdd, tau;
 
   // ---- workspace ----
   MjModelPtr m;  ///< private copy of the arm model: the TCP body's inertial carries the object
   MjDataPtr d;
-  ChainData chain;
 };
 
 /// E for grasp T_og (gripper pose in the object frame); q_start seeds the IK at s = 0 (as for
