@@ -1,5 +1,6 @@
 #include "config/tov_setup.hpp"
 
+#include "core/joint_path.hpp"
 #include "sim/chain_from_mjcf.hpp"
 
 namespace tov {
@@ -16,8 +17,8 @@ TovSetup makeTovSetup(const Scenario& scenario) {
                       " joints");
   }
   setup.seed_q = VecQ::Map(scenario.robot.seed_q.data(), dof);
-  // Square, or a 7-joint arm with the spatial task (the redundancy resolution, docs/redundant_tov.md).
-  if (dof != scenario.tov.task.size && !(dof == 7 && scenario.tov.task.isSpatial())) {
+  // Square, or a 7-joint arm with the spatial task (the joint path's redundant resolution).
+  if (!jointResolution(setup.chain, scenario.tov.task)) {
     throw ConfigError(scenario.file + ": tov.task has " + std::to_string(scenario.tov.task.size) +
                       " components but the robot has " + std::to_string(dof) +
                       " joints (TOV needs a square Jacobian, or 7 joints and the spatial task)");

@@ -31,7 +31,7 @@ struct IkResult {
 
 /// Solves for q such that the TCP reaches T_w_tcp_target in the selected task components; the
 /// task must have as many components as the chain has joints, or be the spatial task for a
-/// 7-joint chain (jointResolution; std::invalid_argument otherwise): then the solution is the
+/// 7-joint chain (jointResolution): then the solution is the
 /// redundant resolution's projection (projectOntoPose in core/joint_path.hpp: the closest point to
 /// the seed on the pose's self-motion manifold, as the joint path's grasp configuration). `q` is
 /// the seed on input and the solution on output. On return, `chain_data` holds the FK and the body

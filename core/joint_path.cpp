@@ -13,12 +13,11 @@ namespace tov {
 
 const char* infeasibilityName(Infeasibility reason) { return nameIn(kInfeasibilityNames, reason); }
 
-JointResolution jointResolution(const Chain& chain, const TaskSpace& task) {
+std::optional<JointResolution> jointResolution(const Chain& chain, const TaskSpace& task) {
   if (chain.dof() == task.size) return JointResolution::kSquare;
   // One joint more: the projector's kernel of J is one direction (docs/redundant_tov.md).
   if (task.isSpatial() && chain.dof() == task.size + 1) return JointResolution::kRedundant;
-  throw std::invalid_argument("the joint path needs a square Jacobian (or 7 joints for the 6-D task): " +
-                              std::to_string(chain.dof()) + " joints for a " + std::to_string(task.size) + "-D task");
+  return std::nullopt;
 }
 
 // ---- the redundant resolution ----
@@ -163,8 +162,18 @@ Mat3 tcpRotationInObject(const TaskSpace& task, const PathSample& sample, const 
 
 // ---- the continuation ----
 
+namespace {
+
+JointResolution requireResolution(const Chain& chain, const TaskSpace& task) {
+  if (const std::optional<JointResolution> r = jointResolution(chain, task)) return *r;
+  throw std::invalid_argument("the joint path needs a square Jacobian (or 7 joints for the 6-D task): " +
+                              std::to_string(chain.dof()) + " joints for a " + std::to_string(task.size) + "-D task");
+}
+
+}  // namespace
+
 JointPathData::JointPathData(const Chain& chain_, const JointPathModel& model)
-    : resolution(jointResolution(chain_, model.continuation.task)),
+    : resolution(requireResolution(chain_, model.continuation.task)),
       q(model.s.size(), VecQ::Zero(chain_.dof())),
       T_rg(model.s.size(), Pose::Identity()),
       u(model.s.size(), Vec6::Zero()),

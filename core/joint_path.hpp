@@ -22,6 +22,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -74,9 +75,8 @@ enum class JointResolution {
 };
 
 /// The resolution of `chain` on `task`, the one place that compares the two: square if the chain
-/// has task.size joints, redundant for the spatial task and one joint more. Throws
-/// std::invalid_argument for any other pairing.
-JointResolution jointResolution(const Chain& chain, const TaskSpace& task);
+/// has task.size joints, redundant for the spatial task and one joint more, none otherwise.
+std::optional<JointResolution> jointResolution(const Chain& chain, const TaskSpace& task);
 
 struct JointPathOptions {
   /// The TCP components the IK and the resolution use.

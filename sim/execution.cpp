@@ -95,7 +95,7 @@ class ExecutionRun {
         qd_path_(VecQ::Zero(n_)),
         qd_prev_(VecQ::Zero(n_)),
         dq_ds_(VecQ::Zero(n_)),
-        resolution_(jointResolution(chain_, TaskSpace::spatial())),
+        redundant_(jointResolution(chain_, TaskSpace::spatial()) == JointResolution::kRedundant),
         continuation_(referenceContinuation(null_space_gain)),
         near_limit_(n_, false),
         margin_(cfg.limit_margin_deg / kDegPerRad),
@@ -175,8 +175,7 @@ class ExecutionRun {
         // redundant arm, whose IK (a projection) depends on its start, lands on the TOV's grasp
         // configuration (the self-motion the approach's resolved rate drifted along is undone),
         // but after a haptic approach where it is.
-        const bool redundant = resolution_ == JointResolution::kRedundant;
-        VecQ q_grasp = redundant && !cfg_.start_from_current_state ? q0_ : controller_.referenceQ();
+        VecQ q_grasp = redundant_ && !cfg_.start_from_current_state ? q0_ : controller_.referenceQ();
         solveIk(chain_, cd_, continuation_.task, continuation_.ik, T_grasp_, q_grasp);
         controller_.commandJoints(q_grasp, VecQ::Zero(n_), VecQ::Zero(n_));
       }
@@ -196,18 +195,17 @@ class ExecutionRun {
       // The joint path at this tick (core/joint_path.hpp, in time instead of N samples in s). The
       // redundant resolution's path is its Euler scheme: the predictor over this tick's ds before
       // the projection; a square arm's IK starts from the last tick's solution.
-      const bool redundant = resolution_ == JointResolution::kRedundant;
-      if (redundant && k_path > 0) q_path_ += (timing_.s - s_prev_) * dq_ds_;
+      if (redundant_ && k_path > 0) q_path_ += (timing_.s - s_prev_) * dq_ds_;
       solveIk(chain_, cd_, continuation_.task, continuation_.ik, T_target_, q_path_);
       // qd = dq/ds s_dot with u the gripper twist per unit s (gripper frame, eq. 10); the square
       // resolution, linear in u, solves for u s_dot.
       const Vec6 u = tcpTwist(ps, T_og_.linear().transpose(), T_og_.translation());
-      if (redundant) {
-        jointVelocity(chain_, resolution_, continuation_, cd_, q_path_, u, dq_ds_);
+      if (redundant_) {
+        jointVelocity(chain_, JointResolution::kRedundant, continuation_, cd_, q_path_, u, dq_ds_);
         qd_path_ = dq_ds_ * timing_.s_dot;
         s_prev_ = timing_.s;
       } else {
-        jointVelocity(chain_, resolution_, continuation_, cd_, q_path_, u * timing_.s_dot, qd_path_);
+        jointVelocity(chain_, JointResolution::kSquare, continuation_, cd_, q_path_, u * timing_.s_dot, qd_path_);
       }
       const VecQ qdd_path = k_path == 0 ? VecQ::Zero(n_) : VecQ((qd_path_ - qd_prev_) / dt_);
       qd_prev_ = qd_path_;
@@ -310,7 +308,7 @@ class ExecutionRun {
   // Carried from step to step (dq_ds_, s_prev_: the redundant resolution's predictor).
   VecQ q_path_, qd_path_, qd_prev_, dq_ds_, q0_;
   double s_prev_ = 0.0;
-  const JointResolution resolution_;  // the chain's on the spatial task
+  const bool redundant_;  // the chain's resolution on the spatial task
   const JointPathOptions continuation_;
   Pose T_go_start_ = Pose::Identity();
   bool was_both_ = false;

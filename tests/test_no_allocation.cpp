@@ -14,6 +14,7 @@
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
 #include "core/ik.hpp"
+#include "core/joint_path.hpp"
 #include "core/tov_redundant.hpp"
 #include "live/udp_bridge.hpp"
 #include "mujoco_test.hpp"
@@ -58,6 +59,23 @@ TEST_P(NoAllocation, EvaluateTovAllocatesNothing) {
   const long after = g_allocations.load();
   ASSERT_TRUE(data.feasible);
   EXPECT_EQ(after - before, 0) << "heap allocations during two evaluations";
+}
+
+TEST(NoAllocationJointPath, FollowingTheJointPathAllocatesNothing) {
+  // The continuation of core/joint_path.hpp, square (the Viper) and redundant (the Panda): cold,
+  // then warm from it with the grasp moved, with the resolution's dq/ds at every sample.
+  for (const char* name : {"scenarios/exp2_T1.yaml", "scenarios/panda_exp2_T1.yaml"}) {
+    const TovSetup setup = makeTovSetup(loadScenario(test::sourcePath(name)));
+    JointPathData data(setup.chain, setup.model);
+    const Pose T_og = poseFromArray(setup.scenario.grasp);
+    const Pose T_og_moved = perturbGrasp(T_og, (Vec6() << 1e-4, 0, 0, 0, 0, 1e-2).finished());
+    const long before = g_allocations.load();
+    const bool cold = followJointPath(setup.chain, setup.model, data, T_og, setup.seed_q);
+    const bool warm = followJointPath(setup.chain, setup.model, data, T_og_moved, setup.seed_q, Seeding::kWarm);
+    const long after = g_allocations.load();
+    EXPECT_TRUE(cold && warm) << name;
+    EXPECT_EQ(after - before, 0) << name << ": heap allocations while following the joint path";
+  }
 }
 
 TEST(NoAllocationOptimizer, LocalDescentAllocatesNothing) {
