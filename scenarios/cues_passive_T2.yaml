@@ -1,4 +1,4 @@
-# Issue 12 (beyond the paper): where the cue alone carries the grasps people pick, on path T2. Each
+# Beyond the paper: where the cue alone carries the grasps people pick, on path T2. Each
 # trial starts holding the grasp trial k's virtual person of cues_T2.yaml aims at (admissible), and
 # a passive follower lets the cue move the handle; its end grasp is admissible or not with no
 # person's own projection onto the admissible set.

@@ -1,4 +1,4 @@
-# exp2_T2.yaml with the Franka Emika Panda (bases/panda_exp2.yaml, issue 13): the same path and
+# exp2_T2.yaml with the Franka Emika Panda (bases/panda_exp2.yaml): the same path and
 # cue settings as exp2_T2.yaml.
 base: bases/panda_exp2.yaml
 name: panda_exp2_T2

@@ -1,6 +1,6 @@
 // Benchmarks of the TOV engine (Google Benchmark). Run with --benchmark_repetitions=N to get
 // medians; JSON with --benchmark_out=FILE --benchmark_out_format=json. At the end the run prints
-// the speed ratios that the TOV engine issue asks for, from the same run's medians.
+// the speed ratios the README's performance table quotes, from the same run's medians.
 //
 // Baseline: what a robotics user would write with Orocos KDL: a KDL chain of the same DH,
 // ChainFkSolverPos_recursive, ChainJntToJacSolver, ChainIkSolverPos_LMA warm-started along the

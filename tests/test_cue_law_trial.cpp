@@ -1,4 +1,4 @@
-// Issue 12: the passive follower of experiment 1 on exp2_T1's scene, moved by the cue alone for a
+// The passive follower of experiment 1 on exp2_T1's scene, moved by the cue alone for a
 // fixed time through the haptic trial (MuJoCo, no execution), from the intuitive grasp and four
 // perturbed ones (one past the admissible set's edge). With the admissible cue law every end grasp
 // is admissible and no worse in H than the best admissible end of the raw cue (the paper's eq.

@@ -1,4 +1,4 @@
-// Issue 12, part 3: the haptic loop's cue follows H, the torque effort E or their weighted sum
+// The haptic loop's cue follows H, the torque effort E or their weighted sum
 // (haptic.cue_objective), and the study's conditions fix the law and the objective. The loop's
 // effort cue is checked against an independent evaluateEffortGradient at the same grasp, and the
 // weighted cue against the sum of the other two (the raw cue is linear before saturation).

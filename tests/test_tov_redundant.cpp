@@ -19,7 +19,7 @@ using test::matricesNear;
 /// Panda; the gripper holds it from above at its centre (the intuitive grasp). T2 turns +90 deg
 /// about world y (the paper gives no sign): with -90 the intuitive grasp leaves q4, q5 or q6's
 /// range at every placement tried (x 0.35-0.55, z 0.05-0.25), with or without the null-space
-/// term. This placement is not yet the part 4 placement (the Viper's sweep method).
+/// term. This placement is not the Panda scene's (scenarios/bases/panda_exp2.yaml, placed by the sweep).
 struct RedundantCase {
   const char* name;
   Vec3 translation;

@@ -1,7 +1,7 @@
 # The base of panda_exp2_T1..T3.yaml: paper experiment 2 (bases/exp2.yaml: the same table, box,
 # paths, people and cues) with the Franka Emika Panda (models/panda.xml, the project's gripper) in
-# the Viper's place, a 7-joint arm under the redundancy resolution of docs/redundant_tov.md (issue
-# 13). What differs from bases/exp2.yaml is stated here; everything else is inherited.
+# the Viper's place, a 7-joint arm under the redundancy resolution of docs/redundant_tov.md.
+# What differs from bases/exp2.yaml is stated here; everything else is inherited.
 base: exp2.yaml
 
 robot:
