@@ -31,6 +31,27 @@ struct End {
   GraspFault fault = GraspFault::kNotChecked;
 };
 
+/// The passive follower's end grasp of one trial (no execution) from setup's start grasp.
+End followerEnd(const HapticTrialSetup& setup, const ExecutionSetup& ex, const TovModel& cue_model) {
+  PassiveFollower follower(setup.haptic.passive_damping_translation, setup.haptic.passive_damping_rotation);
+  const HapticTrialResult r = runHapticTrial(setup, ex.data.get(), cue_model, follower, CueCondition::kGuided);
+  EXPECT_NE(r.reason, "start grasp unreachable");
+  End e;
+  e.admissible = r.admissibility.admissible();
+  e.fault = r.admissibility.fault;
+  e.feasible = r.feasible;
+  e.H = r.H;
+  e.T_og = r.T_og;
+  return e;
+}
+
+void printEnd(const End& e, const Pose& intuitive) {
+  const Vec3 t = e.T_og.translation();
+  const Vec3 w = so3Log(e.T_og.linear() * intuitive.linear().transpose()) / degToRad(1.0);
+  std::printf("end admissible %-3s (%-18s) H %.4f  t (%.4f, %.4f, %.4f) m  rot (%.1f, %.1f, %.1f) deg\n",
+              e.admissible ? "yes" : "no", graspFaultName(e.fault), e.H, t.x(), t.y(), t.z(), w.x(), w.y(), w.z());
+}
+
 TEST_F(CueLawTrial, PassiveFollowerOnT1EndsAdmissibleWithTheAdmissibleCue) {
   Scenario sc = loadScenario(test::sourcePath("scenarios/exp2_T1.yaml"));
   HapticScenario& h = sc.haptic;
@@ -62,21 +83,9 @@ TEST_F(CueLawTrial, PassiveFollowerOnT1EndsAdmissibleWithTheAdmissibleCue) {
       hk.start_grasp = poseToArray(perturbGrasp(intuitive, starts[k]));
       const HapticTrialSetup setup{base.scene, base.path,      base.model,      base.seed_q,
                                    hk,         base.execution, base.controller, base.admissibility};
-      PassiveFollower follower(h.passive_damping_translation, h.passive_damping_rotation);
-      const HapticTrialResult r = runHapticTrial(setup, ex.data.get(), cue_model, follower, CueCondition::kGuided);
-      ASSERT_NE(r.reason, "start grasp unreachable") << "start " << k;
-      End e;
-      e.admissible = r.admissibility.admissible();
-      e.fault = r.admissibility.fault;
-      e.feasible = r.feasible;
-      e.H = r.H;
-      e.T_og = r.T_og;
-      const Vec3 t = r.T_og.translation();
-      const Vec3 w = so3Log(r.T_og.linear() * intuitive.linear().transpose()) / degToRad(1.0);
-      std::printf(
-          "[ %-10s start %d ] end admissible %-3s (%-18s) H %.4f  t (%.4f, %.4f, %.4f) m  rot (%.1f, %.1f, %.1f) deg\n",
-          cueLawName(law), k, e.admissible ? "yes" : "no", graspFaultName(e.fault), e.H, t.x(), t.y(), t.z(), w.x(),
-          w.y(), w.z());
+      const End e = followerEnd(setup, ex, cue_model);
+      std::printf("[ %-10s start %d ] ", cueLawName(law), k);
+      printEnd(e, intuitive);
       ends[static_cast<int>(law)].push_back(e);
     }
   }
