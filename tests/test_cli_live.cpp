@@ -56,8 +56,9 @@ Proc shell(const std::string& line) {
 std::string src(const std::string& p) { return std::string(TOV_SOURCE_DIR) + "/" + p; }
 const std::string kExe = TOVSIM_EXE;
 
-/// A port for this test process (ctest runs tests in parallel processes).
-int port(int k) { return 20000 + static_cast<int>(::getpid() % 20000) * 2 % 40000 + k; }
+/// UDP port k (0 <= k < 10) of this test process: ten of its own per process, so that test processes
+/// running at once (ctest -j, nearby pids) never share one.
+int port(int k) { return 20000 + static_cast<int>(::getpid() % 4000) * 10 + k; }
 
 /// `tovsim live` in the background, then the client; waits for both. The live command's output
 /// goes to live.out / live.err in the test folder, the client's to this Proc.
@@ -281,7 +282,7 @@ TEST(LiveCli, BadDevicesGiveOneLine) {
       "python3 -c \"import socket,time; s=socket.socket(socket.AF_INET, socket.SOCK_DGRAM); "
       "s.bind(('127.0.0.1', " +
       std::to_string(p) + ")); time.sleep(3)\" & sleep 0.5; " + kExe + " live " + sc +
-      " --headless --device udp:" + std::to_string(p));
+      " --headless --duration 5 --device udp:" + std::to_string(p));
   EXPECT_EQ(busy.exit_code, 1);
   EXPECT_NE(busy.err.find("cannot bind"), std::string::npos) << busy.err;
   EXPECT_EQ(std::count(busy.err.begin(), busy.err.end(), '\n'), 1) << busy.err;
