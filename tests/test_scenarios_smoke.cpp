@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <unistd.h>
 
@@ -28,7 +29,24 @@ std::vector<std::string> scenarioFiles() {
   return files;
 }
 
-class ScenarioSmoke : public test::MujocoTest {};
+class ScenarioSmoke : public test::MujocoTest {
+ protected:
+  /// Runs the haptic trial of every condition of `sc` (its approach shortened by the caller) and
+  /// checks its length and trace; `check` (if given) sees each result and its operator.
+  void expectShortTrials(const Scenario& sc, double approach_time,
+                         const std::function<void(const HapticTrialResult&, const Operator&)>& check = nullptr) {
+    const ExecutionSetup ex = makeExecutionSetup(sc);
+    const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
+    for (CueCondition c : sc.haptic.conditions) {
+      const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, c}, 1);
+      const HapticTrialResult r = runHapticTrial(hapticTrialSetup(ex), ex.data.get(), cue_model, *op, c);
+      EXPECT_NEAR(r.approach_time, approach_time, 1e-9);
+      EXPECT_FALSE(r.trace.empty());
+      if (check && !r.trace.empty()) check(r, *op);
+    }
+    expectNoDataWarnings(ex.data.get());
+  }
+};
 
 TEST_F(ScenarioSmoke, EveryScenarioLoadsAndRuns) {
   const std::vector<std::string> files = scenarioFiles();
@@ -49,15 +67,7 @@ TEST_F(ScenarioSmoke, EveryScenarioLoadsAndRuns) {
     if (sc.haptic.present) {
       sc.haptic.loop.duration = 0.3;  // s of approach
       sc.haptic.execute = false;
-      const ExecutionSetup ex = makeExecutionSetup(sc);
-      const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
-      for (CueCondition c : sc.haptic.conditions) {
-        const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, c}, 1);
-        const HapticTrialResult r = runHapticTrial(hapticTrialSetup(ex), ex.data.get(), cue_model, *op, c);
-        EXPECT_NEAR(r.approach_time, 0.3, 1e-9);
-        EXPECT_FALSE(r.trace.empty());
-      }
-      expectNoDataWarnings(ex.data.get());
+      expectShortTrials(sc, 0.3);
     } else {
       sc.execution.config.duration = 0.5;
       const ExecutionSetup ex = makeExecutionSetup(sc);
@@ -106,16 +116,9 @@ TEST_F(ScenarioSmoke, EveryRegisteredOperatorRunsAHapticTrial) {
                         << "haptic:\n  operator: " << e.name << "\n  max_approach_time: 0.3\n  execute: false\n";
     const Scenario sc = loadScenario(file.string());
     ASSERT_EQ(sc.haptic.op, e.kind);
-    const ExecutionSetup ex = makeExecutionSetup(sc);
-    const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
-    for (CueCondition c : sc.haptic.conditions) {
-      const std::unique_ptr<Operator> op = makeOperator(ex, HapticJob{0, c}, 1);
-      const HapticTrialResult r = runHapticTrial(hapticTrialSetup(ex), ex.data.get(), cue_model, *op, c);
-      EXPECT_NEAR(r.approach_time, 0.3, 1e-9);
-      ASSERT_FALSE(r.trace.empty());
-      EXPECT_EQ(r.trace.back().operator_phase, op->state().phase);  // the trace shows this operator
-    }
-    expectNoDataWarnings(ex.data.get());
+    expectShortTrials(sc, 0.3, [](const HapticTrialResult& r, const Operator& op) {
+      EXPECT_EQ(r.trace.back().operator_phase, op.state().phase);  // the trace shows this operator
+    });
   }
   fs::remove_all(dir);
 }
