@@ -14,6 +14,7 @@
 #include "config/tov_setup.hpp"
 #include "core/units.hpp"
 #include "study/grasp_search.hpp"
+#include "study/tov_score_columns.hpp"
 
 namespace tov {
 
@@ -28,17 +29,16 @@ struct OptimizeArgs {
   bool local = false;  ///< only the local descent from the start (no spread of starts)
 };
 
+bool feasible(const GraspScore& s) { return s.feasible; }
+
 json scoreJson(const GraspScore& s, const Pose& T_og) {
-  json j;
+  json j = summaryJson(tovScoreColumns<&GraspScore::tov>(kTovScoreKeys, feasible), s);  // null where infeasible
   const Pose7 p = poseToArray(T_og);
   j["grasp"] = std::vector<double>(p.begin(), p.end());
   j["admissible"] = s.admissible;
   j["admissibility"] = s.admissibility;
   j["feasible"] = s.feasible;
   j["reason"] = s.reason;
-  j["H"] = s.feasible ? json(s.H) : json(nullptr);
-  j["joint_velocity_integral"] = s.feasible ? json(s.joint_velocity_integral) : json(nullptr);
-  j["min_singular_value"] = s.feasible ? json(s.min_singular_value) : json(nullptr);
   return j;
 }
 
@@ -54,8 +54,8 @@ std::string scoreText(const GraspScore& s) {
   std::ostringstream o;
   o.precision(5);
   if (s.feasible)
-    o << "H " << s.H << ", joint-velocity integral " << s.joint_velocity_integral << " rad, sigma_min "
-      << s.min_singular_value;
+    o << "H " << s.tov.H << ", joint-velocity integral " << s.tov.joint_velocity_integral << " rad, sigma_min "
+      << s.tov.min_singular_value;
   else
     o << "infeasible (" << s.reason << ")";
   o << (s.admissible ? ", admissible" : ", inadmissible (" + s.admissibility + ")");
@@ -76,8 +76,9 @@ int runOptimize(const OptimizeArgs& args) {
                    : searchOptimum(setup.chain, p, data, T_start);
     const GraspScore opt = optimumScore(p, best);
     const bool reduction = best.found && start.feasible;
-    const double dH = reduction ? 100.0 * (1.0 - opt.H / start.H) : 0.0;
-    const double dJ = reduction ? 100.0 * (1.0 - opt.joint_velocity_integral / start.joint_velocity_integral) : 0.0;
+    const double dH = reduction ? 100.0 * (1.0 - opt.tov.H / start.tov.H) : 0.0;
+    const double dJ =
+        reduction ? 100.0 * (1.0 - opt.tov.joint_velocity_integral / start.tov.joint_velocity_integral) : 0.0;
     if (args.json) {
       json out;
       out["scenario"] = sc.name;

@@ -90,9 +90,7 @@ GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const
   out.found = true;
   out.T_og = T;
   out.q_start = q0;
-  out.H = cur->H;
-  out.joint_velocity_integral = cur->joint_velocity_integral;
-  out.min_singular_value = cur->min_singular_value;
+  out.tov = tovScore(*cur);
   return out;
 }
 
@@ -122,7 +120,7 @@ GraspOptimum optimizeGrasp(const Chain& chain, const TovModel& model, const Gras
     if (!seedTowardGrasp(chain, data.chain, model.options, T_ro, T_seed, starts[k], q)) continue;
     GraspOptimum r = optimizeGraspLocal(chain, model, problem, data, starts[k], q, options);
     evaluations += r.evaluations;
-    if (r.found && (!best.found || r.H < best.H)) {
+    if (r.found && (!best.found || r.tov.H < best.tov.H)) {
       best = r;
       best.start = static_cast<int>(k);
     }

@@ -23,6 +23,7 @@
 
 #include "core/grasp_admissibility.hpp"
 #include "core/tov.hpp"
+#include "core/tov_score.hpp"
 
 namespace tov {
 
@@ -40,12 +41,10 @@ struct GraspOptimum {
   bool found = false;            ///< a feasible admissible grasp was reached
   Pose T_og = Pose::Identity();  ///< the best grasp (object frame)
   VecQ q_start;                  ///< its arm configuration at s = 0 (rad)
-  double H = 0.0;
-  double joint_velocity_integral = 0.0;  ///< rad
-  double min_singular_value = 0.0;
-  int start = -1;       ///< index of the start it came from
-  int iterations = 0;   ///< accepted steps (of that start)
-  int evaluations = 0;  ///< TOV evaluations, all starts together
+  TovScore tov;                  ///< the best grasp's
+  int start = -1;                ///< index of the start it came from
+  int iterations = 0;            ///< accepted steps (of that start)
+  int evaluations = 0;           ///< TOV evaluations, all starts together
 };
 
 /// Two preallocated TOV workspaces (current and trial) for one thread.

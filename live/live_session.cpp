@@ -282,7 +282,7 @@ LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomi
     recorder.record(k, result, result.outcome == TrialOutcome::kExecuted || result.outcome == TrialOutcome::kRefused);
     if (!o_.quiet)
       std::cerr << "live: trial " << k << " " << conditionName(o_.condition) << ": " << result.reason << ", H "
-                << (result.feasible ? std::to_string(result.H) : std::string("-")) << ", approach "
+                << (result.feasible ? std::to_string(result.tov.H) : std::string("-")) << ", approach "
                 << result.approach_time << " s\n";
   }
   return sessionReport(o_, clock, recorder, realtime, device, rate);

@@ -12,6 +12,7 @@
 #include "core/enum_names.hpp"
 #include "core/grasp_admissibility.hpp"
 #include "core/schema.hpp"
+#include "core/tov_score.hpp"
 #include "operators/human_operator.hpp"
 #include "operators/operator_registry.hpp"
 #include "sim/execution.hpp"
@@ -123,7 +124,7 @@ struct HapticTrialResult {
   /// The chosen grasp's TOV with the scenario's options (hard limits): the experiment's H.
   bool feasible = false;
   std::string reason;
-  double H = 0.0, joint_velocity_integral = 0.0, min_singular_value = 0.0;
+  TovScore tov;  ///< zeros where infeasible
   /// The chosen grasp's predicted torque effort E (s with W in 1/(N m)^2; sim/torque_effort.hpp),
   /// valid where the setup has an effort model and its IK follows the path.
   bool effort_valid = false;

@@ -59,11 +59,7 @@ void scoreHapticGrasp(const HapticTrialSetup& ex, mjData* d, HapticTrialResult& 
   result.feasible = tov.feasible;
   result.reason =
       tov.feasible ? "ok" : std::string(infeasibilityName(tov.reason)) + " at s = " + std::to_string(tov.failed_s);
-  if (tov.feasible) {
-    result.H = tov.H;
-    result.joint_velocity_integral = tov.joint_velocity_integral;
-    result.min_singular_value = tov.min_singular_value;
-  }
+  if (tov.feasible) result.tov = tovScore(tov);
   if (ex.effort) {
     EffortData effort(scene.chain, *ex.effort);
     result.effort_valid = evaluateEffort(scene.chain, *ex.effort, effort, result.T_og, q);

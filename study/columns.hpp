@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -96,8 +97,31 @@ struct Column {
   }
 };
 
+/// A record's columns in table order. A table lists them as columns and as fragments: another
+/// struct's columns made for a member that holds it (field's member path), spliced in where the
+/// fragment stands.
 template <class R>
-using Columns = std::vector<Column<R>>;
+struct Columns : std::vector<Column<R>> {
+  /// A column (a Column, or Column's first members), or a fragment of columns.
+  struct Part {
+    Part(const Column<R>& column) : columns{column} {}
+    Part(const char* csv, const char* json, Cell (*get)(const R&), void (*read)(R&, const nlohmann::json&) = nullptr)
+        : columns{Column<R>{csv, json, get, read}} {}
+    Part(const std::vector<Column<R>>& fragment) : columns(fragment) {}
+    std::vector<Column<R>> columns;
+  };
+
+  Columns() = default;
+  Columns(std::initializer_list<Part> parts) {
+    for (const Part& p : parts) this->insert(this->end(), p.columns.begin(), p.columns.end());
+  }
+};
+
+/// A column's CSV name and JSON key, as Column has them (either null: not in that file).
+struct ColumnName {
+  const char* csv = nullptr;
+  const char* json = nullptr;
+};
 
 namespace columns_detail {
 
@@ -107,6 +131,9 @@ template <class R, class T>
 struct MemberOf<T R::*> {
   using Record = R;
 };
+/// The record whose member the member pointer M is.
+template <auto M>
+using RecordOf = typename MemberOf<decltype(M)>::Record;
 
 inline Cell cellOf(bool v) { return v; }
 inline Cell cellOf(int v) { return v; }

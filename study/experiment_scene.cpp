@@ -6,6 +6,7 @@
 #include "study/experiment_parts.hpp"
 #include "study/grasp_search.hpp"
 #include "study/placement_sweep.hpp"
+#include "study/tov_score_columns.hpp"
 
 namespace tov {
 
@@ -51,6 +52,15 @@ nlohmann::json runSceneSweeps(const ReproduceArgs& args) {
   return j;
 }
 
+namespace {
+
+/// The intuitive grasp's score beside the optimum's (kTovScoreKeys).
+constexpr TovScoreNames kIntuitiveKeys = {{nullptr, "intuitive_H"},
+                                          {nullptr, "intuitive_joint_velocity_integral"},
+                                          {nullptr, "intuitive_min_singular_value"}};
+
+}  // namespace
+
 nlohmann::json runOptima(const ReproduceArgs& args) {
   nlohmann::json j;
   const Experiment& e = experiment("optimum");
@@ -66,16 +76,12 @@ nlohmann::json runOptima(const ReproduceArgs& args) {
       continue;
     }
     const Pose7 g = poseToArray(best.T_og);
+    nlohmann::json& o = j[path] = toJson(tovScoreColumns<&GraspOptimum::tov>(kTovScoreKeys), best);
+    o.update(toJson(tovScoreColumns<&GraspScore::tov>(kIntuitiveKeys), start));
+    o["grasp"] = std::vector<double>(g.begin(), g.end());
     // The reductions under the names `tovsim optimize --json` and the sweep's CSV give them.
-    j[path] = {{"H", best.H},
-               {"joint_velocity_integral", best.joint_velocity_integral},
-               {"min_singular_value", best.min_singular_value},
-               {"grasp", std::vector<double>(g.begin(), g.end())},
-               {"intuitive_H", start.H},
-               {"intuitive_joint_velocity_integral", start.joint_velocity_integral},
-               {"intuitive_min_singular_value", start.min_singular_value},
-               {"reduction_H_pct", 100.0 * (1.0 - best.H / start.H)},
-               {"reduction_jvi_pct", 100.0 * (1.0 - best.joint_velocity_integral / start.joint_velocity_integral)}};
+    o["reduction_H_pct"] = 100.0 * (1.0 - best.tov.H / start.tov.H);
+    o["reduction_jvi_pct"] = 100.0 * (1.0 - best.tov.joint_velocity_integral / start.tov.joint_velocity_integral);
   }
   return j;
 }

@@ -13,6 +13,7 @@
 
 #include "core/units.hpp"
 #include "study/columns.hpp"
+#include "study/tov_score_columns.hpp"
 
 namespace tov {
 
@@ -42,11 +43,7 @@ GraspScore optimumScore(const PlacedProblem& p, const GraspOptimum& best) {
   s.admissibility = graspFaultName(check.fault);
   s.feasible = best.found;
   s.reason = best.found ? "ok" : "not_found";
-  if (best.found) {
-    s.H = best.H;
-    s.joint_velocity_integral = best.joint_velocity_integral;
-    s.min_singular_value = best.min_singular_value;
-  }
+  if (best.found) s.tov = best.tov;
   return s;
 }
 
@@ -155,11 +152,7 @@ GraspScore scoreGrasp(const Chain& chain, const PlacedProblem& p, GraspOptimizer
   evaluateTov(chain, p.model, d, T_og, q);
   s.feasible = d.feasible;
   s.reason = infeasibilityName(d.reason);
-  if (d.feasible) {
-    s.H = d.H;
-    s.joint_velocity_integral = d.joint_velocity_integral;
-    s.min_singular_value = d.min_singular_value;
-  }
+  if (d.feasible) s.tov = tovScore(d);
   return s;
 }
 
@@ -286,6 +279,10 @@ bool optimumFeasible(const SweepRow& r) { return r.optimum_found && r.optimum.fe
 bool bothFeasible(const SweepRow& r) { return optimumFeasible(r) && r.intuitive.feasible; }
 bool seeded(const SweepRow& r) { return r.seeded; }
 
+// The sweep's names of the two scores (shorter than trials.csv's).
+constexpr TovScoreNames kIntuitiveNames = {{"intuitive_H"}, {"intuitive_jvi"}, {"intuitive_sigma_min"}};
+constexpr TovScoreNames kOptimumNames = {{"optimum_H"}, {"optimum_jvi"}, {"optimum_sigma_min"}};
+
 /// Numbers in one cell, space-separated, with `precision` significant digits.
 template <class V>
 std::string spaced(const V& values, int precision) {
@@ -305,24 +302,21 @@ const Columns<SweepRow> kSweepColumns = {
     field<&SweepRow::intuitive, &GraspScore::admissible>("intuitive_admissible"),
     field<&SweepRow::intuitive, &GraspScore::feasible>("intuitive_feasible"),
     field<&SweepRow::intuitive, &GraspScore::reason>("intuitive_reason").quote(),
-    field<&SweepRow::intuitive, &GraspScore::H>("intuitive_H").when(intuitiveFeasible),
-    field<&SweepRow::intuitive, &GraspScore::joint_velocity_integral>("intuitive_jvi").when(intuitiveFeasible),
-    field<&SweepRow::intuitive, &GraspScore::min_singular_value>("intuitive_sigma_min").when(intuitiveFeasible),
+    tovScoreColumns<&SweepRow::intuitive, &GraspScore::tov>(kIntuitiveNames, intuitiveFeasible),
     field<&SweepRow::optimum_found>("optimum_found"),
     {"optimum_feasible", nullptr, [](const SweepRow& r) -> Cell { return optimumFeasible(r); }},
-    field<&SweepRow::optimum, &GraspScore::H>("optimum_H").when(optimumScored),
-    field<&SweepRow::optimum, &GraspScore::joint_velocity_integral>("optimum_jvi").when(optimumScored),
-    field<&SweepRow::optimum, &GraspScore::min_singular_value>("optimum_sigma_min").when(optimumScored),
+    tovScoreColumns<&SweepRow::optimum, &GraspScore::tov>(kOptimumNames, optimumScored),
     Column<SweepRow>{"optimum_grasp", nullptr,
                      [](const SweepRow& r) -> Cell { return spaced(poseToArray(r.T_og_optimum), 6); }}
         .when(optimumFeasible)
         .quote(),
     Column<SweepRow>{"reduction_H_pct", nullptr,
-                     [](const SweepRow& r) -> Cell { return 100.0 * (1.0 - r.optimum.H / r.intuitive.H); }}
+                     [](const SweepRow& r) -> Cell { return 100.0 * (1.0 - r.optimum.tov.H / r.intuitive.tov.H); }}
         .when(bothFeasible),
     Column<SweepRow>{"reduction_jvi_pct", nullptr,
                      [](const SweepRow& r) -> Cell {
-                       return 100.0 * (1.0 - r.optimum.joint_velocity_integral / r.intuitive.joint_velocity_integral);
+                       return 100.0 *
+                              (1.0 - r.optimum.tov.joint_velocity_integral / r.intuitive.tov.joint_velocity_integral);
                      }}
         .when(bothFeasible),
     field<&SweepRow::evaluations>("evaluations"),

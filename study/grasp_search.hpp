@@ -61,7 +61,7 @@ struct GraspScore {
   std::string admissibility = "not_checked";
   bool feasible = false;
   std::string reason = "not_evaluated";
-  double H = 0.0, joint_velocity_integral = 0.0, min_singular_value = 0.0;
+  TovScore tov;
 };
 
 /// Scores T_og at the placement, the arm reaching it from q_seed by seedTowardGrasp.

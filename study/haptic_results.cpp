@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "study/columns.hpp"
+#include "study/tov_score_columns.hpp"
 
 namespace tov {
 
@@ -39,6 +40,10 @@ bool feasible(const TrialRecord& r) { return r.feasible; }
 bool executed(const TrialRecord& r) { return r.executed; }
 bool effortValid(const TrialRecord& r) { return r.effort_valid; }
 
+/// trials.csv's names of the score; sigma_min has no key, the record's csv_row keeps it.
+constexpr TovScoreNames kRecordTovNames = {
+    {"H", "H"}, {"joint_velocity_integral_rad", "joint_velocity_integral"}, {"min_singular_value"}};
+
 /// trials.csv's columns, and the record file's keys but csv_row.
 const Columns<TrialRecord> kRecordColumns = {
     field<&TrialRecord::trial>("trial", "trial"),
@@ -53,10 +58,7 @@ const Columns<TrialRecord> kRecordColumns = {
     field<&TrialRecord::grasped>("grasped"),
     field<&TrialRecord::arrived>("arrived", "arrived"),
     field<&TrialRecord::reason>("reason", "reason").quote(),
-    field<&TrialRecord::H>("H", "H").when(feasible),
-    field<&TrialRecord::joint_velocity_integral>("joint_velocity_integral_rad", "joint_velocity_integral")
-        .when(feasible),
-    field<&TrialRecord::min_singular_value>("min_singular_value").when(feasible),
+    tovScoreColumns<&TrialRecord::tov>(kRecordTovNames, feasible),
     field<&TrialRecord::cue_saturated_fraction>("cue_saturated_fraction"),
     field<&TrialRecord::mean_joint_speed>("mean_joint_speed_rad_s", "mean_joint_speed").when(executed),
     field<&TrialRecord::peak_joint_speed>("peak_joint_speed_rad_s").when(executed),
@@ -149,9 +151,7 @@ TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& r, bool ex
   rec.grasped = e.grasped;
   rec.arrived = e.arrived;
   rec.reason = r.reason;
-  rec.H = r.H;
-  rec.joint_velocity_integral = r.joint_velocity_integral;
-  rec.min_singular_value = r.min_singular_value;
+  rec.tov = r.tov;
   rec.cue_saturated_fraction = r.cue_ticks > 0 ? static_cast<double>(r.saturated_ticks) / r.cue_ticks : 0.0;
   rec.mean_joint_speed = e.mean_joint_speed;
   rec.peak_joint_speed = e.peak_joint_speed;
@@ -202,8 +202,8 @@ nlohmann::json hapticSummaryJson(const std::vector<TrialRecord>& records) {
       errors += r.status == "error";
       if (r.feasible && r.admissible) {
         ++feasible;
-        H.push_back(r.H);
-        jvi.push_back(r.joint_velocity_integral);
+        H.push_back(r.tov.H);
+        jvi.push_back(r.tov.joint_velocity_integral);
         if (r.effort_valid) effort.push_back(r.effort);
       }
       if (r.executed) {

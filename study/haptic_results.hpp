@@ -34,8 +34,7 @@ struct TrialRecord {
   std::string admissibility;  ///< the grasp's fault (graspFaultName)
   bool feasible = false, executed = false, grasped = false, arrived = false;
   std::string reason;
-  /// The chosen grasp's TOV: H, the joint-velocity integral (rad) and the smallest singular value.
-  double H = 0.0, joint_velocity_integral = 0.0, min_singular_value = 0.0;
+  TovScore tov;                         ///< the chosen grasp's
   double cue_saturated_fraction = 0.0;  ///< of the ticks with a cue
   /// The chosen grasp's predicted torque effort E, and the effort measured in its execution
   /// (integral of qfrc_actuator^T W qfrc_actuator dt); s with W in 1/(N m)^2.

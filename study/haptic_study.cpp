@@ -160,7 +160,7 @@ void recordJob(Batch& b, size_t t, HapticTrialResult& r, double seconds) {
     const double rate = b.finished / std::max(elapsed, 1e-9);
     std::cerr << "[" << b.finished << "/" << b.todo.size() << "] trial " << job.trial << " "
               << conditionName(job.condition) << ": " << r.reason << ", H "
-              << (r.feasible ? std::to_string(r.H) : std::string("-")) << " (" << seconds << " s) | " << rate
+              << (r.feasible ? std::to_string(r.tov.H) : std::string("-")) << " (" << seconds << " s) | " << rate
               << " trials/s, ETA " << duration((b.todo.size() - b.finished) / rate) << "\n";
   }
 }

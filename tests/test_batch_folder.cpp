@@ -56,14 +56,14 @@ HapticTrialResult syntheticResult(int trial, CueCondition c, int rows = 3) {
   r.approach_time = 3.0 + 0.125 * trial;
   r.operator_closed = true;
   r.feasible = trial % 3 != 0;
-  r.H = 2.0 + trial + (c == CueCondition::kGuided ? -0.75 : 0.0);
+  r.tov.H = 2.0 + trial + (c == CueCondition::kGuided ? -0.75 : 0.0);
   r.reason = r.feasible ? "ok" : "infeasible: singular";
   r.cue_ticks = 100;
   r.saturated_ticks = 10 * trial;
   for (int k = 0; k < rows; ++k) {
     HapticTraceRow row;
     row.t = 0.01 * k;
-    row.H = r.H + k;
+    row.H = r.tov.H + k;
     r.trace.push_back(row);
   }
   if (trial % 2 == 0) {

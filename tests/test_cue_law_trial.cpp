@@ -40,7 +40,7 @@ End followerEnd(const HapticTrialSetup& setup, const ExecutionSetup& ex, const T
   e.admissible = r.admissibility.admissible();
   e.fault = r.admissibility.fault;
   e.feasible = r.feasible;
-  e.H = r.H;
+  e.H = r.tov.H;
   e.T_og = r.T_og;
   return e;
 }
@@ -114,9 +114,9 @@ TEST_F(CueLawTrial, PassiveFollowerOnT1EndsAdmissibleWithTheAdmissibleCue) {
       optimizeGrasp(ex.scene.chain, ex.tov.model, problem, data, projected, intuitive, ex.tov.seed_q);
   ASSERT_TRUE(opt.found);
   const Vec3 t = opt.T_og.translation();
-  std::printf("[ optimizer ] admissible optimum H %.4f at t (%.4f, %.4f, %.4f) m (from start %d)\n", opt.H, t.x(),
+  std::printf("[ optimizer ] admissible optimum H %.4f at t (%.4f, %.4f, %.4f) m (from start %d)\n", opt.tov.H, t.x(),
               t.y(), t.z(), opt.start);
-  for (size_t k = 0; k < ends[1].size(); ++k) EXPECT_LT(ends[1][k].H, 1.01 * opt.H) << "start " << k;
+  for (size_t k = 0; k < ends[1].size(); ++k) EXPECT_LT(ends[1][k].H, 1.01 * opt.tov.H) << "start " << k;
   // The barrier cue keeps the followers that start inside the set inside it (the one starting
   // outside is pushed back in too).
   for (size_t k = 0; k < ends[2].size(); ++k)

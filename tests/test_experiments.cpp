@@ -138,9 +138,9 @@ StudyOutcome madeUpOutcome(const StudyArgs& batch, int trials) {
       r.condition = c;
       r.status = "ok";
       r.admissible = r.feasible = r.executed = r.arrived = true;
-      r.H = 1.0 + k + (c == CueCondition::kUnguided ? 1.0 : 0.0);
-      r.joint_velocity_integral = 0.5 * r.H;
-      r.mean_joint_speed = 0.1 * r.H;
+      r.tov.H = 1.0 + k + (c == CueCondition::kUnguided ? 1.0 : 0.0);
+      r.tov.joint_velocity_integral = 0.5 * r.tov.H;
+      r.mean_joint_speed = 0.1 * r.tov.H;
       o.records.push_back(r);
     }
   o.ran = static_cast<int>(o.records.size());

@@ -50,7 +50,7 @@ TEST_P(GraspOptimizerTest, MatchesADenseGridFromThreeStarts) {
         if (!checkGrasp(problem_.admissibility, T).admissible()) continue;
         ++admissible;
         const GraspScore s = scoreGrasp(setup_->chain, problem_, *data_, T);
-        if (s.feasible) grid_best = std::min(grid_best, s.H);
+        if (s.feasible) grid_best = std::min(grid_best, s.tov.H);
       }
   ASSERT_GE(admissible, 2000);
   ASSERT_TRUE(std::isfinite(grid_best));
@@ -58,14 +58,14 @@ TEST_P(GraspOptimizerTest, MatchesADenseGridFromThreeStarts) {
     const GraspOptimum best = searchOptimum(setup_->chain, problem_, *data_, start);
     ASSERT_TRUE(best.found);
     EXPECT_TRUE(checkGrasp(problem_.admissibility, best.T_og).admissible());
-    EXPECT_LE(best.H, 1.01 * grid_best) << GetParam() << ": grid " << grid_best << ", optimum " << best.H;
+    EXPECT_LE(best.tov.H, 1.01 * grid_best) << GetParam() << ": grid " << grid_best << ", optimum " << best.tov.H;
     std::printf("%s: %d admissible grid grasps, grid best H %.5f, optimum %.5f (%d evaluations)\n", GetParam(),
-                admissible, grid_best, best.H, best.evaluations);
+                admissible, grid_best, best.tov.H, best.evaluations);
     // The reported H is that of the returned grasp on the branch the optimiser followed.
     const GraspScore again = scoreGrasp(setup_->chain, problem_, *data_, best.T_og);
     EXPECT_TRUE(again.feasible);
     if (again.feasible) {
-      EXPECT_NEAR(again.H, best.H, 1e-6 * best.H);
+      EXPECT_NEAR(again.tov.H, best.tov.H, 1e-6 * best.tov.H);
     }
   }
 }
@@ -76,7 +76,7 @@ TEST_P(GraspOptimizerTest, LocalDescentNeverRaisesHAndStaysAdmissible) {
   ASSERT_TRUE(r.found);
   const GraspScore start = scoreGrasp(setup_->chain, problem_, *data_, problem_.T_og_intuitive);
   ASSERT_TRUE(start.feasible);
-  EXPECT_LE(r.H, start.H);
+  EXPECT_LE(r.tov.H, start.tov.H);
   EXPECT_TRUE(checkGrasp(problem_.admissibility, r.T_og).admissible());
 }
 

@@ -94,7 +94,7 @@ Stats chosenH(const std::vector<HapticJob>& jobs, const std::vector<HapticTrialR
   for (size_t j = 0; j < jobs.size(); ++j) {
     if (jobs[j].condition != c) continue;
     *admissible += r[j].admissibility.admissible();
-    if (r[j].feasible && r[j].admissibility.admissible()) H.push_back(r[j].H);
+    if (r[j].feasible && r[j].admissibility.admissible()) H.push_back(r[j].tov.H);
   }
   return stats(H);
 }

@@ -65,8 +65,8 @@ void expectSameBits(const HapticTrialResult& a, const HapticTrialResult& b) {
   EXPECT_EQ(poseToArray(a.T_og), poseToArray(b.T_og));
   EXPECT_EQ(a.admissibility.fault, b.admissibility.fault);
   EXPECT_EQ(a.feasible, b.feasible);
-  EXPECT_EQ(a.H, b.H);
-  EXPECT_EQ(a.joint_velocity_integral, b.joint_velocity_integral);
+  EXPECT_EQ(a.tov.H, b.tov.H);
+  EXPECT_EQ(a.tov.joint_velocity_integral, b.tov.joint_velocity_integral);
   EXPECT_EQ(a.effort, b.effort);
   EXPECT_EQ(a.cue_ticks, b.cue_ticks);
   EXPECT_EQ(a.saturated_ticks, b.saturated_ticks);
