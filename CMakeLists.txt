@@ -51,6 +51,7 @@ add_library(tov_core STATIC
   core/joint_path.cpp
   core/object_path.cpp
   core/tov.cpp
+  core/tov_cost.cpp
   core/tov_redundant.cpp
   core/master_device.cpp
   core/haptic_cue.cpp
@@ -77,6 +78,8 @@ add_library(tov_sim STATIC
   sim/slave_controller.cpp
   sim/execution.cpp
   sim/torque_effort.cpp
+  sim/effort_cost.cpp
+  sim/grasp_costs.cpp
   sim/haptic_loop.cpp
   sim/haptic_trial.cpp
   sim/haptic_trial_system.cpp

@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/command.hpp"
 #include "config/execution_setup.hpp"
@@ -25,21 +26,24 @@ int runEval(const EvalArgs& args) {
     const Pose T_og = graspOption(args.grasp, setup.scenario);
     TovData data(setup.chain, setup.model);
     evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q);
-    // The torque effort, where the scenario names the scene (and so the object's mass).
-    std::optional<EffortModel> effort_model;
-    std::optional<EffortData> effort;
-    if (setup.scenario.execution.present) {
-      effort_model.emplace(makeEffortModel(setup));
-      effort.emplace(setup.chain, *effort_model);
-      if (data.feasible)
-        evaluateEffortGradient(setup.chain, *effort_model, *effort, T_og, setup.seed_q,
-                               effort_model->options.gradient_step);
+    // The scenario's other costs, along a feasible path; the scene (where there is one) gives the
+    // carried object.
+    const Scenario& sc = setup.scenario;
+    const MjModelPtr scene = sc.execution.present ? loadModel(sc.execution.scene) : nullptr;
+    const std::unique_ptr<ObjectPath> path = makeObjectPath(sc);
+    const std::vector<OwnedCost> costs =
+        makeGraspCosts(sc.costs, graspCostContext(setup, *path, setup.model, scene.get(), sc.effort), sc.file);
+    std::vector<std::unique_ptr<GraspCostData>> cost_data;
+    std::vector<EvaluatedCost> evaluated;
+    for (const OwnedCost& c : costs) {
+      cost_data.push_back(c.cost->makeData());
+      if (data.feasible) c.cost->evaluate(*cost_data.back(), T_og, setup.seed_q, CostOrder::kGradient);
+      evaluated.push_back({c.kind, cost_data.back().get()});
     }
-    const EffortData* e = effort ? &*effort : nullptr;
     if (args.json)
-      std::cout << evalJson(setup, data, T_og, e).dump(2) << "\n";
+      std::cout << evalJson(setup, data, T_og, evaluated).dump(2) << "\n";
     else
-      std::cout << evalText(setup, data, T_og, e);
+      std::cout << evalText(setup, data, T_og, evaluated);
     return kExitOk;
   });
 }

@@ -7,6 +7,8 @@
 
 #include "config/tov_setup.hpp"
 #include "core/object_path.hpp"
+#include "sim/grasp_cost_context.hpp"
+#include "sim/grasp_costs.hpp"
 #include "sim/haptic_trial.hpp"
 #include "sim/scene.hpp"
 #include "sim/torque_effort.hpp"
@@ -18,9 +20,10 @@ struct ExecutionSetup {
   Scene scene;
   std::unique_ptr<ObjectPath> path;
   MjDataPtr data;
-  /// The torque effort of the chosen grasp (the scenario's `effort` section), and the haptic cue's
-  /// (with haptic.effort_cue.steps; only with a `haptic` section).
-  std::optional<EffortModel> effort, cue_effort;
+  /// The costs that score every chosen grasp (the scenario's `costs`), and the haptic cue's: every
+  /// cost but the TOV that the cue objective of one of its conditions names, on the cue's TOV model
+  /// (haptic.cue_tov) and with effort.cue_steps (only with a `haptic` section).
+  std::vector<OwnedCost> costs, cue_costs;
 
   const Scenario& scenario() const { return tov.scenario; }
 };
@@ -38,6 +41,15 @@ EffortModel makeEffortModel(const TovSetup& tov, const mjModel* scene_model);
 EffortModel makeEffortModel(const TovSetup& tov, const mjModel* scene_model, const EffortOptions& options);
 /// The same, loading the scene's MJCF.
 EffortModel makeEffortModel(const TovSetup& tov);
+
+/// The context of the scenario's costs on `model` (its TOV model, or the cue's) with `effort`
+/// (its effort options, or the cue's): the carried object from `scene_model`'s object body (null:
+/// no scene, and no object). Throws ConfigError for a scene without the object body.
+GraspCostContext graspCostContext(const TovSetup& tov, const ObjectPath& path, const TovModel& model,
+                                  const mjModel* scene_model, const EffortOptions& effort);
+/// The costs of `kinds`, built in `context`. Throws ConfigError naming the scenario's file.
+std::vector<OwnedCost> makeGraspCosts(const std::vector<GraspCostKind>& kinds, const GraspCostContext& context,
+                                      const std::string& file);
 
 /// The admissibility problem of the scenario's object on its table.
 GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex);

@@ -14,6 +14,7 @@
 #include "core/schema.hpp"
 #include "core/tov.hpp"
 #include "sim/execution.hpp"
+#include "sim/grasp_costs.hpp"
 #include "sim/haptic_trial.hpp"
 #include "sim/torque_effort.hpp"
 
@@ -136,6 +137,9 @@ struct Scenario {
   /// The torque effort of the grasp (optional `effort:` section; reported with an `execution`
   /// section, whose scene gives the object's mass and whose duration is the default).
   EffortOptions effort;
+  /// The costs beside the TOV (which is always scored) that score every chosen grasp and that
+  /// `eval` reports, by name (sim/grasp_costs.hpp); default none.
+  std::vector<GraspCostKind> costs;
   /// Closed-loop haptic trials (optional `haptic:` section; needs `execution:` too).
   HapticScenario haptic;
 
@@ -150,6 +154,9 @@ struct Scenario {
     a->Visit(TOV_NVP(tov));
     a->Visit(TOV_NVP(execution));
     a->Visit(TOV_NVP(effort));
+    a->Visit(TOV_NVP(costs), kGraspCostNames);
+    a->Require(!namesCost(costs, GraspCostKind::kTov), "costs",
+               "lists the costs beside the TOV, which is always scored");
     a->Visit(TOV_NVP(haptic));
     a->Require(execution.present || !haptic.present, "haptic",
                "a 'haptic' section needs an 'execution' section (the scene)");

@@ -20,8 +20,8 @@ class LiveRecorder {
   /// trace's columns.
   LiveRecorder(const std::string& dir, int joints);
   /// Records trial `trial` (its traces, its record, the tables); `executes`: the person asked to
-  /// execute the grasp.
-  void record(int trial, HapticTrialResult& r, bool executes);
+  /// execute the grasp; `costs`: the scenario's scored costs.
+  void record(int trial, HapticTrialResult& r, bool executes, const std::vector<GraspCostKind>& costs);
   /// Writes live.json, the session's report.
   void finish(const nlohmann::json& session) const;
   /// The trials recorded.

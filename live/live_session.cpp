@@ -279,7 +279,8 @@ LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomi
     if (!device.ready()) throw std::runtime_error(silentDevice(device, o_.duration));
     if (result.outcome == TrialOutcome::kAbandoned) break;  // an unfinished approach is not a trial
     const int k = recorder.count();
-    recorder.record(k, result, result.outcome == TrialOutcome::kExecuted || result.outcome == TrialOutcome::kRefused);
+    recorder.record(k, result, result.outcome == TrialOutcome::kExecuted || result.outcome == TrialOutcome::kRefused,
+                    sc.costs);
     if (!o_.quiet)
       std::cerr << "live: trial " << k << " " << conditionName(o_.condition) << ": " << result.reason << ", H "
                 << (result.feasible ? std::to_string(result.H) : std::string("-")) << ", approach "

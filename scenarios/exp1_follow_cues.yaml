@@ -27,6 +27,9 @@ path:
 # The reference grasp (top-down at the centre) for eval; the run starts from haptic.start_grasp.
 grasp: [0, 0, 0, 0, 0, 1, 0]
 
+# Scored beside the TOV for every chosen grasp, and reported by eval (sim/grasp_costs.hpp).
+costs: [effort]
+
 execution:
   scene: ../models/scene_tabletop.xml
 

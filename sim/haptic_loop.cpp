@@ -9,7 +9,7 @@ namespace tov {
 
 HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model, Operator& op,
                        const HapticLoopConfig& config, const SlaveControllerConfig& controller_config,
-                       const GraspAdmissibility* admissibility, const EffortModel* effort)
+                       const GraspAdmissibility* admissibility, const std::vector<CueTerm>& objective)
     : scene_(scene),
       d_(d),
       tov_model_(tov_model),
@@ -22,8 +22,7 @@ HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, co
       q_(scene.chain.dof()),
       dt_(1.0 / config.rate),
       ticks_per_step_(std::max(1, static_cast<int>(std::lround(scene.model->opt.timestep * config.rate)))),
-      cue_every_(config.cue_rate > 0.0 ? std::max(1L, std::lround(config.rate / config.cue_rate)) : 1),
-      effort_every_(std::max(1L, std::lround(config.rate / config.cue_objective.effort_rate))) {
+      cue_every_(config.cue_rate > 0.0 ? std::max(1L, std::lround(config.rate / config.cue_rate)) : 1) {
   if (admissibility) {
     admissibility_ = *admissibility;
     has_admissibility_ = true;
@@ -31,12 +30,14 @@ HapticLoop::HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, co
     throw std::invalid_argument(std::string("haptic loop: cue law '") + cueLawName(config.cue_law.law) +
                                 "' needs the grasp admissibility problem");
   }
-  if (config.cues && config.cue_objective.usesEffort()) {
-    if (!effort)
-      throw std::invalid_argument(std::string("haptic loop: cue objective '") +
-                                  cueObjectiveName(config.cue_objective.objective) + "' needs the torque effort model");
-    effort_model_ = effort;
-    effort_.emplace(scene.chain, *effort);
+  if (objective.empty()) throw std::invalid_argument("haptic loop: the cue objective has no term");
+  terms_.resize(objective.size());
+  for (std::size_t i = 0; i < objective.size(); ++i) {
+    Term& t = terms_[i];
+    t.term = objective[i];
+    if (!t.term.cost) continue;
+    if (config.cues) t.data = t.term.cost->makeData();
+    if (t.term.rate > 0.0) t.every = std::max(1L, std::lround(config.rate / t.term.rate));
   }
   mj_forward(scene.model.get(), d);
   controller_.reset(d);
@@ -56,11 +57,19 @@ void HapticLoop::evaluateCueTov() {
   tov_current_ = evaluated_once_ = true;
   last_evaluation_ = k_;
   if (profile_) ++profile_->cue_evaluations;
-  // The cue follows its objective (H and/or the effort) plus the (optional) joint-limit penalty of
-  // soft limits, which E's own IK does not know; the gradient is held until the next evaluation.
-  cue_grad_ = objectiveGradient(cfg_.cue_objective, tov_.grad, grad_E_) +
-              tov_model_.options.joint_limit_weight * tov_.limit_grad;
+  // The cue follows its objective's weighted gradients plus the (optional) joint-limit penalty of
+  // soft limits, which the other costs' IK does not know; the sum is held until the next evaluation.
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const Vec6 g = terms_[i].term.weight * termGradient(i);
+    cue_grad_ = i == 0 ? g : Vec6(cue_grad_ + g);
+  }
+  cue_grad_ += tov_model_.options.joint_limit_weight * tov_.limit_grad;
   formCue();
+}
+
+const Vec6& HapticLoop::termGradient(std::size_t i) const {
+  const Term& t = terms_.at(i);
+  return t.term.cost ? t.grad : tov_.grad;
 }
 
 void HapticLoop::formCue() {
@@ -73,29 +82,33 @@ void HapticLoop::formCue() {
 }
 
 bool HapticLoop::cueActive() const {
-  // The cue needs its objective's gradient: H's where the TOV is feasible, E's where the IK
-  // followed the path from every perturbed grasp (held from the last evaluation that did).
+  // The cue needs every term's gradient: H's where the TOV is feasible, another cost's where its
+  // last evaluation that formed one did (held since).
   if (!cfg_.cues) return false;
-  const CueObjective o = cfg_.cue_objective.objective;
-  return (o == CueObjective::kEffort || tov_.feasible) && (o == CueObjective::kTov || effort_valid_);
+  for (const Term& t : terms_)
+    if (t.term.cost ? !t.valid : !tov_.feasible) return false;
+  return true;
 }
 
-void HapticLoop::updateCueEffort() {
-  evaluateEffortGradient(scene_.chain, *effort_model_, *effort_, T_og_, q_, effort_model_->options.gradient_step);
-  // Where a perturbed grasp is beyond the IK, the last valid gradient is held.
-  if (effort_->feasible && effort_->grad_valid) {
-    grad_E_ = effort_->grad;
-    effort_valid_ = true;
+void HapticLoop::updateCueCosts() {
+  for (Term& t : terms_) {
+    if (!t.term.cost || (t.last >= 0 && k_ - t.last < t.every)) continue;
+    t.term.cost->evaluate(*t.data, T_og_, q_, CostOrder::kGradient);
+    // Where the gradient cannot be formed (a perturbed grasp beyond the IK), the last one is held.
+    if (t.data->feasible && t.data->grad_valid) {
+      t.grad = t.data->grad;
+      t.valid = true;
+    }
+    t.last = k_;
   }
-  last_effort_ = k_;
 }
 
 void HapticLoop::tick() {
   if (slave_moved_) readSlave();
   if (cfg_.cues && !tov_current_ && (!evaluated_once_ || k_ - last_evaluation_ >= cue_every_)) {
-    if (effort_ && (last_effort_ < 0 || k_ - last_effort_ >= effort_every_)) {
-      PhaseTimer timer(profile_, TrialPhase::kCueEffort);
-      updateCueEffort();
+    {
+      PhaseTimer timer(profile_, TrialPhase::kCueCosts);
+      updateCueCosts();
     }
     PhaseTimer timer(profile_, TrialPhase::kCueTov);
     evaluateCueTov();

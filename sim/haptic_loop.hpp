@@ -4,11 +4,12 @@
 // under the operator's hand and the cue; the grasp chosen is the relative pose at the end.
 #pragma once
 
-#include <optional>
+#include <memory>
+#include <vector>
 
 #include "core/cue_law.hpp"
-#include "core/cue_objective.hpp"
 #include "core/grasp_admissibility.hpp"
+#include "core/grasp_cost.hpp"
 #include "core/haptic_cue.hpp"
 #include "core/master_device.hpp"
 #include "core/object_path.hpp"
@@ -16,9 +17,9 @@
 #include "core/tov.hpp"
 #include "operators/master_source.hpp"
 #include "operators/operator.hpp"
+#include "sim/cue_objective.hpp"
 #include "sim/scene.hpp"
 #include "sim/slave_controller.hpp"
-#include "sim/torque_effort.hpp"
 #include "sim/trial_profile.hpp"
 
 namespace tov {
@@ -39,8 +40,8 @@ struct HapticLoopConfig {
   /// How the gradient becomes the cue (core/cue_law.hpp; default raw, the paper's eq. 19). The
   /// admissible and barrier laws need the grasp problem (HapticLoop's `admissibility`).
   CueLawParams cue_law;
-  /// Which cost's gradient the cue follows (core/cue_objective.hpp; default the TOV). The effort
-  /// objectives need the cue's effort model (HapticLoop's `effort`).
+  /// Which costs' gradients the cue follows (sim/cue_objective.hpp; default the TOV). The loop is
+  /// given the terms (HapticLoop's `objective`); the trial makes them from this.
   CueObjectiveParams cue_objective;
 
   /// Keys of a scenario's `haptic` section (cues is not one: the condition sets it).
@@ -57,7 +58,7 @@ struct HapticLoopConfig {
     a->Visit(TOV_NVP(coupling));
     a->Visit("cue_gains", gains);
     cue_law.Serialize(a);        // cue_law, admissible_cue, barrier_cue
-    cue_objective.Serialize(a);  // cue_objective, effort_cue
+    cue_objective.Serialize(a);  // cue_objective, <cost>_cue
   }
 };
 
@@ -73,18 +74,26 @@ struct HapticTraceRow {
   int operator_phase = -1;
 };
 
+/// One term of the cue objective as the loop evaluates it: w dc/dx of `cost` (null: the loop's own
+/// TOV, whose evaluation the trace shows), its gradient evaluated every 1 / rate seconds (0: at
+/// every cue evaluation) and held in between.
+struct CueTerm {
+  const GraspCost* cost = nullptr;
+  double weight = 1.0;
+  double rate = 0.0;  ///< Hz
+};
+
 /// The loop, one haptic tick at a time. All workspaces are allocated at construction; tick()
 /// allocates nothing.
 class HapticLoop {
  public:
   /// Starts from the arm's current state in `d` (the gripper near the object). The TOV model
   /// must be for `path`. `admissibility` (the object's grasp problem) is needed by the cue laws
-  /// other than raw (std::invalid_argument without it); it is copied. `effort` (the cue's torque
-  /// effort model, for the same path and arm) is needed by the effort objectives when cues are on,
-  /// and must outlive the loop.
+  /// other than raw (std::invalid_argument without it); it is copied. `objective` is the cue's
+  /// (default: the TOV alone); its costs are for the same path and arm, and must outlive the loop.
   HapticLoop(const Scene& scene, mjData* d, const ObjectPath& path, const TovModel& tov_model, Operator& op,
              const HapticLoopConfig& config, const SlaveControllerConfig& controller_config,
-             const GraspAdmissibility* admissibility = nullptr, const EffortModel* effort = nullptr);
+             const GraspAdmissibility* admissibility = nullptr, const std::vector<CueTerm>& objective = {CueTerm{}});
 
   /// One haptic tick (1 / config.rate seconds); MuJoCo steps whenever its time step is due. The
   /// cue's TOV is evaluated only when the slave has moved since the last evaluation (and, with
@@ -109,12 +118,13 @@ class HapticLoop {
   const MasterDeviceState& master() const { return master_; }
   /// The cue's TOV at the slave's pose of the last evaluation (tick() or traceRow()).
   const TovData& tov() const { return tov_; }
-  /// The cue's dE/dx as held (zero without an effort objective, or where the last evaluation's
-  /// perturbed grasps were not all feasible).
-  const Vec6& effortGradient() const { return grad_E_; }
+  /// The gradient of objective term i as held (the cue's TOV's for a term without a cost; zero
+  /// before the term's first valid evaluation).
+  const Vec6& termGradient(std::size_t i) const;
   const Cue& cue() const { return cue_; }
-  /// Cue ticks so far (those where the objective's gradient exists: H's where the cue's TOV is
-  /// feasible, E's where its IK follows the path), and those with the force or torque saturated.
+  /// Cue ticks so far (those where every term's gradient exists: H's where the cue's TOV is
+  /// feasible, another cost's where its last evaluation formed one), and those with the force or
+  /// torque saturated.
   long cueTicks() const { return cue_ticks_; }
   long saturatedTicks() const { return saturated_ticks_; }
   /// The current grasp: the TCP pose relative to T_ro(0).
@@ -136,10 +146,16 @@ class HapticLoop {
   Cue cue_;
   GraspAdmissibility admissibility_;
   bool has_admissibility_ = false;
-  const EffortModel* effort_model_ = nullptr;
-  std::optional<EffortData> effort_;  // with an effort objective
-  Vec6 grad_E_ = Vec6::Zero();        // held between effort evaluations
-  bool effort_valid_ = false;         // grad_E_ holds a gradient
+  /// A term and its state: the cost's workspace, and its gradient held between evaluations.
+  struct Term {
+    CueTerm term;
+    std::unique_ptr<GraspCostData> data;  // null for the loop's own TOV
+    long every = 1;                       // ticks between evaluations
+    long last = -1;                       // tick of the last evaluation (-1: none yet)
+    Vec6 grad = Vec6::Zero();
+    bool valid = false;  // grad holds a gradient
+  };
+  std::vector<Term> terms_;
   Pose T_ro0_ = Pose::Identity(), T_og_ = Pose::Identity();
   VecQ q_;
   double dt_;
@@ -148,8 +164,6 @@ class HapticLoop {
   long cue_ticks_ = 0, saturated_ticks_ = 0;
   long cue_every_ = 1;            // ticks between due cue evaluations (1: every slave change)
   long last_evaluation_ = 0;      // tick of the last cue evaluation
-  long effort_every_ = 1;         // ticks between effort gradients
-  long last_effort_ = -1;         // tick of the last effort gradient (-1: none yet)
   bool slave_moved_ = true;       // d_ changed since q_, T_og_ were read
   bool tov_current_ = false;      // tov_ is the evaluation at T_og_
   bool evaluated_once_ = false;   // tov_ holds a solution to warm-start from
@@ -160,7 +174,7 @@ class HapticLoop {
 
   void readSlave();
   void evaluateCueTov();
-  void updateCueEffort();
+  void updateCueCosts();
   void formCue();
   bool cueActive() const;
   void simulateMaster();  // the operator's hand wrench and the master device model (eq. 17)

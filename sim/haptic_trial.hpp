@@ -4,6 +4,7 @@
 // with hard limits) and, if it can be carried out, executed along the post-grasp path.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "operators/human_operator.hpp"
 #include "operators/operator_registry.hpp"
 #include "sim/execution.hpp"
+#include "sim/grasp_costs.hpp"
 #include "sim/haptic_loop.hpp"
 
 namespace tov {
@@ -124,10 +126,9 @@ struct HapticTrialResult {
   bool feasible = false;
   std::string reason;
   double H = 0.0, joint_velocity_integral = 0.0, min_singular_value = 0.0;
-  /// The chosen grasp's predicted torque effort E (s with W in 1/(N m)^2; sim/torque_effort.hpp),
-  /// valid where the setup has an effort model and its IK follows the path.
-  bool effort_valid = false;
-  double effort = 0.0;
+  /// The chosen grasp's value of every cost the setup scores it with (HapticTrialSetup::costs),
+  /// in that order.
+  std::vector<CostValue> costs;
   long cue_ticks = 0, saturated_ticks = 0;
   bool executed = false;
   ExecutionResult execution;
@@ -150,11 +151,16 @@ struct HapticTrialSetup {
   const ExecutionConfig& execution;
   const SlaveControllerConfig& controller;
   GraspAdmissibility admissibility;  ///< the object on its table
-  /// The chosen grasp's torque effort (null: not evaluated), and the cue's (needed by the effort
-  /// objectives; coarser in time).
-  const EffortModel* effort = nullptr;
-  const EffortModel* cue_effort = nullptr;
+  /// The costs that score every chosen grasp beside its TOV (the scenario's `costs`), in order.
+  std::vector<NamedCost> costs;
+  /// The cue's costs by kind (GraspCostKind's order; null: not built): those the cue objective of
+  /// a guided condition names, but the TOV, which is the loop's own.
+  std::array<const GraspCost*, kGraspCostCount> cue_costs{};
 };
+
+/// The terms of a cue objective (HapticLoop's `objective`) with the setup's cue costs. Throws
+/// std::invalid_argument for a cost the setup has not built.
+std::vector<CueTerm> cueTerms(const HapticTrialSetup& setup, const CueObjectiveParams& objective);
 
 /// Whether the scored grasp can be executed (admissible and feasible).
 bool canExecute(const HapticTrialResult& result);

@@ -42,7 +42,7 @@ void endHapticApproach(HapticLoop& loop, bool closed, HapticTrialResult& result)
   if (loop.config().trace_every > 0) result.trace.push_back(loop.traceRow());  // the state at closing
 }
 
-/// Step 3: the chosen grasp as the arm holds it now (result.T_og, admissibility, H, effort, reason),
+/// Step 3: the chosen grasp as the arm holds it now (result.T_og, admissibility, H, costs, reason),
 /// leaving its TOV in `tov` (a data of setup.model) and the arm's configuration in `q`.
 void scoreHapticGrasp(const HapticTrialSetup& ex, mjData* d, HapticTrialResult& result, TovData& tov, VecQ& q) {
   const Scene& scene = ex.scene;
@@ -64,10 +64,10 @@ void scoreHapticGrasp(const HapticTrialSetup& ex, mjData* d, HapticTrialResult& 
     result.joint_velocity_integral = tov.joint_velocity_integral;
     result.min_singular_value = tov.min_singular_value;
   }
-  if (ex.effort) {
-    EffortData effort(scene.chain, *ex.effort);
-    result.effort_valid = evaluateEffort(scene.chain, *ex.effort, effort, result.T_og, q);
-    if (result.effort_valid) result.effort = effort.E;
+  for (const NamedCost& c : ex.costs) {
+    const std::unique_ptr<GraspCostData> data = c.cost->makeData();
+    c.cost->evaluate(*data, result.T_og, q, CostOrder::kValue);
+    result.costs.push_back(CostValue{c.kind, data->feasible, data->feasible ? data->value : 0.0});
   }
   if (!result.admissibility.admissible())
     result.reason = std::string("inadmissible grasp: ") + graspFaultName(result.admissibility.fault);
@@ -126,7 +126,7 @@ void HapticTrial::start() {
   phase_ = HapticPhase::kWaiting;
   if (!startHapticTrial(setup_, d_, result_)) return finish(TrialOutcome::kStartUnreachable);
   loop_.emplace(setup_.scene, d_, setup_.path, cue_model_, op_, loop_cfg_, setup_.controller, &setup_.admissibility,
-                setup_.cue_effort);
+                cueTerms(setup_, loop_cfg_.cue_objective));
   loop_->setProfile(options_.profile);
   loop_->setMasterSource(options_.master);
 }

@@ -31,6 +31,9 @@ struct EffortOptions {
   double duration = 0.0;
   /// Time steps over [0, T] (steps + 1 grid points, trapezoid rule in time).
   int steps = 200;
+  /// Time steps of the haptic cue's effort (a cue objective naming the effort): 50 steps give
+  /// dE/dx within 2 % of 200 on exp2_T2's intuitive grasp, at a quarter of the cost.
+  int cue_steps = 50;
   /// Diagonal of W, one per joint in chain order (1/(N m)^2); empty: 1 for every joint. A count
   /// other than the chain's is refused (makeEffortModel; scenarios at load).
   std::vector<double> weights;
@@ -47,6 +50,7 @@ struct EffortOptions {
   void Serialize(Archive* a) {
     a->Visit(TOV_NVP(duration), unit("s").range(0.0, 600.0));
     a->Visit(TOV_NVP(steps), unit("steps").range(2, 100000));
+    a->Visit(TOV_NVP(cue_steps), unit("steps").range(2, 100000));
     a->Visit(TOV_NVP(weights), unit("1/(N m)^2").range(0.0, 1e6));
     a->Visit(TOV_NVP(gravity));
     a->Visit(TOV_NVP(gradient_step), unit("m or rad").range(1e-7, 1e-2));

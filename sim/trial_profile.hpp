@@ -15,7 +15,7 @@ enum class TrialPhase {
   kOperator,     ///< the virtual person's hand wrench
   kExecutionIk,  ///< the execution's per-step IK and joint-velocity solve
   kTrace,        ///< trace rows (including the TOV a trace row needs)
-  kCueEffort,    ///< the cue's torque-effort gradient (effort objectives)
+  kCueCosts,     ///< the cue objective's costs other than the TOV (their gradients)
   kCount
 };
 
@@ -55,7 +55,7 @@ class PhaseTimer {
 
 inline const char* trialPhaseName(TrialPhase phase) {
   static constexpr std::array<const char*, static_cast<int>(TrialPhase::kCount)> kNames = {
-      "cue_tov", "physics", "controller", "operator", "execution_ik", "trace", "cue_effort"};
+      "cue_tov", "physics", "controller", "operator", "execution_ik", "trace", "cue_costs"};
   return kNames[static_cast<int>(phase)];
 }
 

@@ -53,7 +53,7 @@ HapticTrialResult runHapticJob(const ExecutionSetup& ex, mjData* d, const TovMod
     HapticScenario h = ex.scenario().haptic;
     h.start_grasp = intendedStart(ex, job, seed);
     return runHapticTrial({setup.scene, setup.path, setup.model, setup.seed_q, h, setup.execution, setup.controller,
-                           setup.admissibility, setup.effort, setup.cue_effort},
+                           setup.admissibility, setup.costs, setup.cue_costs},
                           d, cue_model, *op, job.condition, observer);
   } catch (const std::exception& e) {
     return failedTrial(job.condition, e.what());

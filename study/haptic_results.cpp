@@ -1,8 +1,10 @@
 #include "study/haptic_results.hpp"
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "study/columns.hpp"
 
@@ -37,10 +39,8 @@ void readCondition(TrialRecord& r, const nlohmann::json& j) {
 
 bool feasible(const TrialRecord& r) { return r.feasible; }
 bool executed(const TrialRecord& r) { return r.executed; }
-bool effortValid(const TrialRecord& r) { return r.effort_valid; }
-
-/// trials.csv's columns, and the record file's keys but csv_row.
-const Columns<TrialRecord> kRecordColumns = {
+/// trials.csv's columns before the costs', and the record file's keys but csv_row.
+const Columns<TrialRecord> kRecordHead = {
     field<&TrialRecord::trial>("trial", "trial"),
     {"condition", "condition", conditionCell, readCondition},
     field<&TrialRecord::status>("status", "status"),
@@ -64,10 +64,81 @@ const Columns<TrialRecord> kRecordColumns = {
     field<&TrialRecord::max_slip_position>("max_slip_position_m").when(executed),
     field<&TrialRecord::final_position_error>("final_position_error_m").when(executed),
     field<&TrialRecord::grasp>("grasp", "grasp").run(kPoseCells),
-    field<&TrialRecord::effort_valid>("effort_valid", "effort_valid"),
-    field<&TrialRecord::effort>("effort_s", "effort").when(effortValid),
+};
+
+/// ... and after them.
+const Columns<TrialRecord> kRecordTail = {
     field<&TrialRecord::effort_measured>("effort_measured_s", "effort_measured").when(executed),
 };
+
+/// The record's value of cost K (null: it does not score it).
+template <std::size_t K>
+const CostValue* costOf(const TrialRecord& r) {
+  for (const CostValue& c : r.costs)
+    if (c.kind == static_cast<GraspCostKind>(K)) return &c;
+  return nullptr;
+}
+/// ... to be read into: appended if it is not there yet (a record reads its costs in column order).
+template <std::size_t K>
+CostValue& costSlot(TrialRecord& r) {
+  if (const CostValue* c = costOf<K>(r)) return const_cast<CostValue&>(*c);
+  r.costs.push_back(CostValue{static_cast<GraspCostKind>(K), false, 0.0});
+  return r.costs.back();
+}
+template <std::size_t K>
+bool costValid(const TrialRecord& r) {
+  const CostValue* c = costOf<K>(r);
+  return c && c->valid;
+}
+template <std::size_t K>
+Cell costValidCell(const TrialRecord& r) {
+  return costValid<K>(r);
+}
+template <std::size_t K>
+Cell costValueCell(const TrialRecord& r) {
+  const CostValue* c = costOf<K>(r);
+  return c ? c->value : 0.0;
+}
+template <std::size_t K>
+void readCostValid(TrialRecord& r, const nlohmann::json& j) {
+  costSlot<K>(r).valid = j.get<bool>();
+}
+template <std::size_t K>
+void readCostValue(TrialRecord& r, const nlohmann::json& j) {
+  costSlot<K>(r).value = j.get<double>();
+}
+
+/// Cost K's two columns: whether it exists, and its value.
+template <std::size_t K>
+std::array<Column<TrialRecord>, 2> costColumns() {
+  const GraspCostEntry& e = kGraspCosts[K];
+  Column<TrialRecord> valid{e.valid_column, e.valid_column, &costValidCell<K>, &readCostValid<K>};
+  Column<TrialRecord> value{e.column, e.name, &costValueCell<K>, &readCostValue<K>};
+  return {valid, value.when(&costValid<K>)};
+}
+template <std::size_t... K>
+std::array<std::array<Column<TrialRecord>, 2>, kGraspCostCount> allCostColumns(std::index_sequence<K...>) {
+  return {costColumns<K>()...};
+}
+const std::array<std::array<Column<TrialRecord>, 2>, kGraspCostCount> kCostColumns =
+    allCostColumns(std::make_index_sequence<kGraspCostCount>());
+
+/// A record's columns when it scores `kinds`.
+Columns<TrialRecord> recordColumns(const std::vector<CostValue>& costs) {
+  Columns<TrialRecord> c = kRecordHead;
+  for (const CostValue& v : costs)
+    for (const Column<TrialRecord>& column : kCostColumns[static_cast<std::size_t>(v.kind)]) c.push_back(column);
+  c.insert(c.end(), kRecordTail.begin(), kRecordTail.end());
+  return c;
+}
+
+/// The columns of a record file: the costs are those whose keys it has.
+Columns<TrialRecord> recordColumns(const nlohmann::json& j) {
+  std::vector<CostValue> costs;
+  for (const GraspCostEntry& e : kGraspCosts)
+    if (e.valid_column && j.contains(e.valid_column)) costs.push_back(CostValue{e.kind, false, 0.0});
+  return recordColumns(costs);
+}
 
 /// The record file's key of the trial's row: the values without a key of their own are in it.
 constexpr const char* kCsvRowKey = "csv_row";
@@ -135,7 +206,8 @@ const char* recordStatus(const HapticTrialResult& r, bool executes) {
 
 }  // namespace
 
-TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& r, bool executes) {
+TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& r, bool executes,
+                       const std::vector<GraspCostKind>& costs) {
   const ExecutionResult& e = r.execution;
   TrialRecord rec;
   rec.trial = job.trial;
@@ -159,30 +231,38 @@ TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& r, bool ex
   rec.max_slip_position = e.max_slip_position;
   rec.final_position_error = e.final_position_error;
   rec.grasp = poseToArray(r.T_og);
-  rec.effort_valid = r.effort_valid;
-  rec.effort = r.effort;
+  for (GraspCostKind kind : costs) {
+    CostValue v{kind, false, 0.0};
+    for (const CostValue& scored : r.costs)
+      if (scored.kind == kind) v = scored;
+    rec.costs.push_back(v);
+  }
   rec.effort_measured = e.effort_measured;
   rec.status = recordStatus(r, executes);
   return rec;
 }
 
 nlohmann::json recordJson(const TrialRecord& r) {
-  nlohmann::json j = toJson(kRecordColumns, r);
-  j[kCsvRowKey] = csvRow(kRecordColumns, r);
+  const Columns<TrialRecord> columns = recordColumns(r.costs);
+  nlohmann::json j = toJson(columns, r);
+  j[kCsvRowKey] = csvRow(columns, r);
   return j;
 }
 
 TrialRecord recordFromJson(const nlohmann::json& j) {
   try {
-    TrialRecord r = fromJson(kRecordColumns, j);
-    readCsvOnly(kRecordColumns, j.at(kCsvRowKey).get<std::string>(), r);
+    const Columns<TrialRecord> columns = recordColumns(j);
+    TrialRecord r = fromJson(columns, j);
+    readCsvOnly(columns, j.at(kCsvRowKey).get<std::string>(), r);
     return r;
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("malformed trial record: ") + e.what());
   }
 }
 
-std::string trialsCsv(const std::vector<TrialRecord>& records) { return csvTable(kRecordColumns, records); }
+std::string trialsCsv(const std::vector<TrialRecord>& records) {
+  return csvTable(recordColumns(records.empty() ? std::vector<CostValue>{} : records.front().costs), records);
+}
 
 std::string hapticTraceCsv(const std::vector<HapticTraceRow>& rows) { return csvTable(kHapticTraceColumns, rows); }
 
@@ -191,7 +271,8 @@ nlohmann::json hapticSummaryJson(const std::vector<TrialRecord>& records) {
   std::map<std::string, Stats> H_of, speed_of;
   for (const Named<CueCondition>& named : kCueConditionNames) {
     const CueCondition c = named.value;
-    std::vector<double> H, jvi, speed, effort, effort_measured;
+    std::vector<double> H, jvi, speed, effort_measured;
+    std::vector<std::vector<double>> cost_values(kGraspCostCount);
     int n = 0, closed = 0, admissible = 0, feasible = 0, executed = 0, arrived = 0, failed = 0, errors = 0;
     for (const TrialRecord& r : records) {
       if (r.condition != c) continue;
@@ -204,7 +285,8 @@ nlohmann::json hapticSummaryJson(const std::vector<TrialRecord>& records) {
         ++feasible;
         H.push_back(r.H);
         jvi.push_back(r.joint_velocity_integral);
-        if (r.effort_valid) effort.push_back(r.effort);
+        for (const CostValue& v : r.costs)
+          if (v.valid) cost_values[static_cast<std::size_t>(v.kind)].push_back(v.value);
       }
       if (r.executed) {
         ++executed;
@@ -228,8 +310,10 @@ nlohmann::json hapticSummaryJson(const std::vector<TrialRecord>& records) {
                         {"H", statsJson(H_of[name])},
                         {"joint_velocity_integral", statsJson(stats(jvi))},
                         {"mean_joint_speed", statsJson(speed_of[name])},
-                        {"effort", statsJson(stats(effort))},
                         {"effort_measured", statsJson(stats(effort_measured))}};
+    if (!records.empty())
+      for (const CostValue& v : records.front().costs)
+        conditions[name][graspCostEntry(v.kind).name] = statsJson(stats(cost_values[static_cast<std::size_t>(v.kind)]));
   }
   nlohmann::json summary = {{"conditions", conditions}};
   auto reduction = [](const Stats& off, const Stats& on) -> nlohmann::json {

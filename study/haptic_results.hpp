@@ -37,10 +37,12 @@ struct TrialRecord {
   /// The chosen grasp's TOV: H, the joint-velocity integral (rad) and the smallest singular value.
   double H = 0.0, joint_velocity_integral = 0.0, min_singular_value = 0.0;
   double cue_saturated_fraction = 0.0;  ///< of the ticks with a cue
-  /// The chosen grasp's predicted torque effort E, and the effort measured in its execution
-  /// (integral of qfrc_actuator^T W qfrc_actuator dt); s with W in 1/(N m)^2.
-  bool effort_valid = false;
-  double effort = 0.0, effort_measured = 0.0;
+  /// The chosen grasp's value of every cost the scenario scores with (its `costs`), in that order:
+  /// two columns each (the entry's valid_column and column, sim/grasp_costs.hpp).
+  std::vector<CostValue> costs;
+  /// The torque effort measured in the execution (integral of qfrc_actuator^T W qfrc_actuator dt;
+  /// s with W in 1/(N m)^2).
+  double effort_measured = 0.0;
   /// Measured in the execution: mean and peak joint speed (rad/s), the largest TCP error and
   /// object slip, and the object's final position error (m).
   double mean_joint_speed = 0.0, peak_joint_speed = 0.0, max_tcp_error = 0.0, max_slip_position = 0.0,
@@ -48,20 +50,24 @@ struct TrialRecord {
   Pose7 grasp{};
 };
 
-TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& result, bool executes);
+/// The record of a trial of a scenario scoring `costs` (its `costs`): a cost the result lacks (a
+/// trial that failed before scoring) is recorded as not valid.
+TrialRecord makeRecord(const HapticJob& job, const HapticTrialResult& result, bool executes,
+                       const std::vector<GraspCostKind>& costs);
 /// The job's record file (jobs/<trial>_<condition>.json).
 nlohmann::json recordJson(const TrialRecord& r);
 /// Throws std::runtime_error on a malformed record, or one whose row is not its fields'.
 TrialRecord recordFromJson(const nlohmann::json& j);
 
-/// The header and the records' rows, in the records' order.
+/// The header and the records' rows, in the records' order; the cost columns are the first
+/// record's (a batch's records all score the same costs).
 std::string trialsCsv(const std::vector<TrialRecord>& records);
 std::string hapticTraceCsv(const std::vector<HapticTraceRow>& rows);
 
 /// Per condition: counts (closed, admissible, feasible = admissible and TOV-feasible, executed,
 /// arrived, failed, errors) and
 /// mean / std / n / 95% confidence half-width of H (admissible and feasible grasps), the
-/// joint-velocity integral, the predicted torque effort E (same grasps), and the measured mean
+/// joint-velocity integral, each scored cost (same grasps, keyed by its name), and the measured mean
 /// joint speed and torque effort (executed trials); with unguided and guided, the reductions guided
 /// vs unguided (percent of the unguided mean). Conditions without trials are left out.
 nlohmann::json hapticSummaryJson(const std::vector<TrialRecord>& records);

@@ -147,7 +147,7 @@ HapticTrialResult runBatchJob(const Batch& b, mjData* d, size_t t) {
 /// Writes a finished job's traces and record (serialised by the caller) and reports progress.
 void recordJob(Batch& b, size_t t, HapticTrialResult& r, double seconds) {
   const HapticJob& job = b.todo[t];
-  TrialRecord rec = makeRecord(job, r, b.ex->scenario().haptic.execute);
+  TrialRecord rec = makeRecord(job, r, b.ex->scenario().haptic.execute, b.ex->scenario().costs);
   b.folder.writeTrial(rec, r, b.ex->scene.chain.dof(), b.args.traces);
   // The traces are on disk: do not keep them in memory for the rest of a large batch.
   std::vector<HapticTraceRow>().swap(r.trace);

@@ -43,7 +43,7 @@ bool nearSingularity(const TovModel& model, const TovData& data) {
   return data.min_singular_sample >= 0 && data.min_singular_value < model.options.near_singular_threshold;
 }
 
-json evalJson(const TovSetup& setup, const TovData& d, const Pose& T_og, const EffortData* effort) {
+json evalJson(const TovSetup& setup, const TovData& d, const Pose& T_og, const std::vector<EvaluatedCost>& costs) {
   const TovModel& model = setup.model;
   json out;
   out["scenario"] = setup.scenario.name;
@@ -70,11 +70,13 @@ json evalJson(const TovSetup& setup, const TovData& d, const Pose& T_og, const E
                   {"mean_radius", "ellipsoid radius along u_bar"},
                   {"joint_velocity_integral", "rad"},
                   {"q", "rad"}};
-  if (effort) {
-    out["effort"] = effort->feasible ? finiteOrNull(effort->E) : json(nullptr);
-    out["effort_grad"] = effort->feasible && effort->grad_valid ? vectorJson(effort->grad) : json(nullptr);
-    out["units"]["effort"] = "s (integral of tau^T W tau dt, tau in N m, W in 1/(N m)^2)";
-    out["units"]["effort_grad"] = "s per m (3), s per rad (3), object frame";
+  for (const EvaluatedCost& c : costs) {
+    const GraspCostEntry& e = graspCostEntry(c.kind);
+    const std::string grad_key = std::string(e.name) + "_grad";
+    out[e.name] = c.data->feasible ? finiteOrNull(c.data->value) : json(nullptr);
+    out[grad_key] = c.data->grad_valid ? vectorJson(c.data->grad) : json(nullptr);
+    out["units"][e.name] = e.unit;
+    out["units"][grad_key] = e.grad_unit;
   }
   json robot;
   robot["model"] = setup.scenario.robot.model;
@@ -102,7 +104,8 @@ json evalJson(const TovSetup& setup, const TovData& d, const Pose& T_og, const E
   return out;
 }
 
-std::string evalText(const TovSetup& setup, const TovData& d, const Pose& T_og, const EffortData* effort) {
+std::string evalText(const TovSetup& setup, const TovData& d, const Pose& T_og,
+                     const std::vector<EvaluatedCost>& costs) {
   const TovModel& model = setup.model;
   std::ostringstream out;
   out.precision(6);
@@ -123,16 +126,19 @@ std::string evalText(const TovSetup& setup, const TovData& d, const Pose& T_og, 
     out << "  mean ellipsoid radius = " << d.mean_radius << ", joint-velocity integral = " << d.joint_velocity_integral
         << " rad\n";
   }
-  if (effort && effort->feasible) {
-    out << "  torque effort E = " << effort->E
-        << " s  (integral of tau^T W tau dt, W in 1/(N m)^2; peak |tau| = " << effort->peak_torque << " N m)\n";
-    if (effort->grad_valid) {
-      out << "  dE/dx = [";
-      for (int i = 0; i < 6; ++i) out << (i ? " " : "") << effort->grad[i];
-      out << "]  (s per m: dt; s per rad: dtheta; object frame; central differences)\n";
+  for (const EvaluatedCost& c : costs) {
+    if (!d.feasible) break;  // the costs are evaluated along a feasible path only
+    const GraspCostEntry& e = graspCostEntry(c.kind);
+    if (!c.data->feasible) {
+      out << "  " << e.name << ": its joint path failed\n";
+      continue;
     }
-  } else if (effort && d.feasible) {
-    out << "  torque effort: IK failed at step " << effort->failed_step << "\n";
+    out << "  " << e.name << " = " << c.data->value << "  (" << e.unit << ")\n";
+    if (c.data->grad_valid) {
+      out << "  d " << e.name << "/dx = [";
+      for (int i = 0; i < 6; ++i) out << (i ? " " : "") << c.data->grad[i];
+      out << "]  (" << e.grad_unit << ")\n";
+    }
   }
   if (d.min_singular_sample >= 0) {
     out << "  closest to a singularity: sigma_min(J) = " << d.min_singular_value

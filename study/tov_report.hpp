@@ -2,12 +2,14 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "config/tov_setup.hpp"
+#include "core/grasp_cost.hpp"
 #include "core/tov.hpp"
-#include "sim/torque_effort.hpp"
+#include "sim/grasp_costs.hpp"
 
 namespace tov {
 
@@ -15,16 +17,23 @@ namespace tov {
 nlohmann::json finiteOrNull(double x);
 nlohmann::json poseJson(const Pose& T);
 
+/// One cost's evaluation at the grasp, for the reports.
+struct EvaluatedCost {
+  GraspCostKind kind;
+  const GraspCostData* data;
+};
+
 /// The `tovsim eval --json` document. Infeasible evaluations have H, grad, mean_radius and
 /// joint_velocity_integral null, `reason` and `failed_s` set, and samples up to the failing one.
-/// With `effort` (a scenario with an `execution` section), also `effort` (E, s with W in
-/// 1/(N m)^2) and `effort_grad` (dE/dx, object frame), null where not computed.
+/// Each of `costs` (the scenario's `costs`) adds its value under its name and its gradient under
+/// `<name>_grad` (object frame), null where it does not exist, and their units.
 nlohmann::json evalJson(const TovSetup& setup, const TovData& data, const Pose& T_og,
-                        const EffortData* effort = nullptr);
+                        const std::vector<EvaluatedCost>& costs = {});
 
-/// A few lines for a person: feasibility, H, gradient, metrics and the closest approach to a
-/// singularity.
-std::string evalText(const TovSetup& setup, const TovData& data, const Pose& T_og, const EffortData* effort = nullptr);
+/// A few lines for a person: feasibility, H, gradient, metrics, the costs and the closest
+/// approach to a singularity.
+std::string evalText(const TovSetup& setup, const TovData& data, const Pose& T_og,
+                     const std::vector<EvaluatedCost>& costs = {});
 
 /// True if the evaluated path comes closer to a singularity than near_singular_threshold.
 bool nearSingularity(const TovModel& model, const TovData& data);

@@ -87,7 +87,7 @@ void writeBatch(const BatchFolder& f, int shard, int count, int seed = 1) {
     if (k % count != shard) continue;
     for (CueCondition c : kConditions) {
       const HapticTrialResult r = syntheticResult(k, c);
-      records.push_back(makeRecord({k, c}, r, true));
+      records.push_back(makeRecord({k, c}, r, true, {}));
       f.writeTrial(records.back(), r, kJoints, true);
     }
   }
@@ -180,7 +180,7 @@ TEST(BatchFolder, ResumeFindsTheFinishedRecordsOnly) {
   const fs::path dir = freshDir("resume");
   const BatchFolder f(dir.string());
   const HapticTrialResult r = syntheticResult(2, CueCondition::kGuided);
-  const TrialRecord rec = makeRecord({2, CueCondition::kGuided}, r, true);
+  const TrialRecord rec = makeRecord({2, CueCondition::kGuided}, r, true, {});
   f.writeTrial(rec, r, kJoints, true);
   const std::optional<TrialRecord> back = f.finished({2, CueCondition::kGuided});
   ASSERT_TRUE(back);
@@ -240,9 +240,9 @@ TEST(BatchFolder, AWriteThatFailsLeavesEveryFileAsItWas) {
   // Tables and traces larger than the file size limit of a child process: each write fails.
   std::vector<TrialRecord> many;
   for (int k = 0; k < 100; ++k)
-    many.push_back(makeRecord({k, CueCondition::kGuided}, syntheticResult(k, CueCondition::kGuided), true));
+    many.push_back(makeRecord({k, CueCondition::kGuided}, syntheticResult(k, CueCondition::kGuided), true, {}));
   const HapticTrialResult long_trace = syntheticResult(7, CueCondition::kGuided, 200);
-  const TrialRecord rec = makeRecord({7, CueCondition::kGuided}, long_trace, true);
+  const TrialRecord rec = makeRecord({7, CueCondition::kGuided}, long_trace, true, {});
   const int limit = 4096;  // bytes; every file of the batch above is smaller
   for (const auto& [name, bytes] : before) ASSERT_LT(bytes.size(), static_cast<size_t>(limit)) << name;
   auto limited = [&](auto write) {

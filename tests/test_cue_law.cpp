@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include "core/cue_law.hpp"
-#include "core/cue_objective.hpp"
 #include "core/tov.hpp"
 #include "core/units.hpp"
 
@@ -254,26 +253,6 @@ TEST(BarrierCueLaw, ZeroAwayFromTheEdgesAndPushingBackBeforeThem) {
   const double pull = 100.0 * (0.10 - end.translation().x());
   EXPECT_NEAR(law.barrier_weight * (1.0 / s - 1.0 / law.barrier_band), pull, 1e-3 * pull);
   std::printf("[ barrier ] settles %.2f mm inside the x edge\n", 1e3 * s);
-}
-
-}  // namespace
-}  // namespace tov
-
-namespace tov {
-namespace {
-
-TEST(CueObjective, GradientIsTheObjectivesOwn) {
-  const Vec6 gH = (Vec6() << 1.0, -2.0, 3.0, 0.1, -0.2, 0.3).finished();
-  const Vec6 gE = (Vec6() << 2e4, 1e3, -5e3, 40.0, -70.0, 0.5).finished();
-  CueObjectiveParams p;
-  p.effort_weight = 2e-3;
-  EXPECT_TRUE(objectiveGradient(p, gH, gE).isApprox(gH));
-  EXPECT_FALSE(p.usesEffort());
-  p.objective = CueObjective::kEffort;
-  EXPECT_TRUE(objectiveGradient(p, gH, gE).isApprox(2e-3 * gE));
-  EXPECT_TRUE(p.usesEffort());
-  p.objective = CueObjective::kWeighted;
-  EXPECT_TRUE(objectiveGradient(p, gH, gE).isApprox(gH + 2e-3 * gE));
 }
 
 }  // namespace

@@ -81,8 +81,8 @@ TEST_F(CueLawTrial, PassiveFollowerOnT1EndsAdmissibleWithTheAdmissibleCue) {
       HapticScenario hk = h;
       hk.loop.cue_law.law = law;
       hk.start_grasp = poseToArray(perturbGrasp(intuitive, starts[k]));
-      const HapticTrialSetup setup{base.scene, base.path,      base.model,      base.seed_q,
-                                   hk,         base.execution, base.controller, base.admissibility};
+      const HapticTrialSetup setup{base.scene,     base.path,       base.model,         base.seed_q, hk,
+                                   base.execution, base.controller, base.admissibility, base.costs,  base.cue_costs};
       const End e = followerEnd(setup, ex, cue_model);
       std::printf("[ %-10s start %d ] ", cueLawName(law), k);
       printEnd(e, intuitive);

@@ -57,12 +57,15 @@ TEST_F(HapticTrial, APassiveFollowerStartsAtThePersonsGraspAndStaysThereUnguided
     EXPECT_LT((r.T_og.translation() - start.translation()).norm(), 0.003) << k << ": " << r.reason;
     EXPECT_LT(so3Log(r.T_og.linear() * start.linear().transpose()).norm(), 0.03) << k;
     EXPECT_TRUE(r.admissibility.admissible()) << k;
-    EXPECT_TRUE(r.effort_valid) << k;
-    EXPECT_GT(r.effort, 0.0) << k;
+    ASSERT_EQ(r.costs.size(), 1u) << k;  // the scenario's costs: the effort
+    const CostValue& effort = r.costs[0];
+    EXPECT_EQ(effort.kind, GraspCostKind::kEffort);
+    EXPECT_TRUE(effort.valid) << k;
+    EXPECT_GT(effort.value, 0.0) << k;
     EXPECT_TRUE(r.executed) << k << ": " << r.reason;
     // E predicted from the grasp against the effort MuJoCo measured executing it: within 10 %
     // (tests/test_effort_measured.cpp compares them over 10 grasps per path).
-    EXPECT_NEAR(r.execution.effort_measured, r.effort, 0.1 * r.effort) << k;
+    EXPECT_NEAR(r.execution.effort_measured, effort.value, 0.1 * effort.value) << k;
   }
 }
 
@@ -122,7 +125,7 @@ TEST_F(HapticTrial, NoiseModelledHumanEndsWithALowerHWithCuesOnT1AndT2) {
 
 std::string csvOf(const std::vector<HapticJob>& jobs, const std::vector<HapticTrialResult>& r) {
   std::vector<TrialRecord> records;
-  for (size_t j = 0; j < jobs.size(); ++j) records.push_back(makeRecord(jobs[j], r[j], true));
+  for (size_t j = 0; j < jobs.size(); ++j) records.push_back(makeRecord(jobs[j], r[j], true, {GraspCostKind::kEffort}));
   return trialsCsv(records);
 }
 

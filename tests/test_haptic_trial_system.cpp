@@ -67,7 +67,11 @@ void expectSameBits(const HapticTrialResult& a, const HapticTrialResult& b) {
   EXPECT_EQ(a.feasible, b.feasible);
   EXPECT_EQ(a.H, b.H);
   EXPECT_EQ(a.joint_velocity_integral, b.joint_velocity_integral);
-  EXPECT_EQ(a.effort, b.effort);
+  ASSERT_EQ(a.costs.size(), b.costs.size());
+  for (std::size_t i = 0; i < a.costs.size(); ++i) {
+    EXPECT_EQ(a.costs[i].valid, b.costs[i].valid);
+    EXPECT_EQ(a.costs[i].value, b.costs[i].value);
+  }
   EXPECT_EQ(a.cue_ticks, b.cue_ticks);
   EXPECT_EQ(a.saturated_ticks, b.saturated_ticks);
   EXPECT_EQ(a.executed, b.executed);
@@ -213,7 +217,7 @@ TEST_F(SteppedTrial, TheApproachTimesOutAfterItsTicksWithTheOperatorNotClosed) {
   HapticScenario h = ex_.scenario().haptic;
   h.execute = false;
   const HapticTrialSetup s{setup_.scene,     setup_.path,       setup_.model,         setup_.seed_q, h,
-                           setup_.execution, setup_.controller, setup_.admissibility, setup_.effort, setup_.cue_effort};
+                           setup_.execution, setup_.controller, setup_.admissibility, setup_.costs,  setup_.cue_costs};
   PassiveFollower follower;
   HapticTrialOptions options;
   options.max_approach_time = 0.1;  // s: 100 ticks at 1 kHz
@@ -267,20 +271,20 @@ TEST_F(SteppedTrial, AThrowEndsTheTrialWithOutcomeError) {
   const HapticTrialResult batch = runHapticTrial(setup_, ex_.data.get(), cue_model_, op, CueCondition::kGuided);
   EXPECT_EQ(batch.outcome, TrialOutcome::kError);
   EXPECT_EQ(batch.reason, "error: the hand slipped");
-  EXPECT_EQ(makeRecord({0, CueCondition::kGuided}, batch, true).status, "error");
+  const TrialRecord record = makeRecord({0, CueCondition::kGuided}, batch, true, ex_.scenario().costs);
+  EXPECT_EQ(record.status, "error");
+  // The record still has the scenario's cost columns, not valid.
+  ASSERT_EQ(record.costs.size(), ex_.scenario().costs.size());
+  for (const CostValue& v : record.costs) EXPECT_FALSE(v.valid);
 
-  // At the start: the effort cue without the cue's effort model, which the haptic loop refuses.
+  // At the start: the effort cue without the cue's effort cost, which the trial refuses.
   HapticTrialSetup no_effort = setup_;
-  no_effort.cue_effort = nullptr;
+  no_effort.cue_costs = {};
   PassiveFollower follower;
-  EXPECT_THROW(HapticLoop(ex_.scene, ex_.data.get(), *ex_.path, cue_model_, follower,
-                          conditionLoop(ex_.scenario().haptic.loop, CueCondition::kGuidedEffort),
-                          ex_.scenario().execution.controller, &setup_.admissibility),
-               std::invalid_argument);
   HapticTrial start(no_effort, ex_.data.get(), cue_model_, follower, CueCondition::kGuidedEffort);
   ASSERT_TRUE(start.done());
   EXPECT_EQ(start.result().outcome, TrialOutcome::kError);
-  EXPECT_NE(start.result().reason.find("needs the torque effort model"), std::string::npos) << start.result().reason;
+  EXPECT_NE(start.result().reason.find("'effort' was not built"), std::string::npos) << start.result().reason;
   EXPECT_THROW(std::rethrow_exception(start.error()), std::invalid_argument);
 }
 
@@ -323,7 +327,7 @@ TEST(TrialOutcomes, EachHasOneNameAndTheRecordsStatusFollowsIt) {
     r.executed = c.executed;
     r.execution.arrived = c.arrived;
     r.reason = "error: in the reason only";  // the status reads the outcome, not the reason
-    EXPECT_EQ(makeRecord({0, CueCondition::kGuided}, r, c.executes).status, c.status)
+    EXPECT_EQ(makeRecord({0, CueCondition::kGuided}, r, c.executes, {}).status, c.status)
         << trialOutcomeName(c.outcome) << " executes " << c.executes << " executable " << c.executable;
     covered.insert(trialOutcomeName(c.outcome));
   }

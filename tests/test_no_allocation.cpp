@@ -117,7 +117,7 @@ TEST(NoAllocationPanda, RedundantIkResolutionSlaveAndEffortAllocateNothing) {
   const ExecutionSetup ex = makeExecutionSetup(loadScenario(test::sourcePath("scenarios/panda_exp2_T1.yaml")));
   const TovSetup& setup = ex.tov;
   ASSERT_EQ(setup.chain.dof(), 7);
-  const EffortModel& model = *ex.effort;
+  const EffortModel model = makeEffortModel(setup, ex.scene.model.get());
   EffortData data(setup.chain, model);
   const Pose T_og = poseFromArray(setup.scenario.grasp);
   const Pose T_w_tcp = setup.model.path.front().T_ro * T_og;
@@ -233,12 +233,12 @@ TEST_F(NoAllocationHaptic, EffortObjectiveAllocatesNothing) {
   PassiveFollower follower;
   const HapticLoopConfig cfg = conditionLoop(sc.haptic.loop, CueCondition::kGuidedEffort);
   HapticLoop loop(ex.scene, ex.data.get(), *ex.path, cue_model, follower, cfg, sc.execution.controller,
-                  &setup.admissibility, setup.cue_effort);
+                  &setup.admissibility, cueTerms(setup, cfg.cue_objective));
   loop.tick();
   const long before = g_allocations.load();
   for (int k = 0; k < 500; ++k) loop.tick();  // 0.5 s: five effort gradients at 10 Hz
   EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations during 500 haptic ticks";
-  EXPECT_GT(loop.effortGradient().norm(), 0.0);
+  EXPECT_GT(loop.termGradient(0).norm(), 0.0);  // the effort, the objective's one term
 }
 
 TEST_F(NoAllocationHaptic, GuidedHumanTickAllocatesNothing) {

@@ -174,8 +174,7 @@ TrialRecord executedRecord() {
   r.max_slip_position = 0.0025;
   r.final_position_error = 0.03;
   r.grasp = {0.01, -0.02, 0.03, 0.5, 0.5, -0.5, 0.5};
-  r.effort_valid = true;
-  r.effort = 6875.5;
+  r.costs = {CostValue{GraspCostKind::kEffort, true, 6875.5}};
   r.effort_measured = 6750.25;
   return r;
 }
@@ -191,6 +190,7 @@ TrialRecord infeasibleRecord() {
   r.reason = "infeasible: joint_limit";
   r.cue_saturated_fraction = 0.0;
   r.grasp = {0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
+  r.costs = {CostValue{GraspCostKind::kEffort, false, 0.0}};
   return r;
 }
 
@@ -217,8 +217,12 @@ void expectSameRecord(const TrialRecord& a, const TrialRecord& b) {
   EXPECT_EQ(a.max_slip_position, b.max_slip_position);
   EXPECT_EQ(a.final_position_error, b.final_position_error);
   EXPECT_EQ(a.grasp, b.grasp);
-  EXPECT_EQ(a.effort_valid, b.effort_valid);
-  EXPECT_EQ(a.effort, b.effort);
+  ASSERT_EQ(a.costs.size(), b.costs.size());
+  for (std::size_t i = 0; i < a.costs.size(); ++i) {
+    EXPECT_EQ(a.costs[i].kind, b.costs[i].kind);
+    EXPECT_EQ(a.costs[i].valid, b.costs[i].valid);
+    EXPECT_EQ(a.costs[i].value, b.costs[i].value);
+  }
   EXPECT_EQ(a.effort_measured, b.effort_measured);
 }
 
@@ -276,7 +280,10 @@ TEST(Records, TrialsCsvHasEveryColumnAndEmptyCellsForValuesThatDoNotExist) {
                {"effort_valid", "0"},
                {"effort_s", ""},
                {"effort_measured_s", ""}});
-  EXPECT_EQ(trialsCsv({}), text.substr(0, text.find('\n') + 1)) << "no records: the header alone";
+  // No records: the header alone, without cost columns (no record names a cost).
+  const std::string header = trialsCsv({});
+  EXPECT_EQ(header.find("effort_s"), std::string::npos);
+  EXPECT_NE(header.find("effort_measured_s"), std::string::npos);
 }
 
 TEST(Records, RecordJsonHasTheDocumentedKeysAndItsTrialsCsvRow) {

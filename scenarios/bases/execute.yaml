@@ -16,5 +16,8 @@ object:
 # fingers closing across the box's width (gripper y = object y).
 grasp: [0, 0, 0, 0, 0, 1, 0]
 
+# Scored beside the TOV for every chosen grasp, and reported by eval (sim/grasp_costs.hpp).
+costs: [effort]
+
 execution:
   scene: ../../models/scene_tabletop.xml

@@ -23,6 +23,9 @@ object:
 # fingers closing across the box's width (gripper y = object y).
 grasp: [0, 0, 0, 0, 0, 1, 0]
 
+# Scored beside the TOV for every chosen grasp, and reported by eval (sim/grasp_costs.hpp).
+costs: [effort]
+
 # MuJoCo scene and post-grasp execution (timings, gains and the 1 cm arrival tolerance: the code's).
 execution:
   scene: ../../models/scene_tabletop.xml
