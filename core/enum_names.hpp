@@ -31,4 +31,26 @@ constexpr const T* valueIn(const Named<T> (&table)[N], std::string_view name) {
   return nullptr;
 }
 
+/// The {kind, name} table of a registry (a table of entries with members `kind` and `name`).
+template <typename Kind, std::size_t N>
+struct RegistryNames {
+  Named<Kind> names[N];
+};
+
+/// Entry i of `entries` has kind i, so that a kind indexes its entry.
+template <typename Entry, std::size_t N>
+constexpr bool kindsInOrder(const Entry (&entries)[N]) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (static_cast<std::size_t>(entries[i].kind) != i) return false;
+  return true;
+}
+
+/// The names of `entries`, in order: a registry's name table is made from the registry.
+template <typename Kind, typename Entry, std::size_t N>
+constexpr RegistryNames<Kind, N> registryNames(const Entry (&entries)[N]) {
+  RegistryNames<Kind, N> t{};
+  for (std::size_t i = 0; i < N; ++i) t.names[i] = {entries[i].kind, entries[i].name};
+  return t;
+}
+
 }  // namespace tov

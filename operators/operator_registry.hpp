@@ -33,31 +33,10 @@ inline constexpr OperatorEntry kOperators[] = {
     {OperatorKind::kHuman, "human", "human", &makeHumanOperator},
 };
 
-namespace detail {
-
-/// Entry i has kind i (so that a kind indexes its entry).
-template <std::size_t N>
-constexpr bool kindsInOrder(const OperatorEntry (&entries)[N]) {
-  for (std::size_t i = 0; i < N; ++i)
-    if (static_cast<std::size_t>(entries[i].kind) != i) return false;
-  return true;
-}
 static_assert(kindsInOrder(kOperators), "kOperators: entry i needs the kind numbered i");
 
-template <std::size_t N>
-struct OperatorNames {
-  Named<OperatorKind> names[N];
-};
-
-template <std::size_t N>
-constexpr OperatorNames<N> operatorNames(const OperatorEntry (&entries)[N]) {
-  OperatorNames<N> t{};
-  for (std::size_t i = 0; i < N; ++i) t.names[i] = {entries[i].kind, entries[i].name};
-  return t;
-}
-
-inline constexpr OperatorNames<std::size(kOperators)> kOperatorNameTable = operatorNames(kOperators);
-
+namespace detail {
+inline constexpr auto kOperatorNameTable = registryNames<OperatorKind>(kOperators);
 }  // namespace detail
 
 /// {kind, name} of every entry, in order: the table the scenario's `operator:` key is read by.

@@ -56,30 +56,10 @@ inline constexpr GraspCostEntry kGraspCosts[] = {
 };
 inline constexpr std::size_t kGraspCostCount = std::size(kGraspCosts);
 
+static_assert(kindsInOrder(kGraspCosts), "kGraspCosts: entry i needs the kind numbered i");
+
 namespace detail {
-
-template <std::size_t N>
-constexpr bool costKindsInOrder(const GraspCostEntry (&entries)[N]) {
-  for (std::size_t i = 0; i < N; ++i)
-    if (static_cast<std::size_t>(entries[i].kind) != i) return false;
-  return true;
-}
-static_assert(costKindsInOrder(kGraspCosts), "kGraspCosts: entry i needs the kind numbered i");
-
-template <std::size_t N>
-struct GraspCostNames {
-  Named<GraspCostKind> names[N];
-};
-
-template <std::size_t N>
-constexpr GraspCostNames<N> graspCostNames(const GraspCostEntry (&entries)[N]) {
-  GraspCostNames<N> t{};
-  for (std::size_t i = 0; i < N; ++i) t.names[i] = {entries[i].kind, entries[i].name};
-  return t;
-}
-
-inline constexpr GraspCostNames<kGraspCostCount> kGraspCostNameTable = graspCostNames(kGraspCosts);
-
+inline constexpr auto kGraspCostNameTable = registryNames<GraspCostKind>(kGraspCosts);
 }  // namespace detail
 
 /// {kind, name} of every entry, in order: the table `costs:` and `haptic.cue_objective` are read by.
