@@ -79,6 +79,7 @@ add_library(tov_sim STATIC
   sim/execution.cpp
   sim/torque_effort.cpp
   sim/effort_cost.cpp
+  sim/force_cost.cpp
   sim/grasp_costs.cpp
   sim/haptic_loop.cpp
   sim/haptic_trial.cpp

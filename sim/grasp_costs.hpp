@@ -15,12 +15,13 @@
 #include "core/enum_names.hpp"
 #include "core/grasp_cost.hpp"
 #include "sim/effort_cost.hpp"
+#include "sim/force_cost.hpp"
 #include "sim/grasp_cost_context.hpp"
 
 namespace tov {
 
 /// In the order of kGraspCosts.
-enum class GraspCostKind { kTov, kEffort };
+enum class GraspCostKind { kTov, kEffort, kForce };
 
 /// The TOV of the context's model (core/tov_cost.hpp).
 std::unique_ptr<GraspCost> makeTovCost(const GraspCostContext& context);
@@ -53,6 +54,11 @@ inline constexpr GraspCostEntry kGraspCosts[] = {
     {GraspCostKind::kEffort, "effort", "effort_valid", "effort_s",
      "s (integral of tau^T W tau dt, tau in N m, W in 1/(N m)^2)", "s per m (3), s per rad (3), object frame",
      "effort_cue", "H per s", 0.001, 10.0, &makeEffortCost},
+    // w_F = 40: at T1's intuitive grasp |w_F dF/dt| = 17.8 against |dH/dt| = 17.7 per m (and 2.8
+    // against 11.4 per rad); tovsim eval. 50 Hz: F costs about one TOV evaluation with its gradient.
+    {GraspCostKind::kForce, "force", "force_valid", "force_cost",
+     "1/(force radius)^2 (|J^T d|^2, J^T in m and 1: mixed)", "per m (3), per rad (3), object frame", "force_cue",
+     "H per unit of F", 40.0, 50.0, &makeForceCost},
 };
 inline constexpr std::size_t kGraspCostCount = std::size(kGraspCosts);
 

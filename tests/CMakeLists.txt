@@ -20,7 +20,7 @@ tov_layer_tests(tov_sim_tests tov_sim
   test_joint_path.cpp)
 tov_layer_tests(tov_config_tests tov_config
   test_scenario.cpp test_scenario_names.cpp test_scenario_files.cpp test_tov_gradient.cpp test_execution.cpp
-  test_haptic_loop.cpp test_effort_gradient.cpp test_cue_law_trial.cpp test_cue_objective_loop.cpp)
+  test_haptic_loop.cpp test_effort_gradient.cpp test_cue_law_trial.cpp test_cue_objective_loop.cpp test_force_cost.cpp)
 tov_layer_tests(tov_render_tests tov_render test_render.cpp)
 tov_layer_tests(tov_study_tests tov_study
   test_tov_feasibility.cpp test_haptic_trial.cpp test_scenarios_smoke.cpp test_mujoco_errors.cpp

@@ -47,7 +47,7 @@ TEST(NameTables, RoundTripWithTheNamesFilesUse) {
             (Names{"unguided", "guided", "guided_raw", "guided_admissible", "guided_effort"}));
   EXPECT_EQ(roundTrip(kPathTypeNames), (Names{"screw", "piecewise", "arc"}));
   EXPECT_EQ(roundTrip(kCueLawNames), (Names{"raw", "admissible", "barrier"}));
-  EXPECT_EQ(roundTrip(kGraspCostNames), (Names{"tov", "effort"}));
+  EXPECT_EQ(roundTrip(kGraspCostNames), (Names{"tov", "effort", "force"}));
 }
 
 TEST(NameTables, NameFunctionsReadTheTables) {
@@ -70,7 +70,7 @@ TEST(NameTables, EveryEnumeratorHasAName) {
   EXPECT_EQ(std::size(kCueConditionNames), static_cast<std::size_t>(CueCondition::kGuidedEffort) + 1);
   EXPECT_EQ(std::size(kPathTypeNames), static_cast<std::size_t>(PathType::kArc) + 1);
   EXPECT_EQ(std::size(kCueLawNames), static_cast<std::size_t>(CueLaw::kBarrier) + 1);
-  EXPECT_EQ(std::size(kGraspCostNames), static_cast<std::size_t>(GraspCostKind::kEffort) + 1);
+  EXPECT_EQ(std::size(kGraspCostNames), static_cast<std::size_t>(GraspCostKind::kForce) + 1);
 }
 
 }  // namespace
