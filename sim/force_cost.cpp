@@ -57,10 +57,10 @@ ForceModel makeForceModel(const GraspCostContext& c) {
     const PathSample& p = m.tov.path[i];
     Vec3 a_c, alpha;
     comAcceleration(c.path, s, obj.com, a_c, alpha);
-    const Vec3 omega = p.V_o.tail<3>() * sd;                        // rad/s, object frame
-    alpha *= sd * sd;                                               // rad/s^2, object frame
+    const Vec3 omega = p.V_o.tail<3>() * sd;                                        // rad/s, object frame
+    alpha *= sd * sd;                                                               // rad/s^2, object frame
     const Vec3 f = obj.mass * (p.T_ro.linear().transpose() * (a_c * sd * sd - g));  // N, object frame
-    const Vec3 tau_c = I_c * alpha + omega.cross(I_c * omega);      // N m about the CoM
+    const Vec3 tau_c = I_c * alpha + omega.cross(I_c * omega);                      // N m about the CoM
     if (!(f.norm() + tau_c.norm() > 0.0))
       throw std::invalid_argument("the force manipulability cost: the object's wrench vanishes at s = " +
                                   std::to_string(s));
@@ -77,9 +77,7 @@ ForceCostData::ForceCostData(const Chain& chain, const ForceModel& model)
       wrench_g(model.tov.s.size(), Vec6::Zero()),
       chain(chain) {}
 
-std::unique_ptr<GraspCostData> ForceCost::makeData() const {
-  return std::make_unique<ForceCostData>(chain_, model_);
-}
+std::unique_ptr<GraspCostData> ForceCost::makeData() const { return std::make_unique<ForceCostData>(chain_, model_); }
 
 void ForceCost::evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                          Seeding seeding) const {

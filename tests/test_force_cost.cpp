@@ -9,9 +9,9 @@
 
 #include "config/execution_setup.hpp"
 #include "config/scenario.hpp"
+#include "mujoco_test.hpp"
 #include "sim/chain_from_mjcf.hpp"
 #include "sim/force_cost.hpp"
-#include "mujoco_test.hpp"
 
 namespace tov {
 namespace {
@@ -87,11 +87,11 @@ TEST_F(ForceCostTest, ExactGradientMatchesCentralDifferencesOnT1ToT3) {
       if (!centralDifferences(force, b, s, T_og, ex.tov.seed_q, kStep, fd)) continue;
       const double rel = (b.grad - fd).cwiseAbs().maxCoeff() / fd.cwiseAbs().maxCoeff();
       worst = std::max(worst, rel);
-      EXPECT_LT(rel, kRelTol) << name << " grasp " << checked << "\nexact " << b.grad.transpose()
-                              << "\nfd    " << fd.transpose();
+      EXPECT_LT(rel, kRelTol) << name << " grasp " << checked << "\nexact " << b.grad.transpose() << "\nfd    "
+                              << fd.transpose();
       if (checked == 0)
-        std::printf("%s: F = %.6g, dF/dx = [%.5g %.5g %.5g | %.5g %.5g %.5g]\n", name.c_str(), b.value, b.grad[0], b.grad[1],
-                    b.grad[2], b.grad[3], b.grad[4], b.grad[5]);
+        std::printf("%s: F = %.6g, dF/dx = [%.5g %.5g %.5g | %.5g %.5g %.5g]\n", name.c_str(), b.value, b.grad[0],
+                    b.grad[1], b.grad[2], b.grad[3], b.grad[4], b.grad[5]);
       ++checked;
     }
     EXPECT_EQ(checked, 20) << name << ": too few feasible grasps among " << tried;
@@ -109,8 +109,8 @@ TEST_F(ForceCostTest, IntegrandMatchesMujocosJacobianAndKinematics) {
   const std::unique_ptr<GraspCost> cost = makeForceCost(c);
   const std::unique_ptr<GraspCostData> data = cost->makeData();
   auto& f = static_cast<ForceCostData&>(*data);
-  const Pose T_og = perturbGrasp(poseFromArray(ex.scenario().grasp),
-                                 (Vec6() << 0.03, -0.01, 0.02, 0.1, -0.15, 0.3).finished());
+  const Pose T_og =
+      perturbGrasp(poseFromArray(ex.scenario().grasp), (Vec6() << 0.03, -0.01, 0.02, 0.1, -0.15, 0.3).finished());
   cost->evaluate(f, T_og, ex.tov.seed_q, CostOrder::kValue);
   ASSERT_TRUE(f.feasible);
   const mjModel* m = ex.tov.mj_model.get();
@@ -147,7 +147,7 @@ TEST_F(ForceCostTest, IntegrandMatchesMujocosJacobianAndKinematics) {
     EXPECT_NEAR(f.h[i], h, 1e-9 * h) << "sample " << i;
     EXPECT_NEAR(h_svd, h, 1e-12 * h);
     EXPECT_TRUE(test::matricesNear(f.wrench_g[i], w, 1e-9 * w.norm())) << f.wrench_g[i].transpose() << "\n"
-                                                                        << w.transpose();
+                                                                       << w.transpose();
     worst = std::max(worst, std::abs(f.h[i] - h) / h);
     std::printf("sample %d: h_f = %.12g, from MuJoCo %.12g (force radius %.6g)\n", i, f.h[i], h, 1.0 / std::sqrt(h));
   }
