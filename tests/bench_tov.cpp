@@ -379,7 +379,7 @@ BENCHMARK(BM_GuidedTrialT2)
     ->ReportAggregatesOnly(true);
 /// The same person on T1 under the cue-law study's guided_effort condition (cues_T1.yaml): the
 /// admissible law on the torque effort, whose central-difference gradient (13 inverse-dynamics
-/// passes of the path, 50 steps) runs 10 times a second (the cue_effort_ms counter). The trial's
+/// passes of the path, 50 steps) runs 10 times a second (the cue_costs_ms counter). The trial's
 /// grasp may not execute (an effort cue leads past the TOV's singularity threshold on T1).
 void BM_GuidedEffortTrialT1(benchmark::State& state) {
   guidedTrialBench(state, "cues_T1.yaml", CueCondition::kGuidedEffort);
