@@ -111,6 +111,25 @@ TEST(NoAllocationEffort, TorqueEffortAndItsGradientAllocateNothing) {
   EXPECT_EQ(after - before, 0) << "heap allocations during E and its gradient";
 }
 
+TEST(NoAllocationGraspCosts, EveryRegisteredCostEvaluatesWithoutAllocating) {
+  // Every cost of the registry (sim/grasp_costs.hpp), value and gradient at exp2_T1's intuitive
+  // grasp, after one evaluation that sizes nothing further (the data is preallocated).
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(test::sourcePath("scenarios/exp2_T1.yaml")));
+  const Scenario& sc = ex.scenario();
+  const GraspCostContext context = graspCostContext(ex.tov, *ex.path, ex.tov.model, ex.scene.model.get(), sc.effort);
+  const Pose T_og = poseFromArray(sc.grasp);
+  for (const GraspCostEntry& entry : kGraspCosts) {
+    const std::unique_ptr<GraspCost> cost = entry.make(context);
+    const std::unique_ptr<GraspCostData> data = cost->makeData();
+    cost->evaluate(*data, T_og, ex.tov.seed_q, CostOrder::kGradient);
+    ASSERT_TRUE(data->feasible && data->grad_valid) << entry.name;
+    const long before = g_allocations.load();
+    cost->evaluate(*data, T_og, ex.tov.seed_q, CostOrder::kGradient, Seeding::kWarm);
+    cost->evaluate(*data, T_og, ex.tov.seed_q, CostOrder::kValue);
+    EXPECT_EQ(g_allocations.load() - before, 0) << entry.name << ": heap allocations during its evaluation";
+  }
+}
+
 TEST(NoAllocationPanda, RedundantIkResolutionSlaveAndEffortAllocateNothing) {
   // The 7-joint paths of IK (the resolution's projection), the resolution's joint velocity, the
   // slave's null-space term and the torque effort's joint path (docs/design.md section 5).
