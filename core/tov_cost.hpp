@@ -22,7 +22,6 @@ class TovCost final : public GraspCost {
   /// Forms dH/dx whatever `order` asks, by the model's gradient method (none: not valid).
   void evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                 Seeding seeding = Seeding::kContinuation) const override;
-  const TovModel& model() const { return model_; }
 
  private:
   Chain chain_;

@@ -23,7 +23,6 @@ class EffortCost final : public GraspCost {
   /// from q_start).
   void evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                 Seeding seeding = Seeding::kContinuation) const override;
-  const EffortModel& model() const { return model_; }
 
  private:
   Chain chain_;

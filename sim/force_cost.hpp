@@ -56,7 +56,6 @@ class ForceCost final : public GraspCost {
   /// The TOV's joint path (with `seeding`), then F and, with CostOrder::kGradient, dF/dx.
   void evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                 Seeding seeding = Seeding::kContinuation) const override;
-  const ForceModel& model() const { return model_; }
 
  private:
   Chain chain_;
