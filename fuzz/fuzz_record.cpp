@@ -14,8 +14,10 @@ extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
     return 0;  // resume redoes the trial; merge reports the file
   }
   tov::fuzz::requireFinite(record.grasp, "a record with a non-finite grasp");
-  if (!std::isfinite(record.H) || !std::isfinite(record.mean_joint_speed))
+  if (!std::isfinite(record.tov.H) || !std::isfinite(record.mean_joint_speed))
     tov::fuzz::finding("a non-finite record value");
+  for (const tov::CostValue& c : record.costs)
+    if (!std::isfinite(c.value)) tov::fuzz::finding("a non-finite cost in a record");
   const tov::TrialRecord again = tov::recordFromJson(tov::recordJson(record));
   if (tov::recordJson(again) != tov::recordJson(record)) tov::fuzz::finding("a record does not read back as written");
   return 0;
