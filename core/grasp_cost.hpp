@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 
 #include "core/chain.hpp"
 #include "core/joint_path.hpp"
@@ -38,6 +39,20 @@ class GraspCost {
   /// the grasp moved a little). Allocates nothing.
   virtual void evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                         Seeding seeding = Seeding::kContinuation) const = 0;
+};
+
+/// A cost on its own copies of the chain and of its Model, whose Data (a GraspCostData) is made
+/// from both: the shape every cost of sim/grasp_costs.hpp has. A cost derives from it and defines
+/// evaluate.
+template <class Model, class Data>
+class ChainModelCost : public GraspCost {
+ public:
+  ChainModelCost(Chain chain, Model model) : chain_(std::move(chain)), model_(std::move(model)) {}
+  std::unique_ptr<GraspCostData> makeData() const override { return std::make_unique<Data>(chain_, model_); }
+
+ protected:
+  Chain chain_;
+  Model model_;
 };
 
 }  // namespace tov

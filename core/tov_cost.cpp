@@ -2,8 +2,6 @@
 
 namespace tov {
 
-std::unique_ptr<GraspCostData> TovCost::makeData() const { return std::make_unique<TovCostData>(chain_, model_); }
-
 void TovCost::evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder /*order*/,
                        Seeding seeding) const {
   TovData& t = static_cast<TovCostData&>(data).tov;

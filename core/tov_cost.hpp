@@ -15,17 +15,12 @@ struct TovCostData : GraspCostData {
 };
 
 /// H of a TovModel's path, on its own copies of the chain and the model.
-class TovCost final : public GraspCost {
+class TovCost final : public ChainModelCost<TovModel, TovCostData> {
  public:
-  TovCost(Chain chain, TovModel model) : chain_(std::move(chain)), model_(std::move(model)) {}
-  std::unique_ptr<GraspCostData> makeData() const override;
+  using ChainModelCost::ChainModelCost;
   /// Forms dH/dx whatever `order` asks, by the model's gradient method (none: not valid).
   void evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                 Seeding seeding = Seeding::kContinuation) const override;
-
- private:
-  Chain chain_;
-  TovModel model_;
 };
 
 }  // namespace tov

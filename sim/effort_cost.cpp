@@ -4,8 +4,6 @@
 
 namespace tov {
 
-std::unique_ptr<GraspCostData> EffortCost::makeData() const { return std::make_unique<EffortCostData>(chain_, model_); }
-
 void EffortCost::evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                           Seeding /*seeding*/) const {
   EffortData& e = static_cast<EffortCostData&>(data).effort;

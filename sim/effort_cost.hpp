@@ -15,18 +15,13 @@ struct EffortCostData : GraspCostData {
 };
 
 /// E of an effort model it owns, on its own copy of the chain.
-class EffortCost final : public GraspCost {
+class EffortCost final : public ChainModelCost<EffortModel, EffortCostData> {
  public:
-  EffortCost(Chain chain, EffortModel model) : chain_(std::move(chain)), model_(std::move(model)) {}
-  std::unique_ptr<GraspCostData> makeData() const override;
+  using ChainModelCost::ChainModelCost;
   /// The gradient costs 12 evaluations of E more; `seeding` is not used (E's IK always continues
   /// from q_start).
   void evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                 Seeding seeding = Seeding::kContinuation) const override;
-
- private:
-  Chain chain_;
-  EffortModel model_;
 };
 
 /// E of the context's path, arm and carried object with its effort options. Throws

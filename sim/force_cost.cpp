@@ -77,8 +77,6 @@ ForceCostData::ForceCostData(const Chain& chain, const ForceModel& model)
       wrench_g(model.tov.s.size(), Vec6::Zero()),
       chain(chain) {}
 
-std::unique_ptr<GraspCostData> ForceCost::makeData() const { return std::make_unique<ForceCostData>(chain_, model_); }
-
 void ForceCost::evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                          Seeding seeding) const {
   ForceCostData& f = static_cast<ForceCostData&>(data);

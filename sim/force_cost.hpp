@@ -49,17 +49,12 @@ struct ForceCostData : GraspCostData {
 };
 
 /// F on its own copy of the chain.
-class ForceCost final : public GraspCost {
+class ForceCost final : public ChainModelCost<ForceModel, ForceCostData> {
  public:
-  ForceCost(Chain chain, ForceModel model) : chain_(std::move(chain)), model_(std::move(model)) {}
-  std::unique_ptr<GraspCostData> makeData() const override;
+  using ChainModelCost::ChainModelCost;
   /// The TOV's joint path (with `seeding`), then F and, with CostOrder::kGradient, dF/dx.
   void evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                 Seeding seeding = Seeding::kContinuation) const override;
-
- private:
-  Chain chain_;
-  ForceModel model_;
 };
 
 /// The model on the context's TOV model, path, carried object and execution duration, with the

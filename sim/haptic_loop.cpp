@@ -1,6 +1,7 @@
 #include "sim/haptic_loop.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -68,7 +69,8 @@ void HapticLoop::evaluateCueTov() {
 }
 
 const Vec6& HapticLoop::termGradient(std::size_t i) const {
-  const Term& t = terms_.at(i);
+  assert(i < terms_.size());
+  const Term& t = terms_[i];
   return t.term.cost ? t.grad : tov_.grad;
 }
 
