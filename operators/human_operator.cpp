@@ -11,6 +11,11 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
+/// The period (s) at which a yielding person re-aims onto the admissible set: the slave's physics
+/// step, the fastest the seen cue changes. In between, the aim lags by at most one period of
+/// yield (0.4 mm at 5 N), far inside the reach tolerances this person's set already keeps.
+constexpr double kReaimPeriod = 0.004;
+
 /// Pose between a (s = 0) and b (s = 1): straight line and geodesic rotation.
 Pose interpolate(const Pose& a, const Pose& b, double s) {
   const Mat3 R = so3Exp(s * so3Log(b.linear() * a.linear().transpose())) * a.linear();
@@ -66,6 +71,7 @@ HumanOperator::HumanOperator(const HumanParams& params, const Pose& intended, co
     }
   const long delay_ticks = std::max(0L, std::lround(n.reaction_delay / dt));
   delay_line_.resize(static_cast<size_t>(delay_ticks) + 1);
+  reaim_every_ = std::max(1, static_cast<int>(std::lround(kReaimPeriod / dt)));
 }
 
 Pose HumanOperator::referenceAt(double t) const {
@@ -79,18 +85,28 @@ Pose HumanOperator::referenceAt(double t) const {
 }
 
 void HumanOperator::yieldToCue(const Vec6& cue_m, const Mat3& R_mo, double dt) {
+  // The yield accumulates at every tick; the aim moves by it and back onto the admissible set once
+  // per re-aim period (the projection is the operator's costly part).
   const HumanNoise& n = p_.noise;
   const Vec3 f_o = R_mo.transpose() * cue_m.head<3>();
   const Vec3 tau_o = R_mo.transpose() * cue_m.tail<3>();
+  if (f_o.norm() > n.force_threshold) pending_translation_ += p_.yield.rate_translation * dt * f_o;
+  if (tau_o.norm() > n.torque_threshold) pending_rotation_ += p_.yield.rate_rotation * dt * tau_o;
+  if (++yield_ticks_ < reaim_every_) return;
   const Pose before = target_;
   Pose moved = target_;
-  if (f_o.norm() > n.force_threshold) moved.translation() += p_.yield.rate_translation * dt * f_o;
-  if (tau_o.norm() > n.torque_threshold) moved.linear() = so3Exp(p_.yield.rate_rotation * dt * tau_o) * moved.linear();
+  moved.translation() += pending_translation_;
+  moved.linear() = so3Exp(pending_rotation_) * moved.linear();
   target_ = projectGrasp(admissibility_, moved);
-  // Filtered target speed (time constant 0.1 s), for the settle test.
-  const double a = std::min(1.0, dt / 0.1);
-  target_speed_ += a * ((target_.translation() - before.translation()).norm() / dt - target_speed_);
-  target_rate_ += a * (so3Log(target_.linear() * before.linear().transpose()).norm() / dt - target_rate_);
+  pending_translation_.setZero();
+  pending_rotation_.setZero();
+  // Filtered target speed (time constant 0.1 s), for the settle test: one update over the period
+  // weighs as much as the period's ticks would, each with its share of the motion.
+  const double period = yield_ticks_ * dt;
+  const double a = 1.0 - std::pow(1.0 - std::min(1.0, dt / 0.1), yield_ticks_);
+  target_speed_ += a * ((target_.translation() - before.translation()).norm() / period - target_speed_);
+  target_rate_ += a * (so3Log(target_.linear() * before.linear().transpose()).norm() / period - target_rate_);
+  yield_ticks_ = 0;
 }
 
 void HumanOperator::updateSettle(const OperatorInput& in, const Percept& seen) {

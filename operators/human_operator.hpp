@@ -201,6 +201,10 @@ class HumanOperator : public Operator {
   long tick_ = 0;
   int phase_ = kReach;
   double settled_for_ = 0.0, target_speed_ = 0.0, target_rate_ = 0.0;
+  // The yield since the last re-aim (object frame: m, and a rotation vector in rad), its tick
+  // count, and the ticks per re-aim.
+  Vec3 pending_translation_ = Vec3::Zero(), pending_rotation_ = Vec3::Zero();
+  int yield_ticks_ = 0, reaim_every_ = 1;
   bool started_ = false;
 };
 

@@ -183,6 +183,42 @@ TEST(HumanOperator, YieldsToAPerceivedCueAndIgnoresOneBelowThreshold) {
   }
 }
 
+TEST(HumanOperator, ReaimsEveryPhysicsStepByTheYieldOfItsTicks) {
+  // A constant 1 N cue along +x, no threshold: the aim moves in steps of 4 ms (the re-aim period),
+  // each exactly four ticks of the 2 cm/s yield, so it lags the per-tick integral by less than one
+  // period. Pushed on into the aim limit (4.5 cm: 5 cm from the centre less the 5 mm tolerance),
+  // it stays pinned there, counts as still, and the person closes.
+  HumanParams p = quietHuman();
+  p.noise.force_threshold = 0.0;
+  p.yield.enabled = true;
+  IdealLoop loop;
+  loop.coupling = Coupling{};
+  HumanOperator op(p, intuitive(), boxProblem(), loop.coupling, kDt, 1);
+  loop.T_og = op.initialTarget();
+  Cue cue;
+  cue.wrench << 1.0, 0, 0, 0, 0, 0;
+  const double x0 = op.initialTarget().translation().x(), step = p.yield.rate_translation * 1.0 * 0.004;
+  int yield_ticks = 0, reaims = 0;
+  double last = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    loop.step(op, &cue);
+    if (op.state().phase != kReach) ++yield_ticks;  // this tick yielded (no reaction delay)
+    const double moved = op.state().T_og_target.translation().x() - x0;
+    if (moved != last) {
+      ++reaims;
+      ASSERT_NEAR(moved - last, step, 1e-15) << "tick " << k;
+      ASSERT_EQ(yield_ticks % 4, 0) << "tick " << k;
+      last = moved;
+    }
+    ASSERT_LT(yield_ticks * kDt * p.yield.rate_translation - moved, step + 1e-15) << "tick " << k;
+  }
+  EXPECT_GT(reaims, 80);
+  for (int k = 0; k < 6000 && op.state().phase != kClose; ++k) loop.step(op, &cue);
+  EXPECT_EQ(op.state().phase, kClose);
+  EXPECT_NEAR(op.state().T_og_target.translation().x() - x0, 0.045, 1e-12);
+  EXPECT_LT(loop.t, 6.0);
+}
+
 /// A trial's context on the box problem, with the noise-modelled person `human`.
 OperatorContext boxContext(const HumanParams& human, bool cues_on) {
   OperatorContext c;
