@@ -128,7 +128,7 @@ void HapticLoop::tick() {
     // A real master: its handle moves under the person's hand and the cue; the loop only reads it.
     PhaseTimer timer(profile_, TrialPhase::kController);
     source_->exchange(time(), cue_, master_);
-    controller_.commandTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
+    controller_.accumulateTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
   } else {
     simulateMaster();
   }
@@ -151,7 +151,7 @@ void HapticLoop::simulateMaster() {
   {
     PhaseTimer timer(profile_, TrialPhase::kController);
     stepMasterDevice(cfg_.device, dt_, cue_.wrench + hand, master_);
-    controller_.commandTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
+    controller_.accumulateTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
   }
 }
 
@@ -165,6 +165,7 @@ void HapticLoop::stepSlave() {
     }
     {
       PhaseTimer timer(profile_, TrialPhase::kController);
+      controller_.resolveTwist();
       controller_.applyControl(m, d_);
     }
     {

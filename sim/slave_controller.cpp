@@ -32,6 +32,8 @@ void SlaveController::reset(const mjData* d) {
   for (int i = 0; i < scene_.chain.dof(); ++i) q_ref_[i] = d->qpos[scene_.arm_qpos[i]];
   qd_ref_.setZero();
   qdd_ref_.setZero();
+  pending_displacement_.setZero();
+  pending_time_ = 0.0;
 }
 
 bool SlaveController::commandTwist(const Vec6& V_w, double dt) {
@@ -72,6 +74,14 @@ bool SlaveController::commandTwist(const Vec6& V_w, double dt) {
   qdd_ref_ = (qd - qd_ref_) / dt;
   qd_ref_ = qd;
   q_ref_ += qd * dt;
+  return free;
+}
+
+bool SlaveController::resolveTwist() {
+  if (pending_time_ <= 0.0) return true;
+  const bool free = commandTwist(pending_displacement_ / pending_time_, pending_time_);
+  pending_displacement_.setZero();
+  pending_time_ = 0.0;
   return free;
 }
 

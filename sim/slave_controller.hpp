@@ -58,6 +58,17 @@ class SlaveController {
   /// null_space_gain). Returns false if a joint speed or position limit cut the motion.
   bool commandTwist(const Vec6& V_w, double dt);
 
+  /// A haptic tick's share of the resolved rate: adds the TCP displacement V_w dt (world frame,
+  /// as commandTwist) to the one pending until resolveTwist. The command matters only at a
+  /// physics step, so the loop resolves once per step, not at every tick.
+  void accumulateTwist(const Vec6& V_w, double dt) {
+    pending_displacement_ += dt * V_w;
+    pending_time_ += dt;
+  }
+  /// commandTwist of the pending displacement's mean twist over its time; nothing if none is
+  /// pending. Returns commandTwist's result (true if none is pending).
+  bool resolveTwist();
+
   /// Joint-space reference (rad, rad/s, rad/s^2), e.g. a post-grasp trajectory.
   void commandJoints(const VecQ& q, const VecQ& qd, const VecQ& qdd);
 
@@ -77,6 +88,8 @@ class SlaveController {
   ChainData chain_data_;
   VecQ q_ref_, qd_ref_, qdd_ref_, nk_;
   int gripper_ = 0;
+  Vec6 pending_displacement_ = Vec6::Zero();  ///< of accumulateTwist (m, rad; world frame)
+  double pending_time_ = 0.0;                 ///< s
   std::vector<mjtNum> acc_, tau_;
 };
 

@@ -97,5 +97,34 @@ TEST_F(Slave, ConstantTwistIsTracked) {
   expectNoDataWarnings(data_.get());
 }
 
+TEST_F(Slave, AccumulatedTicksResolveOnceAsTheirMeanTwist) {
+  // Four 1 ms ticks of varying twists resolved once equal one commandTwist of their mean over
+  // 4 ms, bit for bit, and the reference lands within O(dt^2) of resolving every tick.
+  const SlaveControllerConfig config;
+  SlaveController per_step(scene_, config), per_tick(scene_, config), once(scene_, config);
+  for (SlaveController* c : {&per_step, &per_tick, &once}) c->reset(data_.get());
+  const double dt = 0.001;
+  Vec6 displacement = Vec6::Zero();
+  double time = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const Vec6 V = (Vec6() << 0.05, -0.02 * k, 0.01, 0.1, 0.0, -0.2 + 0.1 * k).finished();
+    per_step.accumulateTwist(V, dt);
+    per_tick.commandTwist(V, dt);
+    displacement += dt * V;
+    time += dt;
+  }
+  const VecQ before = per_step.referenceQ();
+  EXPECT_TRUE(per_step.resolveTwist());
+  EXPECT_TRUE(once.commandTwist(displacement / time, time));
+  EXPECT_EQ(per_step.referenceQ(), once.referenceQ());
+  EXPECT_GT((per_step.referenceQ() - before).norm(), 1e-4);
+  EXPECT_LT((per_step.referenceQ() - per_tick.referenceQ()).norm(), 1e-6);
+  // Nothing pending: the reference stays.
+  const VecQ after = per_step.referenceQ();
+  EXPECT_TRUE(per_step.resolveTwist());
+  EXPECT_EQ(per_step.referenceQ(), after);
+  expectNoDataWarnings(data_.get());
+}
+
 }  // namespace
 }  // namespace tov
