@@ -6,6 +6,8 @@
 #include <functional>
 #include <iostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -40,6 +42,15 @@ int guardedCommand(Body&& body) {
     return kExitFailure;
   }
   return kExitBadInput;
+}
+
+/// `--set key=value` (repeatable) on a command that reads scenarios: overrides of any key,
+/// parsed as YAML and checked by the scenario's schema (config/scenario.hpp loadScenario).
+inline void addSetOption(CLI::App* cmd, std::vector<std::string>& sets) {
+  cmd->add_option("--set", sets,
+                  "override a scenario key, e.g. --set haptic.cue_gains.rotation=0.05 (repeatable; the value is "
+                  "YAML; the last one wins)")
+      ->allow_extra_args(false);
 }
 
 /// A registered subcommand: `parsed` is set once CLI11 has chosen it, then `run` returns the

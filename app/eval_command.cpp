@@ -17,12 +17,13 @@ namespace {
 struct EvalArgs {
   std::string scenario;
   std::optional<std::string> grasp;  ///< "x y z qw qx qy qz", default: the scenario's grasp
+  std::vector<std::string> sets;     ///< --set key=value
   bool json = false;
 };
 
 int runEval(const EvalArgs& args) {
   return guardedCommand([&] {
-    const TovSetup setup = makeTovSetup(loadScenario(args.scenario));
+    const TovSetup setup = makeTovSetup(loadScenario(args.scenario, args.sets));
     const Pose T_og = graspOption(args.grasp, setup.scenario);
     TovData data(setup.chain, setup.model);
     evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q);
@@ -55,6 +56,7 @@ Command addEvalCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "TOV cost, gradient and path metrics of one grasp");
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
   cmd->add_option("--grasp", args->grasp, "grasp T_og as \"x y z qw qx qy qz\" (m; default: the scenario's)");
+  addSetOption(cmd, args->sets);
   cmd->add_flag("--json", args->json, "print the full result as JSON");
   return {cmd, [args] { return runEval(*args); }};
 }

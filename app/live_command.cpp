@@ -80,6 +80,7 @@ Command addLiveCommand(CLI::App& app) {
   auto args = std::make_shared<LiveArgs>();
   CLI::App* cmd = app.add_subcommand("live", "a person at the master in real time: window, input device, UDP bridge");
   cmd->add_option("scenario", args->options.scenario, "scenario YAML file with a 'haptic' section")->required();
+  addSetOption(cmd, args->options.sets);
   cmd->add_option("--device", args->options.device, "mouse | keyboard | spacemouse | udp:PORT (a real master)")
       ->capture_default_str();
   cmd->add_option("--condition", args->condition, "guided (the TOV cue) or unguided")->capture_default_str();

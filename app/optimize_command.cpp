@@ -25,6 +25,7 @@ using nlohmann::json;
 struct OptimizeArgs {
   std::string scenario;
   std::optional<std::string> grasp;  ///< start "x y z qw qx qy qz", default: the scenario's grasp
+  std::vector<std::string> sets;     ///< --set key=value
   bool json = false;
   bool local = false;  ///< only the local descent from the start (no spread of starts)
 };
@@ -64,7 +65,7 @@ std::string scoreText(const GraspScore& s) {
 
 int runOptimize(const OptimizeArgs& args) {
   return guardedCommand([&] {
-    const TovSetup setup = makeTovSetup(loadScenario(args.scenario));
+    const TovSetup setup = makeTovSetup(loadScenario(args.scenario, args.sets));
     const Scenario& sc = setup.scenario;
     const Pose T_start = graspOption(args.grasp, sc);
     const PlacedProblem p = makePlacedProblem(setup.chain, sc, setup.seed_q, sc);
@@ -126,6 +127,7 @@ Command addOptimizeCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("optimize", "admissible grasp of least H (local, from a start and a spread)");
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
   cmd->add_option("--grasp", args->grasp, "start grasp T_og \"x y z qw qx qy qz\" (m; default: the scenario's)");
+  addSetOption(cmd, args->sets);
   cmd->add_flag("--json", args->json, "print the result as JSON");
   cmd->add_flag("--local", args->local, "only the local descent from the start (no spread of starts)");
   return {cmd, [args] { return runOptimize(*args); }};

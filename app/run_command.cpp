@@ -47,13 +47,13 @@ void shardFromArgs(const RunArgs& args, int& index, int& count) {
 int runRun(const RunArgs& args) {
   return guardedCommand([&] {
     const StudyArgs& s = args.study;
-    const Scenario sc = loadScenario(s.scenario);
+    const Scenario sc = loadScenario(s.scenario, s.sets);
     if (sc.haptic.present && !args.grasp) {
       StudyArgs study = s;
       shardFromArgs(args, study.shard_index, study.shard_count);
       runStudy(study);
     } else
-      executeTrials({s.scenario, args.grasp, s.out_dir, s.trials, s.render});
+      executeTrials({s.scenario, args.grasp, s.out_dir, s.trials, s.render, s.sets});
     return kExitOk;
   });
 }
@@ -69,6 +69,7 @@ Command addRunCommand(CLI::App& app) {
                   "scenario YAML file with an 'execution' (and optionally 'haptic') section")
       ->required();
   cmd->add_option("--grasp", args->grasp, "grasp T_og as \"x y z qw qx qy qz\" (m; default: the scenario's)");
+  addSetOption(cmd, args->study.sets);
   cmd->add_option("--out", args->study.out_dir, "output folder")->capture_default_str();
   cmd->add_option("--trials", args->study.trials, "number of trials")->capture_default_str();
   cmd->add_option("--seed", args->study.seed, "haptic trials: batch seed (operator k is seeded from it and k)")

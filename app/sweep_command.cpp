@@ -12,6 +12,7 @@ Command addSweepCommand(CLI::App& app) {
   auto no_optimum = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("sweep", "object placements: intuitive grasp and admissible optimum per path");
   cmd->add_option("scenarios", args->scenarios, "scenario YAML files (one path each)")->required();
+  addSetOption(cmd, args->sets);
   cmd->add_option("--x", args->x, "object x range lo:hi:n (m)")->capture_default_str();
   cmd->add_option("--y", args->y, "object y range lo:hi:n (m)")->capture_default_str();
   cmd->add_option("--yaw", args->yaw, "object yaw range lo:hi:n (deg about world z)")->capture_default_str();

@@ -8,10 +8,11 @@
 
 namespace tov {
 
-Scenario loadScenario(const std::string& file) {
+Scenario loadScenario(const std::string& file, const std::vector<std::string>& sets) {
   Scenario sc;
   sc.file = file;
-  YamlReadArchive archive(file, sc.files);
+  sc.overrides = sets;
+  YamlReadArchive archive(file, sc.files, overrideLayers(sets));
   sc.Serialize(&archive);
   archive.finish();
   // Not keys: what the trials derive from the keys.

@@ -125,6 +125,8 @@ struct Scenario {
   /// device and operator files it names. Not keys.
   std::string file;
   std::vector<std::string> files;
+  /// The command-line overrides it was loaded with ("key=value", in the order given). Not keys.
+  std::vector<std::string> overrides;
   std::string name;
   std::string description;
   RobotConfig robot;
@@ -163,8 +165,10 @@ struct Scenario {
   }
 };
 
-/// Loads and validates a scenario and its bases. Throws ConfigError ("file:line:column: message").
-Scenario loadScenario(const std::string& file);
+/// Loads and validates a scenario and its bases, with the command-line overrides `sets`
+/// ("key=value", the last one winning; config/yaml_strict.hpp overrideLayers). Throws ConfigError
+/// ("file:line:column: message", or "--set key=value: message" for an override).
+Scenario loadScenario(const std::string& file, const std::vector<std::string>& sets = {});
 
 /// The object path of a scenario, starting at object.pose.
 std::unique_ptr<ObjectPath> makeObjectPath(const Scenario& scenario);

@@ -31,16 +31,20 @@ bool inRange(double v, const KeySpec& s) { return (s.lo_open ? v > s.lo : v >= s
 
 }  // namespace
 
-YamlReadArchive::YamlReadArchive(const std::string& file, std::vector<std::string>& files)
-    : YamlReadArchive(open(file, files, nullptr)) {}
+YamlReadArchive::YamlReadArchive(const std::string& file, std::vector<std::string>& files,
+                                 const std::vector<YamlLayer>& overrides)
+    : YamlReadArchive(open(file, files, nullptr, overrides)) {}
 
 YamlReadArchive::YamlReadArchive(std::vector<YamlLayer> layers, std::string where, std::shared_ptr<Shared> shared)
     : layers_(std::move(layers)), where_(std::move(where)), shared_(std::move(shared)) {}
 
 YamlReadArchive YamlReadArchive::open(const std::string& file, std::vector<std::string>& files,
-                                      std::shared_ptr<Shared> shared) {
-  std::vector<YamlLayer> chain = loadYamlChain(file);
-  for (const YamlLayer& layer : chain) files.push_back(layer.file);
+                                      std::shared_ptr<Shared> shared, std::vector<YamlLayer> overrides) {
+  std::vector<YamlLayer> chain = std::move(overrides);  // over the file and its bases
+  for (YamlLayer& layer : loadYamlChain(file)) {
+    files.push_back(layer.file);
+    chain.push_back(std::move(layer));
+  }
   // The first file opened is the root, whose sections KeySpec::extends names.
   if (!shared) shared = std::make_shared<Shared>(Shared{&files, chain});
   YamlReadArchive archive(std::move(chain), "", std::move(shared));
@@ -77,16 +81,35 @@ std::optional<YamlReadArchive::Found> YamlReadArchive::find(const std::string& k
   return f;
 }
 
-std::optional<YamlReadArchive> YamlReadArchive::section(const std::string& key, const KeySpec& spec) {
-  if (spec.form == KeySpec::Form::kFile) {
-    const std::optional<Found> f = find(key, spec);
-    if (!f) return std::nullopt;
-    if (!f->node.IsScalar()) failAtValue(*f, f->node, " must be a file name");
-    const std::string file = resolveAgainst(f->layer->file, f->node.Scalar());
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) failAtValue(*f, f->node, ": " + file + ": not a file");
-    return open(file, *shared_->files, shared_);
+std::optional<YamlReadArchive> YamlReadArchive::fileSection(const std::string& key, const KeySpec& spec) {
+  used_.insert(key);
+  // Overrides giving a mapping set keys inside the file; the first layer giving anything else names it.
+  std::vector<YamlLayer> inner;
+  std::optional<Found> f;
+  for (const YamlLayer& layer : layers_) {
+    const YAML::Node n = layer.node[key];
+    if (!n) continue;
+    if (!isOverride(layer) || !n.IsMap()) {
+      f = Found{n, &layer, qualified(key)};
+      break;
+    }
+    inner.emplace_back(n, layer.file, layer.via);
   }
+  if (!f) {
+    if (!inner.empty()) failAt(inner.front(), inner.front().node, "'" + qualified(key) + "' names no file to set keys in");
+    if (spec.is_required) failAt(layers_.front(), layers_.front().node, "missing key '" + qualified(key) + "'");
+    return std::nullopt;
+  }
+  if (!f->node.IsScalar()) failAtValue(*f, f->node, " must be a file name");
+  const std::string file = resolveAgainst(f->layer->file, f->node.Scalar());
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) failAtValue(*f, f->node, ": " + file + ": not a file");
+  for (YamlLayer& layer : inner) checkMapping(layer, qualified(key));
+  return open(file, *shared_->files, shared_, std::move(inner));
+}
+
+std::optional<YamlReadArchive> YamlReadArchive::section(const std::string& key, const KeySpec& spec) {
+  if (spec.form == KeySpec::Form::kFile) return fileSection(key, spec);
   // The mapping in each layer that gives one, down to a layer whose value is no mapping (it
   // replaces whatever the bases below say); then the section it extends.
   const std::string where = qualified(key);

@@ -25,9 +25,11 @@ namespace tov {
 
 class YamlReadArchive {
  public:
-  /// Opens `file` and its chain of bases. Every file read, these and the files that keys with
-  /// KeySpec::file() name, is appended to `files` in reading order (the file, its bases, ...).
-  YamlReadArchive(const std::string& file, std::vector<std::string>& files);
+  /// Opens `file` and its chain of bases, under the command-line `overrides` (overrideLayers, in
+  /// config/yaml_strict.hpp). Every file read, these and the files that keys with KeySpec::file()
+  /// name, is appended to `files` in reading order (the file, its bases, ...).
+  YamlReadArchive(const std::string& file, std::vector<std::string>& files,
+                  const std::vector<YamlLayer>& overrides = {});
 
   void Visit(const char* key, double& value, const KeySpec& spec = {});
   void Visit(const char* key, int& value, const KeySpec& spec = {});
@@ -99,8 +101,12 @@ class YamlReadArchive {
   };
 
   YamlReadArchive(std::vector<YamlLayer> layers, std::string where, std::shared_ptr<Shared> shared);
-  /// `file` and its bases, appended to `files`; a new root unless `shared` is given.
-  static YamlReadArchive open(const std::string& file, std::vector<std::string>& files, std::shared_ptr<Shared> shared);
+  /// `file` and its bases under `overrides`, appended to `files`; a new root unless `shared` is
+  /// given.
+  static YamlReadArchive open(const std::string& file, std::vector<std::string>& files, std::shared_ptr<Shared> shared,
+                              std::vector<YamlLayer> overrides);
+  /// The file a KeySpec::file() key names, under the overrides that reach into it.
+  std::optional<YamlReadArchive> fileSection(const std::string& key, const KeySpec& spec);
 
   template <typename T, std::size_t N>
   static std::vector<const char*> nameList(const Named<T> (&names)[N]) {

@@ -9,11 +9,19 @@ namespace tov {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+constexpr char kOverridePrefix[] = "--set ";
+
+bool isOverrideName(const std::string& file) { return file.rfind(kOverridePrefix, 0) == 0; }
+
+}  // namespace
+
 std::string positioned(const std::string& file, const YAML::Node& node, const std::string& message) {
   const YAML::Mark mark = node.Mark();
   std::ostringstream out;
   out << file;
-  if (mark.line >= 0) out << ":" << mark.line + 1 << ":" << mark.column + 1;
+  if (mark.line >= 0 && !isOverrideName(file)) out << ":" << mark.line + 1 << ":" << mark.column + 1;
   out << ": " << message;
   return out.str();
 }
@@ -62,7 +70,7 @@ void checkMapping(const YamlLayer& layer, const std::string& where) {
 
 std::string resolveAgainst(const std::string& stated_in, const std::string& file) {
   if (fs::path(file).is_absolute()) return file;
-  const fs::path dir = fs::path(stated_in).parent_path();
+  const fs::path dir = isOverrideName(stated_in) ? fs::path() : fs::path(stated_in).parent_path();
   return ((dir.empty() ? fs::path(".") : dir) / file).lexically_normal().string();
 }
 
@@ -95,6 +103,41 @@ std::vector<YamlLayer> loadYamlChain(const std::string& file) {
     via = here.file;
     next = named;
   }
+}
+
+bool isOverride(const YamlLayer& layer) { return isOverrideName(layer.file); }
+
+std::vector<YamlLayer> overrideLayers(const std::vector<std::string>& sets) {
+  std::vector<YamlLayer> layers;
+  for (auto it = sets.rbegin(); it != sets.rend(); ++it) {
+    const std::string name = kOverridePrefix + *it;
+    const std::size_t eq = it->find('=');
+    if (eq == std::string::npos) throw ConfigError(name + ": expected key=value");
+    const std::string key = it->substr(0, eq);
+    std::vector<std::string> path;
+    for (std::size_t begin = 0;;) {
+      const std::size_t dot = key.find('.', begin);
+      path.push_back(key.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin));
+      if (path.back().empty()) throw ConfigError(name + ": '" + key + "' is not a dotted key (a.b.c)");
+      if (dot == std::string::npos) break;
+      begin = dot + 1;
+    }
+    if (path.front() == "base") throw ConfigError(name + ": 'base' names a file's base and cannot be set");
+    YAML::Node node;
+    try {
+      node = YAML::Load(it->substr(eq + 1));
+    } catch (const YAML::ParserException& e) {
+      throw ConfigError(name + ": the value is not YAML: " + e.msg);
+    }
+    // Built from the leaf out; reset rebinds, where assigning a YAML::Node would write through it.
+    for (auto p = path.rbegin(); p != path.rend(); ++p) {
+      YAML::Node map(YAML::NodeType::Map);
+      map[*p] = node;
+      node.reset(map);
+    }
+    layers.emplace_back(node, name, "");
+  }
+  return layers;
 }
 
 }  // namespace tov

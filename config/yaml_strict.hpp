@@ -48,7 +48,19 @@ void checkMapping(const YamlLayer& layer, const std::string& where);
 /// naming it), the file first. Throws ConfigError at the `base:` key for a missing base or a cycle.
 std::vector<YamlLayer> loadYamlChain(const std::string& file);
 
-/// `file` resolved against the folder of the file `stated_in`, unless it is absolute.
+/// `file` resolved against the folder of the file `stated_in`, unless it is absolute; against the
+/// working folder if `stated_in` is a command-line override.
 std::string resolveAgainst(const std::string& stated_in, const std::string& file);
+
+/// Command-line overrides (`--set key=value`, repeatable): each is a layer over a file and its
+/// bases, the last one first. Its `file` is the option's text, "--set key=value", which errors
+/// name in place of a file and position. The value is parsed as YAML; the key is a dotted path of
+/// plain names (`haptic.cue_gains.rotation`), and may reach into a file a key names
+/// (`haptic.human.yield.rate_rotation`). Throws ConfigError, naming the option, for a malformed
+/// one.
+std::vector<YamlLayer> overrideLayers(const std::vector<std::string>& sets);
+
+/// True for a layer made by overrideLayers.
+bool isOverride(const YamlLayer& layer);
 
 }  // namespace tov

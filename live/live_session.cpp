@@ -66,7 +66,7 @@ std::string deadlineLine(const LiveReport& r) {
 LiveSession::LiveSession(const LiveOptions& o) : o_(o) {
   if (o.trials < 1) throw ConfigError("--trials must be at least 1");
   if (!(o.duration > 0.0)) throw ConfigError("--duration must be positive (s)");
-  ex_ = std::make_unique<ExecutionSetup>(makeExecutionSetup(loadScenario(o.scenario)));
+  ex_ = std::make_unique<ExecutionSetup>(makeExecutionSetup(loadScenario(o.scenario, o.sets)));
   const Scenario& sc = ex_->scenario();
   if (!sc.haptic.present) throw ConfigError(sc.file + ": no 'haptic' section: nothing to run live");
 }

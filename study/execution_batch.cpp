@@ -100,7 +100,7 @@ std::string traceCsv(const std::vector<TraceRow>& rows, int joints) { return csv
 std::vector<ExecutionResult> executeTrials(const ExecutionBatchArgs& args) {
   std::vector<ExecutionResult> results;
   if (args.trials < 1) throw ConfigError("--trials must be at least 1");
-  const ExecutionSetup ex = makeExecutionSetup(loadScenario(args.scenario));
+  const ExecutionSetup ex = makeExecutionSetup(loadScenario(args.scenario, args.sets));
   const TovSetup& setup = ex.tov;
   const Scenario& sc = ex.scenario();
   const Scene& scene = ex.scene;

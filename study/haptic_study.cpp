@@ -24,13 +24,16 @@ namespace fs = std::filesystem;
 namespace {
 
 /// FNV-1a 64 of the bytes of the files a batch reads (the scenario, its bases, its device and
-/// operator files: Scenario::files), as hex: an edit of any of them makes a different batch.
+/// operator files: Scenario::files), then of its overrides, as hex: an edit of any of them, or
+/// another --set, makes a different batch.
 std::string contentHash(const Scenario& sc) {
   std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const std::string& f : sc.files) {
-    for (unsigned char c : readFileBytes(f)) h = (h ^ c) * 0x100000001b3ull;
-    h = (h ^ 0xff) * 0x100000001b3ull;  // file separator
-  }
+  auto add = [&h](const auto& bytes) {
+    for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ull;
+    h = (h ^ 0xff) * 0x100000001b3ull;  // separator
+  };
+  for (const std::string& f : sc.files) add(readFileBytes(f));
+  for (const std::string& set : sc.overrides) add(set);
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
@@ -39,14 +42,16 @@ std::string contentHash(const Scenario& sc) {
 nlohmann::json batchJson(const Scenario& sc, const StudyArgs& args) {
   nlohmann::json conditions = nlohmann::json::array();
   for (CueCondition c : sc.haptic.conditions) conditions.push_back(conditionName(c));
-  return {{"scenario", fs::absolute(args.scenario).lexically_normal().string()},
-          {"content_hash", contentHash(sc)},
-          {"traces", args.traces},
-          {"name", sc.name},
-          {"seed", args.seed},
-          {"trials", args.trials},
-          {"conditions", conditions},
-          {"shard", {args.shard_index, args.shard_count}}};
+  nlohmann::json batch = {{"scenario", fs::absolute(args.scenario).lexically_normal().string()},
+                          {"content_hash", contentHash(sc)},
+                          {"traces", args.traces},
+                          {"name", sc.name},
+                          {"seed", args.seed},
+                          {"trials", args.trials},
+                          {"conditions", conditions},
+                          {"shard", {args.shard_index, args.shard_count}}};
+  if (!sc.overrides.empty()) batch["overrides"] = sc.overrides;  // absent without: older folders still resume
+  return batch;
 }
 
 std::string duration(double s) {
@@ -91,7 +96,7 @@ struct Batch {
 /// Loads the batch's scenario (without traces if it skips them) and the cue's TOV model.
 std::unique_ptr<Batch> loadBatch(const StudyArgs& args) {
   if (args.trials < 1) throw ConfigError("--trials must be at least 1");
-  Scenario loaded = loadScenario(args.scenario);
+  Scenario loaded = loadScenario(args.scenario, args.sets);
   if (!args.traces) {
     loaded.haptic.loop.trace_every = 0;
     loaded.execution.config.trace_every = 0;

@@ -18,7 +18,7 @@ std::vector<SweepRow> sweepPlacements(const SweepArgs& args) {
   spec.threads = args.threads;
   std::vector<bool> used(args.both_signs.size(), false);
   for (const std::string& file : args.scenarios) {
-    const Scenario sc = loadScenario(file);
+    const Scenario sc = loadScenario(file, args.sets);
     bool both = false;
     for (size_t k = 0; k < args.both_signs.size(); ++k)
       if (args.both_signs[k] == sc.name || args.both_signs[k] == pathLabel(sc, 1, false)) both = used[k] = true;

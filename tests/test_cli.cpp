@@ -487,6 +487,33 @@ TEST(CliBatch, AnInterruptedBatchResumesWithoutRedoingFinishedTrials) {
   expectOneLineError(tovsim("run " + scenario("exp2_T3.yaml") + " --trials 3 --seed 3 --out " + cut));
 }
 
+TEST(CliSet, OverridesReachTheTrialsAreRecordedAndGuardTheBatch) {
+  const auto base = std::filesystem::temp_directory_path() / "tov_cli_set";
+  std::filesystem::remove_all(base);
+  // A bad key and a bad value: one line each, naming the option and the key.
+  const CliRun key = tovsim("eval " + scenario("exp2_T1.yaml") + " --set tov.sampels=3");
+  expectOneLineError(key);
+  EXPECT_NE(key.err.find("--set tov.sampels=3: unknown key 'tov.sampels'"), std::string::npos) << key.err;
+  const CliRun value = tovsim("run " + scenario("exp2_T1.yaml") + " --set haptic.human.yield.rate_rotation=-1");
+  expectOneLineError(value);
+  EXPECT_NE(value.err.find("'yield.rate_rotation' = -1 is out of range"), std::string::npos) << value.err;
+  // eval under an override gives what a scenario file stating the key gives.
+  const std::string stated = scenarioCopy("exp2_T1.yaml", "tov_cli_set_stated.yaml", "tov:\n  samples: 41\n");
+  const CliRun from_file = tovsim("eval " + stated + " --json");
+  const CliRun from_set = tovsim("eval " + scenario("exp2_T1.yaml") + " --set tov.samples=41 --json");
+  ASSERT_EQ(from_set.exit_code, 0) << from_set.err;
+  EXPECT_EQ(from_file.out, from_set.out);
+  EXPECT_NE(from_set.out, tovsim("eval " + scenario("exp2_T1.yaml") + " --json").out);
+  // A batch records its overrides; a resume under other overrides is refused.
+  const std::string common = scenario("exp2_T3.yaml") + " --trials 1 --threads 1 --no-traces --out " + (base / "b").string();
+  runOk(common + " --set haptic.human.yield.rate_translation=0.03");
+  const std::string batch = fileBytes(base / "b" / "batch.json");
+  EXPECT_NE(batch.find("haptic.human.yield.rate_translation=0.03"), std::string::npos) << batch;
+  runOk(common + " --set haptic.human.yield.rate_translation=0.03");  // the same batch: it resumes
+  expectOneLineError(tovsim("run " + common + " --set haptic.human.yield.rate_translation=0.04"));
+  expectOneLineError(tovsim("run " + common));
+}
+
 TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
   // T2 with the box where docs/design.md puts it (x = 0.60): the unguided person's top-down grasp
   // takes q5 past its limit, so the robot cannot execute it.

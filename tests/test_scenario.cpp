@@ -354,6 +354,67 @@ TEST_F(ScenarioFile, AnErrorInsideTheBaseNamesTheBase) {
   EXPECT_EQ(errorOfFile(partial, partial), ":1:1: missing key 'grasp'");
 }
 
+/// The ConfigError message of loading `file` under the overrides `sets` (one line), or "".
+std::string errorOfSets(const std::string& file, const std::vector<std::string>& sets) {
+  try {
+    loadScenario(file, sets);
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
+    return msg;
+  }
+  return "";
+}
+
+TEST_F(ScenarioFile, SetOverridesAnyKeyOverTheFileAndItsBasesTheLastOneWinning) {
+  const std::string shipped = test::sourcePath("scenarios/operators/noise_human.yaml");
+  const std::string base = writeAt("bases/b.yaml", std::string(kValid) + "tov:\n  samples: 31\n");
+  const std::string file = writeAt("derived.yaml", "base: bases/b.yaml\nexecution:\n  scene: MODEL\n"
+                                                   "haptic:\n  max_approach_time: 3\n  human: " + shipped + "\n");
+  const Scenario plain = loadScenario(file);
+  const Scenario sc = loadScenario(file, {"tov.samples=41", "object.pose=[0.5, 0, 0.025, 1, 0, 0, 0]",
+                                          "haptic.cue_gains.rotation=0.05", "tov.samples=51",
+                                          "haptic.human.yield.rate_rotation=2.5", "haptic.human.noise.drift_angle_std_deg=2"});
+  EXPECT_EQ(plain.tov.samples, 31);
+  EXPECT_EQ(sc.tov.samples, 51);              // the last --set of a key wins
+  EXPECT_EQ(sc.haptic.cue_tov.samples, 51);   // cue_tov extends the overridden tov
+  EXPECT_EQ(sc.object.pose, (Pose7{0.5, 0, 0.025, 1, 0, 0, 0}));
+  EXPECT_EQ(sc.object.size, plain.object.size);  // a mapping merges: only the key set changes
+  EXPECT_EQ(sc.haptic.loop.gains.rotation, 0.05);
+  EXPECT_EQ(sc.haptic.loop.gains.translation, plain.haptic.loop.gains.translation);
+  // Into the file a key names, with its units converted as the file's own would be.
+  EXPECT_EQ(sc.haptic.human.yield.rate_rotation, 2.5);
+  EXPECT_EQ(sc.haptic.human.yield.rate_translation, plain.haptic.human.yield.rate_translation);
+  EXPECT_EQ(sc.haptic.human.noise.drift_angle_std, degToRad(2.0));
+  EXPECT_EQ(sc.overrides.size(), 6u);
+  EXPECT_EQ(sc.files, plain.files);
+  // A file name given by --set resolves against the working folder, not the scenario's.
+  const std::string person = writeAt("person.yaml", "base: " + shipped + "\nnoise:\n  reaction_delay: 0.2\n");
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir_);
+  const Scenario other = loadScenario(file, {"haptic.human=person.yaml"});
+  fs::current_path(cwd);
+  EXPECT_EQ(other.haptic.human.noise.reaction_delay, 0.2);
+}
+
+TEST_F(ScenarioFile, ABadSetIsOneErrorLineNamingTheOptionAndTheKey) {
+  const std::string file = write(std::string(kValid) + "execution:\n  scene: MODEL\nhaptic:\n  max_approach_time: 3\n");
+  EXPECT_EQ(errorOfSets(file, {"tov.sampels=3"}), "--set tov.sampels=3: unknown key 'tov.sampels'");
+  EXPECT_EQ(errorOfSets(file, {"tov.samples=many"}), "--set tov.samples=many: 'tov.samples' must be an integer");
+  EXPECT_EQ(errorOfSets(file, {"haptic.cue_gains.rotation=-1"}),
+            "--set haptic.cue_gains.rotation=-1: 'haptic.cue_gains.rotation' = -1 is out of range [0, 1000] (N m per "
+            "(H per rad))");
+  EXPECT_EQ(errorOfSets(file, {"object.pose=[0.6, 0, 0]"}),
+            "--set object.pose=[0.6, 0, 0]: 'object.pose' must be a pose [x, y, z, qw, qx, qy, qz]");
+  EXPECT_EQ(errorOfSets(file, {"tov.samples"}), "--set tov.samples: expected key=value");
+  EXPECT_EQ(errorOfSets(file, {"tov..samples=3"}), "--set tov..samples=3: 'tov..samples' is not a dotted key (a.b.c)");
+  EXPECT_EQ(errorOfSets(file, {"base=x.yaml"}), "--set base=x.yaml: 'base' names a file's base and cannot be set");
+  EXPECT_EQ(errorOfSets(file, {"tov.samples=[1"}).rfind("--set tov.samples=[1: the value is not YAML: ", 0), 0u);
+  EXPECT_EQ(errorOfSets(file, {"haptic.human.yield.speed=1"}),
+            "--set haptic.human.yield.speed=1: 'haptic.human' names no file to set keys in");
+  EXPECT_EQ(errorOfSets(file, {"tov.samples=20"}), "");
+}
+
 TEST(ParsePose, AcceptsSpacesAndCommasRejectsTheRest) {
   EXPECT_EQ(parsePose("0.1 0.2 0.3 1 0 0 0", "--grasp")[0], 0.1);
   EXPECT_EQ(parsePose("[0.1, 0.2, 0.3, 0, 0, 1, 0]", "--grasp")[5], 1.0);
