@@ -129,6 +129,7 @@ add_library(tov_study STATIC
   study/batch_folder.cpp
   study/grasp_search.cpp
   study/placement_sweep.cpp
+  study/key_sweep.cpp
   study/experiments.cpp
   study/experiment_paper.cpp
   study/experiment_intuitive.cpp

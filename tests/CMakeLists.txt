@@ -25,7 +25,7 @@ tov_layer_tests(tov_render_tests tov_render test_render.cpp)
 tov_layer_tests(tov_study_tests tov_study
   test_tov_feasibility.cpp test_haptic_trial.cpp test_scenarios_smoke.cpp test_mujoco_errors.cpp
   test_grasp_optimizer.cpp test_records.cpp test_effort_measured.cpp test_job_pool.cpp
-  test_batch_folder.cpp test_haptic_trial_system.cpp test_experiments.cpp)
+  test_batch_folder.cpp test_haptic_trial_system.cpp test_experiments.cpp test_key_sweep.cpp)
 
 tov_layer_tests(tov_live_tests tov_live test_live_protocol.cpp)
 # The Panda (a 7-joint arm) through IK, the slave and the execution.

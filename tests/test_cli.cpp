@@ -514,6 +514,47 @@ TEST(CliSet, OverridesReachTheTrialsAreRecordedAndGuardTheBatch) {
   expectOneLineError(tovsim("run " + common));
 }
 
+/// Every file below `dir` but timing.json (wall times), by path relative to it, with its bytes.
+std::map<std::string, std::string> filesBelow(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().filename() != "timing.json")
+      files[std::filesystem::relative(e.path(), dir).string()] = fileBytes(e.path());
+  return files;
+}
+
+TEST(CliSweep, AKeySweepInterruptedAndResumedWritesTheSameBytes) {
+  // 2 keys x 3 values: nine batches and their index; killed (SIGKILL) once the fourth point has a
+  // finished trial, then run again.
+  const auto base = std::filesystem::temp_directory_path() / "tov_cli_key_sweep";
+  std::filesystem::remove_all(base);
+  const std::string common = scenario("exp2_T3.yaml") + " --trials 2 --seed 3 --threads 1" +
+                             " --sweep haptic.cue_gains.rotation=0.01,0.02,0.04" +
+                             " --sweep haptic.human.yield.rate_translation=0.01,0.02,0.03";
+  runOk(common + " --out " + (base / "whole").string());
+  const std::string cut = (base / "cut").string();
+  const std::string fourth = cut + "/haptic.cue_gains.rotation=0.02,haptic.human.yield.rate_translation=0.01";
+  std::system(("sh -c '" + std::string(TOVSIM_EXE) + " run " + common + " --out " + cut +
+               " > /dev/null 2>&1 & pid=$!; n=0; until ls \"" + fourth +
+               "\"/jobs/*.json > /dev/null 2>&1 || [ $n -ge 3000 ];"
+               " do sleep 0.01; n=$((n + 1)); done; kill -9 $pid; wait $pid' > /dev/null 2>&1")
+                  .c_str());
+  ASSERT_TRUE(std::filesystem::exists(fourth + "/jobs")) << "the fourth point did not start in 30 s";
+  EXPECT_FALSE(std::filesystem::exists(cut + "/haptic.cue_gains.rotation=0.04,haptic.human.yield.rate_translation=0.03"))
+      << "everything finished before the kill";
+  const CliRun r = tovsim("run " + common + " --out " + cut);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("wrote " + cut + "/index.csv (9 points)"), std::string::npos) << r.err;
+  const auto whole = filesBelow(base / "whole"), resumed = filesBelow(cut);
+  EXPECT_GT(whole.size(), 1u + 9u * 7u);  // the index; per point batch.json, trials.csv, summary.json, 4 records, traces
+  ASSERT_EQ(whole.size(), resumed.size());
+  for (const auto& [path, bytes] : whole) {
+    ASSERT_TRUE(resumed.count(path)) << path;
+    EXPECT_EQ(bytes, resumed.at(path)) << path;
+  }
+  std::filesystem::remove_all(base);
+}
+
 TEST(CliBatch, AnInfeasibleTrialIsMarkedFailedAndTheBatchFinishes) {
   // T2 with the box where docs/design.md puts it (x = 0.60): the unguided person's top-down grasp
   // takes q5 past its limit, so the robot cannot execute it.
