@@ -180,6 +180,7 @@ add_executable(tovsim
   app/live_command.cpp
 )
 target_link_libraries(tovsim PRIVATE tov_live CLI11::CLI11)
+target_compile_definitions(tovsim PRIVATE TOV_VERSION="${PROJECT_VERSION}")
 
 # ---- libFuzzer harnesses (scripts/fuzz.sh) ----
 if(TOV_FUZZ)

@@ -2,9 +2,11 @@
 // app/<name>_command.cpp.
 #include <csignal>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <mujoco/mujoco.h>
 
 #include "app/command.hpp"
 
@@ -14,6 +16,7 @@ int main(int argc, char** argv) {
   // a full disk: one error line, no truncated file, and a resume once the limit is lifted.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"tovsim: haptic shared-control grasping testbed (TOV cost, MuJoCo 2.2)"};
+  app.set_version_flag("--version", std::string("tovsim ") + TOV_VERSION + " (MuJoCo " + mj_versionString() + ")");
   app.require_subcommand(1);
   const std::vector<tov::Command> commands = {
       tov::addEvalCommand(app),  tov::addOptimizeCommand(app),  tov::addSweepCommand(app), tov::addRunCommand(app),
@@ -23,6 +26,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "tovsim: error: " << e.what() << " (see tovsim --help)\n";
