@@ -130,6 +130,7 @@ add_library(tov_study STATIC
   study/grasp_search.cpp
   study/placement_sweep.cpp
   study/key_sweep.cpp
+  study/collect.cpp
   study/experiments.cpp
   study/experiment_paper.cpp
   study/experiment_intuitive.cpp
@@ -176,6 +177,7 @@ add_executable(tovsim
   app/sweep_command.cpp
   app/run_command.cpp
   app/merge_command.cpp
+  app/collect_command.cpp
   app/reproduce_command.cpp
   app/live_command.cpp
 )

@@ -65,6 +65,7 @@ Command addOptimizeCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
 Command addRunCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
+Command addCollectCommand(CLI::App& app);
 Command addReproduceCommand(CLI::App& app);
 Command addLiveCommand(CLI::App& app);
 

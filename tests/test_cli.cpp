@@ -302,6 +302,21 @@ TEST(Cli, ReproduceWritesEveryResultAndAKilledRunResumesToTheSameBytes) {
   const std::string out = (base / "a").string();
   expectReproduceResults(out);
   expectThePapersNumbersFromTheSummary(out);
+  // collect: one row per trial run, counted from the batches' summaries (trials x conditions): the
+  // pool's and experiment 1's, which runs outside the pool.
+  long expected = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(out))
+    if (e.path().filename() == "batch.json") {
+      const auto summary = nlohmann::json::parse(tov::test::fileText(e.path().parent_path() / "summary.json"));
+      expected += summary["trials"].get<long>() * static_cast<long>(summary["conditions"].size());
+    }
+  EXPECT_GE(expected, std::stol(said[2]));
+  const std::string table = (base / "trials.csv").string();
+  const CliRun collected = tovsim("collect " + out + " --out " + table);
+  ASSERT_EQ(collected.exit_code, 0) << collected.err;
+  EXPECT_NE(collected.err.find("collected " + std::to_string(expected) + " trials"), std::string::npos) << collected.err;
+  const std::string rows = tov::test::fileText(table);
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), expected + 1);
   std::filesystem::remove_all(base);
 }
 
@@ -552,6 +567,44 @@ TEST(CliSweep, AKeySweepInterruptedAndResumedWritesTheSameBytes) {
     ASSERT_TRUE(resumed.count(path)) << path;
     EXPECT_EQ(bytes, resumed.at(path)) << path;
   }
+  // collect: 9 points x 2 trials x 2 conditions, each row with its point's values in the key columns.
+  const std::string table = (base / "trials.csv").string(), traces = (base / "traces.csv").string();
+  ASSERT_EQ(tovsim("collect " + (base / "whole").string() + " --out " + table + " --traces " + traces).exit_code, 0);
+  long trace_rows = 0;  // the rows of every trace file, against the long table's
+  for (const auto& e : std::filesystem::recursive_directory_iterator(base / "whole"))
+    if (e.path().filename().string().rfind("trace_", 0) == 0) {
+      const std::string text = fileBytes(e.path());
+      trace_rows += std::count(text.begin(), text.end(), '\n') - 1;
+    }
+  const std::string long_table = fileBytes(traces);
+  EXPECT_GT(trace_rows, 36 * 10);
+  EXPECT_EQ(std::count(long_table.begin(), long_table.end(), '\n'), trace_rows + 1);
+  EXPECT_EQ(long_table.rfind("folder,scenario,robot,path,seed,overrides,haptic.cue_gains.rotation,"
+                             "haptic.human.yield.rate_translation,trial,condition,t_s,",
+                             0),
+            0u);
+  std::istringstream rows(fileBytes(table));
+  std::string header, row;
+  std::getline(rows, header);
+  EXPECT_EQ(header.rfind("folder,scenario,robot,path,seed,overrides,haptic.cue_gains.rotation,"
+                         "haptic.human.yield.rate_translation,trial,condition,",
+                         0),
+            0u)
+      << header;
+  int n = 0;
+  while (std::getline(rows, row)) {
+    ++n;
+    const std::smatch m = [&] {
+      std::smatch s;
+      std::regex_search(row, s, std::regex("rotation=([0-9.]+),haptic.human.yield.rate_translation=([0-9.]+)\",\"exp2_T3\","
+                                           "\"viper_s850\",\"T3\",\"3\",\"[^\"]*\",\"([0-9.]+)\",\"([0-9.]+)\","));
+      return s;
+    }();
+    ASSERT_EQ(m.size(), 5u) << row;
+    EXPECT_EQ(m[1], m[3]) << row;
+    EXPECT_EQ(m[2], m[4]) << row;
+  }
+  EXPECT_EQ(n, 36);
   std::filesystem::remove_all(base);
 }
 
