@@ -140,8 +140,9 @@ add_library(tov_study STATIC
   study/experiment_scene.cpp
   study/experiment_batches.cpp
   study/reproduce.cpp
+  study/data_folder.cpp
 )
-target_compile_definitions(tov_study PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")
+target_compile_definitions(tov_study PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")  # study/data_folder.cpp
 target_link_libraries(tov_study PUBLIC tov_config tov_render Threads::Threads nlohmann_json::nlohmann_json)
 
 # ---- live: a person at a real master in real time (the UDP bridge, the session, the window). ----
@@ -183,6 +184,17 @@ add_executable(tovsim
 )
 target_link_libraries(tovsim PRIVATE tov_live CLI11::CLI11)
 target_compile_definitions(tovsim PRIVATE TOV_VERSION="${PROJECT_VERSION}")
+
+# ---- install: the program under <prefix>/bin, its data under <prefix>/share/tovsim ----
+# (study/data_folder.hpp finds the data beside the installed program; scenarios name the models
+# by relative paths, so the two folders stay siblings.)
+include(GNUInstallDirs)
+install(TARGETS tovsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenarios models DESTINATION ${CMAKE_INSTALL_DATADIR}/tovsim)
+install(FILES renders/plot_figures.py renders/plot_cues.py renders/plot_effort.py renders/plot_sweep.py
+              renders/compare_studies.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tovsim/renders)
+install(FILES scripts/live_client.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tovsim/scripts)
+install(FILES README.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tovsim)
 
 # ---- libFuzzer harnesses (scripts/fuzz.sh) ----
 if(TOV_FUZZ)

@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include "app/command.hpp"
+#include "study/data_folder.hpp"
 
 int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) would kill the process by SIGXFSZ in the middle of a write.
@@ -16,7 +17,8 @@ int main(int argc, char** argv) {
   // a full disk: one error line, no truncated file, and a resume once the limit is lifted.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"tovsim: haptic shared-control grasping testbed (TOV cost, MuJoCo 2.2)"};
-  app.set_version_flag("--version", std::string("tovsim ") + TOV_VERSION + " (MuJoCo " + mj_versionString() + ")");
+  app.set_version_flag("--version", std::string("tovsim ") + TOV_VERSION + " (MuJoCo " + mj_versionString() +
+                                        "); data folder " + tov::dataFolder());
   app.require_subcommand(1);
   const std::vector<tov::Command> commands = {
       tov::addEvalCommand(app),  tov::addOptimizeCommand(app),  tov::addSweepCommand(app), tov::addRunCommand(app),

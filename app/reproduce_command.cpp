@@ -13,7 +13,7 @@ Command addReproduceCommand(CLI::App& app) {
   auto no_video = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("reproduce", "run the paper's experiments into a folder");
   cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();
-  cmd->add_option("--scenarios", args->scenarios_dir, "scenario folder (default: the source tree's)");
+  cmd->add_option("--scenarios", args->scenarios_dir, "scenario folder (default: the data folder's, tovsim --version)");
   cmd->add_flag("--no-video", *no_video, "skip the videos");
   cmd->add_option("--trials", args->trials, "experiment 2: trials per path and condition")
       ->check(CLI::PositiveNumber)

@@ -3,11 +3,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "study/data_folder.hpp"
 #include "study/experiment_parts.hpp"
 
-#ifndef TOV_SOURCE_DIR
-#define TOV_SOURCE_DIR "."
-#endif
 
 namespace tov {
 
@@ -141,6 +139,6 @@ std::vector<StudyArgs> experimentBatches(const ReproduceArgs& args, const Experi
   return batches;
 }
 
-std::string defaultScenariosDir() { return std::string(TOV_SOURCE_DIR) + "/scenarios"; }
+std::string defaultScenariosDir() { return dataFolder() + "/scenarios"; }
 
 }  // namespace tov

@@ -26,7 +26,7 @@ namespace tov {
 
 struct ReproduceArgs {
   std::string out_dir = "out/paper";
-  std::string scenarios_dir;  ///< default: the source tree's scenarios/ (defaultScenariosDir)
+  std::string scenarios_dir;  ///< default: the data folder's scenarios/ (defaultScenariosDir)
   bool video = true;
   TrialVideoConfig video_config = TrialVideoConfig::closeUp();  ///< the videos' frames (size, rate, camera)
   int trials = kPaperTrials;  ///< experiment 2: trials per path and condition (the paper's)

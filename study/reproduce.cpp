@@ -32,10 +32,8 @@
 
 #include "config/scenario.hpp"
 #include "core/atomic_file.hpp"
+#include "study/data_folder.hpp"
 
-#ifndef TOV_SOURCE_DIR
-#define TOV_SOURCE_DIR "."
-#endif
 
 namespace tov {
 
@@ -90,7 +88,7 @@ void runBatchExperiments(const ReproduceArgs& args, nlohmann::json& summary) {
 
 /// Figures and report.md from the files in `out`.
 void drawFigures(const std::string& out) {
-  const std::string script = std::string(TOV_SOURCE_DIR) + "/renders/plot_figures.py";
+  const std::string script = dataFolder() + "/renders/plot_figures.py";
   // Debian's interpreter, whose matplotlib / numpy / scipy scripts/install-deps.sh installs.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string cmd = python + " '" + script + "' '" + out + "'";

@@ -63,6 +63,9 @@ set_tests_properties(layers.no_upward_includes layers.planted_violations_fail PR
 
 # The code follows .clang-format.
 add_test(NAME format.clang_format COMMAND bash ${TOV_SOURCE_DIR}/scripts/check_format.sh)
+add_test(NAME Install.TheInstalledProgramFindsItsDataAndRunsFromAnywhere
+         COMMAND bash ${TOV_SOURCE_DIR}/tests/check_install.sh ${CMAKE_BINARY_DIR} ${TOV_SOURCE_DIR})
+set_tests_properties(Install.TheInstalledProgramFindsItsDataAndRunsFromAnywhere PROPERTIES LABELS cli)
 set_tests_properties(format.clang_format PROPERTIES LABELS lint)
 
 # `tovsim live` over UDP with the reference client (scripts/live_client.py), headless.

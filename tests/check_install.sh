@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# cmake --install into a temporary prefix: the installed program finds its data under
+# <prefix>/share/tovsim, not in the source tree, and from another folder gives the build tree's
+# answers (eval) and runs a batch.
+set -euo pipefail
+build="$1" src="$2"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+cmake --install "$build" --prefix "$tmp/prefix" > /dev/null
+exe="$tmp/prefix/bin/tovsim" data="$tmp/prefix/share/tovsim"
+mkdir "$tmp/elsewhere" && cd "$tmp/elsewhere"
+"$exe" --version | grep -qF "data folder $data" || { echo "the installed program's data folder: $("$exe" --version)"; exit 1; }
+for f in scenarios/exp2_T1.yaml models/viper_s850.xml renders/plot_figures.py scripts/live_client.py; do
+  [ -f "$data/$f" ] || { echo "not installed: $f"; exit 1; }
+done
+"$exe" eval "$data/scenarios/exp2_T1.yaml" --json > installed.json
+"$build/tovsim" eval "$src/scenarios/exp2_T1.yaml" --json > built.json
+# The same answers; only the model's path names the folder it was read from.
+diff <(grep -v '"model":' installed.json) <(grep -v '"model":' built.json) ||
+  { echo "eval differs between the installed and the built program"; exit 1; }
+grep -qF "\"model\": \"$data/models/viper_s850.xml\"" installed.json || { echo "the installed eval read another model"; exit 1; }
+"$exe" run "$data/scenarios/exp2_T3.yaml" --trials 1 --no-traces --threads 1 --out run 2> run.err || { cat run.err; exit 1; }
+[ -f run/trials.csv ] || { echo "no trials.csv"; exit 1; }
+echo "installed into $tmp/prefix: --version, eval (same as the build tree's) and a batch run from $PWD"
