@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <mujoco/mujoco.h>
+#include <CLI/CLI.hpp>
 
 #include "app/command.hpp"
 #include "study/data_folder.hpp"
@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
                                         "); data folder " + tov::dataFolder());
   app.require_subcommand(1);
   const std::vector<tov::Command> commands = {
-      tov::addEvalCommand(app),  tov::addOptimizeCommand(app),  tov::addSweepCommand(app), tov::addRunCommand(app),
-      tov::addMergeCommand(app), tov::addCollectCommand(app), tov::addReproduceCommand(app), tov::addLiveCommand(app)};
+      tov::addEvalCommand(app),  tov::addOptimizeCommand(app), tov::addSweepCommand(app),     tov::addRunCommand(app),
+      tov::addMergeCommand(app), tov::addCollectCommand(app),  tov::addReproduceCommand(app), tov::addLiveCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,8 +13,8 @@
 
 #include "app/command.hpp"
 #include "config/scenario.hpp"
-#include "study/execution_batch.hpp"
 #include "core/atomic_file.hpp"
+#include "study/execution_batch.hpp"
 #include "study/haptic_study.hpp"
 #include "study/key_sweep.hpp"
 

@@ -96,7 +96,8 @@ std::optional<YamlReadArchive> YamlReadArchive::fileSection(const std::string& k
     inner.emplace_back(n, layer.file, layer.via);
   }
   if (!f) {
-    if (!inner.empty()) failAt(inner.front(), inner.front().node, "'" + qualified(key) + "' names no file to set keys in");
+    if (!inner.empty())
+      failAt(inner.front(), inner.front().node, "'" + qualified(key) + "' names no file to set keys in");
     if (spec.is_required) failAt(layers_.front(), layers_.front().node, "missing key '" + qualified(key) + "'");
     return std::nullopt;
   }

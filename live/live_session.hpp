@@ -26,7 +26,7 @@ namespace tov {
 
 struct LiveOptions {
   std::string scenario;
-  std::vector<std::string> sets;  ///< --set key=value overrides of the scenario's keys
+  std::vector<std::string> sets;    ///< --set key=value overrides of the scenario's keys
   std::string device = "keyboard";  ///< mouse | keyboard | spacemouse | udp:PORT
   CueCondition condition = CueCondition::kGuided;
   std::string record_dir;                         ///< empty: record nothing

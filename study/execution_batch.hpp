@@ -20,7 +20,7 @@ struct ExecutionBatchArgs {
   std::optional<std::string> grasp;  ///< "x y z qw qx qy qz"; default: the scenario's grasp
   std::string out_dir = "out/run";
   int trials = 1;
-  bool render = false;             ///< a video and a still per trial
+  bool render = false;            ///< a video and a still per trial
   std::vector<std::string> sets;  ///< --set key=value overrides of the scenario's keys
 };
 

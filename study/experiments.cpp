@@ -6,7 +6,6 @@
 #include "study/data_folder.hpp"
 #include "study/experiment_parts.hpp"
 
-
 namespace tov {
 
 namespace {

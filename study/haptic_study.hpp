@@ -15,7 +15,7 @@ namespace tov {
 
 struct StudyArgs {
   std::string scenario;
-  std::vector<std::string> sets;  ///< --set key=value overrides of the scenario's keys
+  std::vector<std::string> sets;    ///< --set key=value overrides of the scenario's keys
   std::string out_dir = "out/run";  ///< `tovsim run`'s default
   int trials = 1;
   std::uint64_t seed = 1;                                ///< operator k is seeded from (seed, k)

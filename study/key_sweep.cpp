@@ -80,8 +80,7 @@ std::string sweepIndexCsv(const std::vector<SweepAxis>& axes, const std::vector<
   out << '\n';
   for (std::size_t k = 0; k < points.size(); ++k) {
     out << k << ',' << csvQuote(sweepPointFolder(points[k]));
-    for (std::size_t i = 0; i < axes.size(); ++i)
-      out << ',' << csvQuote(points[k][i].substr(axes[i].key.size() + 1));
+    for (std::size_t i = 0; i < axes.size(); ++i) out << ',' << csvQuote(points[k][i].substr(axes[i].key.size() + 1));
     out << '\n';
   }
   return out.str();

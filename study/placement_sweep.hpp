@@ -12,7 +12,7 @@ namespace tov {
 
 struct SweepArgs {
   std::vector<std::string> scenarios;
-  std::vector<std::string> sets;  ///< --set key=value overrides, of every scenario
+  std::vector<std::string> sets;    ///< --set key=value overrides, of every scenario
   std::string x = "0.30:0.80:11";   ///< object x range lo:hi:n (m, world)
   std::string y = "-0.40:0.20:11";  ///< object y range (m, world)
   std::string yaw = "0";            ///< object yaw range about world z (deg)

@@ -34,7 +34,6 @@
 #include "core/atomic_file.hpp"
 #include "study/data_folder.hpp"
 
-
 namespace tov {
 
 namespace fs = std::filesystem;

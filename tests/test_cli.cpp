@@ -314,7 +314,8 @@ TEST(Cli, ReproduceWritesEveryResultAndAKilledRunResumesToTheSameBytes) {
   const std::string table = (base / "trials.csv").string();
   const CliRun collected = tovsim("collect " + out + " --out " + table);
   ASSERT_EQ(collected.exit_code, 0) << collected.err;
-  EXPECT_NE(collected.err.find("collected " + std::to_string(expected) + " trials"), std::string::npos) << collected.err;
+  EXPECT_NE(collected.err.find("collected " + std::to_string(expected) + " trials"), std::string::npos)
+      << collected.err;
   const std::string rows = tov::test::fileText(table);
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), expected + 1);
   std::filesystem::remove_all(base);
@@ -520,7 +521,8 @@ TEST(CliSet, OverridesReachTheTrialsAreRecordedAndGuardTheBatch) {
   EXPECT_EQ(from_file.out, from_set.out);
   EXPECT_NE(from_set.out, tovsim("eval " + scenario("exp2_T1.yaml") + " --json").out);
   // A batch records its overrides; a resume under other overrides is refused.
-  const std::string common = scenario("exp2_T3.yaml") + " --trials 1 --threads 1 --no-traces --out " + (base / "b").string();
+  const std::string common =
+      scenario("exp2_T3.yaml") + " --trials 1 --threads 1 --no-traces --out " + (base / "b").string();
   runOk(common + " --set haptic.human.yield.rate_translation=0.03");
   const std::string batch = fileBytes(base / "b" / "batch.json");
   EXPECT_NE(batch.find("haptic.human.yield.rate_translation=0.03"), std::string::npos) << batch;
@@ -555,13 +557,15 @@ TEST(CliSweep, AKeySweepInterruptedAndResumedWritesTheSameBytes) {
                " do sleep 0.01; n=$((n + 1)); done; kill -9 $pid; wait $pid' > /dev/null 2>&1")
                   .c_str());
   ASSERT_TRUE(std::filesystem::exists(fourth + "/jobs")) << "the fourth point did not start in 30 s";
-  EXPECT_FALSE(std::filesystem::exists(cut + "/haptic.cue_gains.rotation=0.04,haptic.human.yield.rate_translation=0.03"))
+  EXPECT_FALSE(
+      std::filesystem::exists(cut + "/haptic.cue_gains.rotation=0.04,haptic.human.yield.rate_translation=0.03"))
       << "everything finished before the kill";
   const CliRun r = tovsim("run " + common + " --out " + cut);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("wrote " + cut + "/index.csv (9 points)"), std::string::npos) << r.err;
   const auto whole = filesBelow(base / "whole"), resumed = filesBelow(cut);
-  EXPECT_GT(whole.size(), 1u + 9u * 7u);  // the index; per point batch.json, trials.csv, summary.json, 4 records, traces
+  EXPECT_GT(whole.size(),
+            1u + 9u * 7u);  // the index; per point batch.json, trials.csv, summary.json, 4 records, traces
   ASSERT_EQ(whole.size(), resumed.size());
   for (const auto& [path, bytes] : whole) {
     ASSERT_TRUE(resumed.count(path)) << path;
@@ -596,8 +600,9 @@ TEST(CliSweep, AKeySweepInterruptedAndResumedWritesTheSameBytes) {
     ++n;
     const std::smatch m = [&] {
       std::smatch s;
-      std::regex_search(row, s, std::regex("rotation=([0-9.]+),haptic.human.yield.rate_translation=([0-9.]+)\",\"exp2_T3\","
-                                           "\"viper_s850\",\"T3\",\"3\",\"[^\"]*\",\"([0-9.]+)\",\"([0-9.]+)\","));
+      std::regex_search(row, s,
+                        std::regex("rotation=([0-9.]+),haptic.human.yield.rate_translation=([0-9.]+)\",\"exp2_T3\","
+                                   "\"viper_s850\",\"T3\",\"3\",\"[^\"]*\",\"([0-9.]+)\",\"([0-9.]+)\","));
       return s;
     }();
     ASSERT_EQ(m.size(), 5u) << row;

@@ -369,15 +369,17 @@ std::string errorOfSets(const std::string& file, const std::vector<std::string>&
 TEST_F(ScenarioFile, SetOverridesAnyKeyOverTheFileAndItsBasesTheLastOneWinning) {
   const std::string shipped = test::sourcePath("scenarios/operators/noise_human.yaml");
   const std::string base = writeAt("bases/b.yaml", std::string(kValid) + "tov:\n  samples: 31\n");
-  const std::string file = writeAt("derived.yaml", "base: bases/b.yaml\nexecution:\n  scene: MODEL\n"
-                                                   "haptic:\n  max_approach_time: 3\n  human: " + shipped + "\n");
+  const std::string file = writeAt("derived.yaml",
+                                   "base: bases/b.yaml\nexecution:\n  scene: MODEL\n"
+                                   "haptic:\n  max_approach_time: 3\n  human: " +
+                                       shipped + "\n");
   const Scenario plain = loadScenario(file);
-  const Scenario sc = loadScenario(file, {"tov.samples=41", "object.pose=[0.5, 0, 0.025, 1, 0, 0, 0]",
-                                          "haptic.cue_gains.rotation=0.05", "tov.samples=51",
-                                          "haptic.human.yield.rate_rotation=2.5", "haptic.human.noise.drift_angle_std_deg=2"});
+  const Scenario sc = loadScenario(
+      file, {"tov.samples=41", "object.pose=[0.5, 0, 0.025, 1, 0, 0, 0]", "haptic.cue_gains.rotation=0.05",
+             "tov.samples=51", "haptic.human.yield.rate_rotation=2.5", "haptic.human.noise.drift_angle_std_deg=2"});
   EXPECT_EQ(plain.tov.samples, 31);
-  EXPECT_EQ(sc.tov.samples, 51);              // the last --set of a key wins
-  EXPECT_EQ(sc.haptic.cue_tov.samples, 51);   // cue_tov extends the overridden tov
+  EXPECT_EQ(sc.tov.samples, 51);             // the last --set of a key wins
+  EXPECT_EQ(sc.haptic.cue_tov.samples, 51);  // cue_tov extends the overridden tov
   EXPECT_EQ(sc.object.pose, (Pose7{0.5, 0, 0.025, 1, 0, 0, 0}));
   EXPECT_EQ(sc.object.size, plain.object.size);  // a mapping merges: only the key set changes
   EXPECT_EQ(sc.haptic.loop.gains.rotation, 0.05);
