@@ -93,6 +93,7 @@ add_library(tov_config STATIC
   config/yaml_strict.cpp
   config/yaml_read_archive.cpp
   config/scenario.cpp
+  config/key_list_archive.cpp
   config/tov_setup.cpp
   config/execution_setup.cpp
 )
@@ -179,6 +180,7 @@ add_executable(tovsim
   app/run_command.cpp
   app/merge_command.cpp
   app/collect_command.cpp
+  app/keys_command.cpp
   app/reproduce_command.cpp
   app/live_command.cpp
 )

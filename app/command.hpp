@@ -66,6 +66,7 @@ Command addSweepCommand(CLI::App& app);
 Command addRunCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
 Command addCollectCommand(CLI::App& app);
+Command addKeysCommand(CLI::App& app);
 Command addReproduceCommand(CLI::App& app);
 Command addLiveCommand(CLI::App& app);
 

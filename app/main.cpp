@@ -21,8 +21,9 @@ int main(int argc, char** argv) {
                                         "); data folder " + tov::dataFolder());
   app.require_subcommand(1);
   const std::vector<tov::Command> commands = {
-      tov::addEvalCommand(app),  tov::addOptimizeCommand(app), tov::addSweepCommand(app),     tov::addRunCommand(app),
-      tov::addMergeCommand(app), tov::addCollectCommand(app),  tov::addReproduceCommand(app), tov::addLiveCommand(app)};
+      tov::addEvalCommand(app), tov::addOptimizeCommand(app),  tov::addSweepCommand(app),
+      tov::addRunCommand(app),  tov::addMergeCommand(app),     tov::addCollectCommand(app),
+      tov::addKeysCommand(app), tov::addReproduceCommand(app), tov::addLiveCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

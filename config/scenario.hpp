@@ -31,10 +31,11 @@ struct RobotConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(model), required().file());
-    a->Visit(TOV_NVP(tcp_site));
-    a->Visit(TOV_NVP(flange_site));
-    a->Visit("seed_q_deg", seed_q, required().degrees());
+    a->Visit(TOV_NVP(model), required().file().doc("the robot's MJCF file"));
+    a->Visit(TOV_NVP(tcp_site), KeySpec().doc("the MJCF site of the tool centre point (the grasp frame g)"));
+    a->Visit(TOV_NVP(flange_site), KeySpec().doc("the MJCF site of the flange (empty for a bare arm)"));
+    a->Visit("seed_q_deg", seed_q,
+             required().degrees().doc("IK seed at s = 0: picks the branch of the arm holding the object"));
   }
 };
 
@@ -48,8 +49,8 @@ struct ObjectConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(size), unit("m").positive().required());
-    a->Visit(TOV_NVP(pose), unit("m").pose().required());
+    a->Visit(TOV_NVP(size), unit("m").positive().required().doc("the box's full extents along its x, y, z axes"));
+    a->Visit(TOV_NVP(pose), unit("m").pose().required().doc("the object's initial pose T_ro(0) in the world frame"));
   }
 };
 
@@ -77,19 +78,25 @@ struct PathConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(type), kPathTypeNames, required());
+    a->Visit(TOV_NVP(type), kPathTypeNames, required().doc("the shape of the object's post-grasp path"));
     const KeySpec angle = unit("deg").range(-3600.0, 3600.0);  // kept in degrees: makeObjectPath converts
     if (type == PathType::kArc) {
-      a->Visit(TOV_NVP(centre), unit("m").required());
-      a->Visit(TOV_NVP(rotation_axis), KeySpec().direction().required());
-      a->Visit(TOV_NVP(rotation_deg), angle.required());
+      a->Visit(TOV_NVP(centre),
+               unit("m").required().doc("the centre of the arc the object's centre turns about (world)"));
+      a->Visit(TOV_NVP(rotation_axis), KeySpec().direction().required().doc("the axis of the arc (world)"));
+      a->Visit(TOV_NVP(rotation_deg), angle.required().doc("the angle the object's centre turns along the arc"));
     } else if (type == PathType::kScrew) {
-      a->Visit(TOV_NVP(translation), unit("m").required());
-      a->Visit(TOV_NVP(rotation_deg), angle);
-      a->Visit(TOV_NVP(rotation_axis), KeySpec().direction().required(rotation_deg != 0.0));
+      a->Visit(TOV_NVP(translation), unit("m").required().doc("the object's displacement along the path (world)"));
+      a->Visit(TOV_NVP(rotation_deg),
+               angle.doc("the object's rotation along the path, about rotation_axis through its centre"));
+      a->Visit(TOV_NVP(rotation_axis), KeySpec()
+                                           .direction()
+                                           .required(rotation_deg != 0.0)
+                                           .doc("the rotation's axis (world); needed when rotation_deg is not 0"));
     } else {
-      a->Visit(TOV_NVP(waypoints), unit("m").pose().required());
-      a->Visit(TOV_NVP(knots));
+      a->Visit(TOV_NVP(waypoints), unit("m").pose().required().doc("the object poses after the initial one (world)"));
+      a->Visit(TOV_NVP(knots),
+               KeySpec().doc("the path parameter s at each pose, the initial one included (0 ... 1; default uniform)"));
       a->Require(knots.empty() || knots.size() == waypoints.size() + 1, "knots",
                  "needs one knot per pose, the initial one included");
       bool increasing = true;
@@ -113,8 +120,8 @@ struct ExecutionScenario {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Present(present);
-    a->Visit(TOV_NVP(scene), required().file());
-    a->Visit(TOV_NVP(object_body));
+    a->Visit(TOV_NVP(scene), required().file().doc("the MuJoCo scene MJCF (robot, gripper, table, object)"));
+    a->Visit(TOV_NVP(object_body), KeySpec().doc("the object's body in the scene"));
     config.Serialize(a);  // the trial's and the controller's keys are the section's own
     controller.Serialize(a);
   }
@@ -147,16 +154,18 @@ struct Scenario {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(name), required());
-    a->Visit(TOV_NVP(description));
+    a->Visit(TOV_NVP(name), required().doc("the scenario's name in outputs"));
+    a->Visit(TOV_NVP(description), KeySpec().doc("one line for people"));
     a->Visit(TOV_NVP(robot), required());
     a->Visit(TOV_NVP(object), required());
     a->Visit(TOV_NVP(path), required());
-    a->Visit(TOV_NVP(grasp), unit("m").pose().required());
+    a->Visit(TOV_NVP(grasp),
+             unit("m").pose().required().doc("the default grasp T_og: the gripper pose in the object frame"));
     a->Visit(TOV_NVP(tov));
     a->Visit(TOV_NVP(execution));
     a->Visit(TOV_NVP(effort));
-    a->Visit(TOV_NVP(costs), kGraspCostNames);
+    a->Visit(TOV_NVP(costs), kGraspCostNames,
+             KeySpec().doc("the costs beside the TOV that score every chosen grasp and that eval reports"));
     a->Require(!namesCost(costs, GraspCostKind::kTov), "costs",
                "lists the costs beside the TOV, which is always scored");
     a->Visit(TOV_NVP(haptic));

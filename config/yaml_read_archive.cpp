@@ -9,22 +9,6 @@ namespace tov {
 
 namespace {
 
-/// A range's bound as people write it: 100000 rather than 1e+05, inf.
-std::string boundText(double v) {
-  std::ostringstream out;
-  if (std::isfinite(v) && v == std::round(v) && std::abs(v) < 1e15)
-    out << static_cast<long long>(v);
-  else
-    out << v;
-  return out.str();
-}
-
-/// "[lo, hi]", "(0, inf)" and the like.
-std::string rangeText(const KeySpec& s) {
-  return (s.lo_open || std::isinf(s.lo) ? "(" : "[") + boundText(s.lo) + ", " + boundText(s.hi) +
-         (std::isinf(s.hi) ? ")" : "]");
-}
-
 std::string unitText(const KeySpec& s) { return *s.unit ? std::string(" (") + s.unit + ")" : std::string(); }
 
 bool inRange(double v, const KeySpec& s) { return (s.lo_open ? v > s.lo : v >= s.lo) && v <= s.hi; }

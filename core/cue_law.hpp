@@ -48,20 +48,28 @@ struct CueLawParams {
   /// Keys of the scenario's `haptic` section: cue_law, and the sections admissible_cue and barrier_cue.
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("cue_law", law, kCueLawNames);
+    a->Visit("cue_law", law, kCueLawNames,
+             KeySpec().doc("how the cue is formed from the gradient (section 4 of the design)"));
     a->Section("admissible_cue", [this](auto* s) {
-      s->Visit(TOV_NVP(step), unit("rad (scaled)").range(1e-8, 0.1));
-      s->Visit(TOV_NVP(length_scale), unit("m per rad").range(1e-3, 10.0));
-      s->Visit(TOV_NVP(restoring_translation), unit("N/m").range(0.0, 1e5));
-      s->Visit(TOV_NVP(restoring_rotation), unit("N m/rad").range(0.0, 1e4));
-      s->Visit(TOV_NVP(margin), unit("m").range(0.0, 0.05));
-      s->Visit("margin_angle_deg", margin_angle, KeySpec().degrees().range(0.0, 10.0));
+      s->Visit(
+          TOV_NVP(step),
+          unit("rad (scaled)").range(1e-8, 0.1).doc("the admissible cue's trial step along the negative gradient"));
+      s->Visit(TOV_NVP(length_scale),
+               unit("m per rad").range(1e-3, 10.0).doc("the admissible cue's metres per radian in its step"));
+      s->Visit(TOV_NVP(restoring_translation),
+               unit("N/m").range(0.0, 1e5).doc("the admissible cue's stiffness back into the admissible set"));
+      s->Visit(TOV_NVP(restoring_rotation),
+               unit("N m/rad").range(0.0, 1e4).doc("the admissible cue's rotational stiffness back into the set"));
+      s->Visit(TOV_NVP(margin), unit("m").range(0.0, 0.05).doc("the admissible cue's position margin inside the set"));
+      s->Visit("margin_angle_deg", margin_angle,
+               KeySpec().degrees().range(0.0, 10.0).doc("the admissible cue's angle margin inside the set"));
     });
     a->Section("barrier_cue", [this](auto* s) {
-      s->Visit("weight", barrier_weight, unit("H").range(0.0, 1e3));
-      s->Visit("band", barrier_band, unit("m").range(1e-5, 0.1));
-      s->Visit("band_angle_deg", barrier_band_angle, KeySpec().degrees().range(1e-3, 45.0));
-      s->Visit("min_ratio", barrier_min_ratio, unit("").range(1e-4, 0.9));
+      s->Visit("weight", barrier_weight, unit("H").range(0.0, 1e3).doc("the barrier's weight against H"));
+      s->Visit("band", barrier_band, unit("m").range(1e-5, 0.1).doc("the barrier's band inside the set's edge"));
+      s->Visit("band_angle_deg", barrier_band_angle,
+               KeySpec().degrees().range(1e-3, 45.0).doc("the barrier's angular band inside the set's edge"));
+      s->Visit("min_ratio", barrier_min_ratio, unit("").range(1e-4, 0.9).doc("the barrier's floor on the slack ratio"));
     });
   }
 };

@@ -28,10 +28,12 @@ struct ParallelGripper {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(max_opening), unit("m").range(1e-3, 1.0));
-    a->Visit(TOV_NVP(tip_extension), unit("m").range(-0.5, 0.5));
-    a->Visit(TOV_NVP(finger_half_width), unit("m").range(0.0, 0.5));
-    a->Visit(TOV_NVP(finger_thickness), unit("m").range(0.0, 0.5));
+    a->Visit(TOV_NVP(max_opening), unit("m").range(1e-3, 1.0).doc("the distance between the pad faces fully open"));
+    a->Visit(TOV_NVP(tip_extension),
+             unit("m").range(-0.5, 0.5).doc("how far the fingertips reach past the TCP along z_g"));
+    a->Visit(TOV_NVP(finger_half_width), unit("m").range(0.0, 0.5).doc("half the finger's width along x_g"));
+    a->Visit(TOV_NVP(finger_thickness),
+             unit("m").range(0.0, 0.5).doc("the finger's thickness outwards from the pad face along y_g"));
   }
 };
 
@@ -47,11 +49,16 @@ struct AdmissibilityLimits {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(clearance), unit("m").range(0.0, 0.5));
-    a->Visit(TOV_NVP(contact_margin), unit("m").range(0.0, 0.5));
-    a->Visit("closing_axis_tolerance_deg", closing_axis_tolerance, KeySpec().degrees().range(0.0, 90.0));
-    a->Visit("max_approach_tilt_deg", max_approach_tilt, KeySpec().degrees().range(0.0, 180.0));
-    a->Visit(TOV_NVP(max_centre_offset), unit("m").range(0.0, 10.0));
+    a->Visit(TOV_NVP(clearance),
+             unit("m").range(0.0, 0.5).doc(
+                 "the least gap between the open pads and the faces, and the fingertips and the table"));
+    a->Visit(TOV_NVP(contact_margin), unit("m").range(0.0, 0.5).doc("how far inside the face edges the TCP must be"));
+    a->Visit("closing_axis_tolerance_deg", closing_axis_tolerance,
+             KeySpec().degrees().range(0.0, 90.0).doc("the largest angle between y_g and a face normal"));
+    a->Visit("max_approach_tilt_deg", max_approach_tilt,
+             KeySpec().degrees().range(0.0, 180.0).doc("the largest angle between z_g and straight down"));
+    a->Visit(TOV_NVP(max_centre_offset),
+             unit("m").range(0.0, 10.0).doc("the farthest the TCP may be from the box centre along a face"));
   }
 };
 

@@ -21,8 +21,10 @@ struct Coupling {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("translation", scale_translation, KeySpec().range(1e-3, 100.0));
-    a->Visit("rotation", scale_rotation, KeySpec().range(1e-3, 100.0));
+    a->Visit("translation", scale_translation,
+             KeySpec().range(1e-3, 100.0).doc("Lambda_t: slave TCP velocity per master handle velocity"));
+    a->Visit("rotation", scale_rotation,
+             KeySpec().range(1e-3, 100.0).doc("Lambda_r: slave angular velocity per master angular velocity"));
   }
 };
 
@@ -32,8 +34,8 @@ struct CueGains {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(translation), unit("N per (H per m)").range(0.0, 1e3));
-    a->Visit(TOV_NVP(rotation), unit("N m per (H per rad)").range(0.0, 1e3));
+    a->Visit(TOV_NVP(translation), unit("N per (H per m)").range(0.0, 1e3).doc("K_m for the cue's force"));
+    a->Visit(TOV_NVP(rotation), unit("N m per (H per rad)").range(0.0, 1e3).doc("K_m for the cue's torque"));
   }
 };
 

@@ -30,14 +30,25 @@ struct MasterDeviceParams {
   /// The initializers serve code that builds a device without a file.
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(mass), unit("kg").range(1e-3, 100.0).required());
-    a->Visit(TOV_NVP(inertia), unit("kg m^2").range(1e-6, 10.0).required());
-    a->Visit(TOV_NVP(damping_translation), unit("N s/m").range(0.0, 1e4).required());
-    a->Visit(TOV_NVP(damping_rotation), unit("N m s/rad").range(0.0, 1e3).required());
-    a->Visit(TOV_NVP(workspace_half_extent), unit("m").positive().required());
-    a->Visit("workspace_angle_deg", workspace_angle, KeySpec().degrees().range(1.0, 180.0).required());
-    a->Visit(TOV_NVP(max_force), unit("N").range(0.0, 1e3).required());
-    a->Visit(TOV_NVP(max_torque), unit("N m").range(0.0, 1e2).required());
+    a->Visit(TOV_NVP(mass), unit("kg").range(1e-3, 100.0).required().doc("the handle's effective mass"));
+    a->Visit(TOV_NVP(inertia),
+             unit("kg m^2").range(1e-6, 10.0).required().doc("the handle's rotational inertia (isotropic)"));
+    a->Visit(TOV_NVP(damping_translation),
+             unit("N s/m").range(0.0, 1e4).required().doc("the device controller's damping"));
+    a->Visit(TOV_NVP(damping_rotation),
+             unit("N m s/rad").range(0.0, 1e3).required().doc("the device controller's rotational damping"));
+    a->Visit(TOV_NVP(workspace_half_extent),
+             unit("m").positive().required().doc("half the workspace along each axis (a box about the centre)"));
+    a->Visit("workspace_angle_deg", workspace_angle,
+             KeySpec()
+                 .degrees()
+                 .range(1.0, 180.0)
+                 .required()
+                 .doc("the largest handle rotation from its centre orientation"));
+    a->Visit(TOV_NVP(max_force),
+             unit("N").range(0.0, 1e3).required().doc("the continuous force the device can render"));
+    a->Visit(TOV_NVP(max_torque),
+             unit("N m").range(0.0, 1e2).required().doc("the continuous torque the device can render"));
   }
 };
 

@@ -22,7 +22,10 @@
 //   Require(ok, key, message)         a rule across keys; fails at `key` unless ok
 #pragma once
 
+#include <cmath>
 #include <limits>
+#include <sstream>
+#include <string>
 
 #include "core/units.hpp"
 
@@ -50,6 +53,8 @@ struct KeySpec {
   double (*convert)(double) = nullptr;  ///< file value -> member value; null: as it is
   /// For a struct: a top-level section whose keys this one inherits (it overrides them).
   const char* extends_section = nullptr;
+  /// One line for the key reference (`tovsim keys`): what the key means.
+  const char* help = "";
 
   constexpr KeySpec range(double low, double high) const {
     KeySpec s = *this;
@@ -92,12 +97,33 @@ struct KeySpec {
     s.unit = "deg";
     return s;
   }
+  constexpr KeySpec doc(const char* text) const {
+    KeySpec s = *this;
+    s.help = text;
+    return s;
+  }
   constexpr KeySpec extends(const char* section) const {
     KeySpec s = *this;
     s.extends_section = section;
     return s;
   }
 };
+
+/// A range's bound as people write it: 100000 rather than 1e+05, inf.
+inline std::string boundText(double v) {
+  std::ostringstream out;
+  if (std::isfinite(v) && v == std::round(v) && std::abs(v) < 1e15)
+    out << static_cast<long long>(v);
+  else
+    out << v;
+  return out.str();
+}
+
+/// A key's range as messages and the key reference write it: "[lo, hi]", "(0, inf)" and the like.
+inline std::string rangeText(const KeySpec& s) {
+  return (s.lo_open || std::isinf(s.lo) ? "(" : "[") + boundText(s.lo) + ", " + boundText(s.hi) +
+         (std::isinf(s.hi) ? ")" : "]");
+}
 
 /// A key in `name` (the file's unit): unit("s").range(0.1, 600.0).
 constexpr KeySpec unit(const char* name) {

@@ -75,23 +75,35 @@ struct TovOptions : JointPathOptions {
   /// The keys of a scenario's `tov` section (and of `haptic.cue_tov`).
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(samples), unit("samples").range(2, 100000));
-    a->Visit(TOV_NVP(quadrature), kQuadratureNames);
+    a->Visit(TOV_NVP(samples),
+             unit("samples").range(2, 100000).doc("samples N of the path parameter s in [0, 1], endpoints included"));
+    a->Visit(TOV_NVP(quadrature), kQuadratureNames, KeySpec().doc("the rule that integrates h over s"));
     a->Require(quadrature != Quadrature::kSimpson || samples % 2 == 1, "samples",
                "Simpson quadrature needs an odd number of samples");
-    a->Visit(TOV_NVP(gradient), kGradientMethodNames);
-    a->Visit(TOV_NVP(task), kTaskSpaceNames);
+    a->Visit(TOV_NVP(gradient), kGradientMethodNames,
+             KeySpec().doc("the gradient: exact, the paper's eq. 16, or none"));
+    a->Visit(TOV_NVP(task), kTaskSpaceNames,
+             KeySpec().doc("the task space: the full spatial twist, or a planar arm's x-z"));
     a->Require(gradient != GradientMethod::kPaper || task.isSpatial(), "gradient",
                "the paper's gradient is defined for the spatial task only");
     // sigma_min and the IK error mix m and rad (J's rows): no one unit.
-    a->Visit(TOV_NVP(singular_threshold), KeySpec().range(0.0, 1e3));
-    a->Visit(TOV_NVP(near_singular_threshold), KeySpec().range(0.0, 1e3));
-    a->Visit(TOV_NVP(max_joint_step), unit("rad").range(1e-6, 10.0));
-    a->Visit("ik_tolerance", ik.tolerance, KeySpec().range(1e-15, 1e-3));
-    a->Visit(TOV_NVP(joint_limits), kJointLimitNames);
-    a->Visit("joint_limit_margin_deg", joint_limit_margin, unit("deg").degrees().range(0.0, 90.0));
-    a->Visit(TOV_NVP(joint_limit_weight), KeySpec().range(0.0, 1e9));
-    a->Visit(TOV_NVP(null_space_gain), KeySpec().range(0.0, 1e6));
+    a->Visit(TOV_NVP(singular_threshold),
+             KeySpec().range(0.0, 1e3).doc("a sample with sigma_min(J) below this makes the grasp infeasible"));
+    a->Visit(TOV_NVP(near_singular_threshold),
+             KeySpec().range(0.0, 1e3).doc(
+                 "a feasible path whose sigma_min falls below this is reported near a singularity"));
+    a->Visit(
+        TOV_NVP(max_joint_step),
+        unit("rad").range(1e-6, 10.0).doc("the largest joint step between samples before a branch jump is refused"));
+    a->Visit("ik_tolerance", ik.tolerance, KeySpec().range(1e-15, 1e-3).doc("the IK's tolerance on the pose error"));
+    a->Visit(TOV_NVP(joint_limits), kJointLimitNames,
+             KeySpec().doc("hard: a path past a limit is infeasible; soft: penalised"));
+    a->Visit("joint_limit_margin_deg", joint_limit_margin,
+             unit("deg").degrees().range(0.0, 90.0).doc("the margin m of the joint-limit penalty (0: off)"));
+    a->Visit(TOV_NVP(joint_limit_weight),
+             KeySpec().range(0.0, 1e9).doc("the penalty's weight in the cue's objective H + w P"));
+    a->Visit(TOV_NVP(null_space_gain),
+             KeySpec().range(0.0, 1e6).doc("kappa of a 7-joint arm's null-space term (joint centring)"));
   }
 };
 

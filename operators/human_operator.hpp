@@ -41,11 +41,16 @@ struct HandImpedance {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(stiffness_translation), unit("N/m").range(0.0, 1e5).required());
-    a->Visit(TOV_NVP(damping_translation), unit("N s/m").range(0.0, 1e4).required());
-    a->Visit(TOV_NVP(stiffness_rotation), unit("N m/rad").range(0.0, 1e3).required());
-    a->Visit(TOV_NVP(damping_rotation), unit("N m s/rad").range(0.0, 1e2).required());
-    a->Visit(TOV_NVP(visual_gain), unit("1/s").range(0.0, 100.0).required());
+    a->Visit(TOV_NVP(stiffness_translation),
+             unit("N/m").range(0.0, 1e5).required().doc("the arm's stiffness about the hand reference"));
+    a->Visit(TOV_NVP(damping_translation),
+             unit("N s/m").range(0.0, 1e4).required().doc("the arm's damping about the hand reference's velocity"));
+    a->Visit(TOV_NVP(stiffness_rotation),
+             unit("N m/rad").range(0.0, 1e3).required().doc("the arm's rotational stiffness about the hand reference"));
+    a->Visit(TOV_NVP(damping_rotation),
+             unit("N m s/rad").range(0.0, 1e2).required().doc("the arm's rotational damping"));
+    a->Visit(TOV_NVP(visual_gain),
+             unit("1/s").range(0.0, 100.0).required().doc("the gain of the correction of the error the person sees"));
   }
 };
 
@@ -64,14 +69,24 @@ struct ReachPlan {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(pre_grasp_distance), unit("m").range(0.0, 1.0).required());
-    a->Visit(TOV_NVP(reach_time), unit("s").range(0.05, 60.0).required());
-    a->Visit(TOV_NVP(descend_time), unit("s").range(0.05, 60.0).required());
-    a->Visit(TOV_NVP(position_tolerance), unit("m").range(1e-5, 1.0).required());
-    a->Visit("angle_tolerance_deg", angle_tolerance, KeySpec().degrees().range(1e-3, 90.0).required());
-    a->Visit(TOV_NVP(settle_speed), unit("m/s").range(1e-5, 10.0).required());
-    a->Visit(TOV_NVP(settle_time), unit("s").range(0.0, 60.0).required());
-    a->Visit(TOV_NVP(max_time), unit("s").range(0.1, 600.0).required());
+    a->Visit(TOV_NVP(pre_grasp_distance),
+             unit("m").range(0.0, 1.0).required().doc("how far back along z_g the reach stops before the descent"));
+    a->Visit(TOV_NVP(reach_time),
+             unit("s").range(0.05, 60.0).required().doc("the minimum-jerk reach from the start to the pre-grasp"));
+    a->Visit(TOV_NVP(descend_time),
+             unit("s").range(0.05, 60.0).required().doc("the descent from the pre-grasp onto the grasp"));
+    a->Visit(TOV_NVP(position_tolerance),
+             unit("m").range(1e-5, 1.0).required().doc("the seen position error the person accepts before closing"));
+    a->Visit(
+        "angle_tolerance_deg", angle_tolerance,
+        KeySpec().degrees().range(1e-3, 90.0).required().doc("the seen angle error the person accepts before closing"));
+    a->Visit(
+        TOV_NVP(settle_speed),
+        unit("m/s").range(1e-5, 10.0).required().doc("the handle speed below which the person counts it as still"));
+    a->Visit(TOV_NVP(settle_time), unit("s").range(0.0, 60.0).required().doc(
+                                       "how long every settle condition must hold before the person closes"));
+    a->Visit(TOV_NVP(max_time),
+             unit("s").range(0.1, 600.0).required().doc("the person closes at this time whatever the state"));
   }
 };
 
@@ -101,22 +116,34 @@ struct HumanNoise {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(reaction_delay), unit("s").range(0.0, 2.0).required());
-    a->Visit(TOV_NVP(tremor_amplitude), unit("m").range(0.0, 0.05).required());
+    a->Visit(TOV_NVP(reaction_delay),
+             unit("s").range(0.0, 2.0).required().doc("the delay of everything the person perceives"));
+    a->Visit(TOV_NVP(tremor_amplitude),
+             unit("m").range(0.0, 0.05).required().doc("the tremor's RMS amplitude per axis"));
     std::array<double, 2> band{tremor_low_hz, tremor_high_hz};  // one key for both ends
-    a->Visit("tremor_band_hz", band, unit("Hz").positive().required());
+    a->Visit("tremor_band_hz", band,
+             unit("Hz").positive().required().doc("the band of the tremor's three sinusoids per axis"));
     a->Require(band[0] <= band[1], "tremor_band_hz", "need low <= high (Hz)");
     tremor_low_hz = band[0];
     tremor_high_hz = band[1];
-    a->Visit(TOV_NVP(drift_std), unit("m").range(0.0, 0.1).required());
-    a->Visit("drift_angle_std_deg", drift_angle_std, KeySpec().degrees().range(0.0, 30.0).required());
-    a->Visit(TOV_NVP(drift_time_constant), unit("s").range(1e-3, 1e3).required());
-    a->Visit(TOV_NVP(force_threshold), unit("N").range(0.0, 100.0).required());
-    a->Visit(TOV_NVP(torque_threshold), unit("N m").range(0.0, 10.0).required());
+    a->Visit(TOV_NVP(drift_std), unit("m").range(0.0, 0.1).required().doc(
+                                     "the stationary std of the proprioceptive drift (Ornstein-Uhlenbeck)"));
+    a->Visit("drift_angle_std_deg", drift_angle_std,
+             KeySpec().degrees().range(0.0, 30.0).required().doc("the stationary std of the rotational drift"));
+    a->Visit(TOV_NVP(drift_time_constant), unit("s").range(1e-3, 1e3).required().doc("the drift's time constant"));
+    a->Visit(TOV_NVP(force_threshold),
+             unit("N").range(0.0, 100.0).required().doc("the smallest cue force the person perceives"));
+    a->Visit(TOV_NVP(torque_threshold),
+             unit("N m").range(0.0, 10.0).required().doc("the smallest cue torque the person perceives"));
     // Spreads are standard deviations.
-    a->Visit(TOV_NVP(grasp_spread_position), unit("m").min(0.0).required());
+    a->Visit(TOV_NVP(grasp_spread_position),
+             unit("m").min(0.0).required().doc("the per-trial std of the intended grasp's position (object axes)"));
     a->Visit("grasp_spread_angle_deg", grasp_spread_angle,
-             unit("deg").convertedBy(&degToRadByFactor).min(0.0).required());
+             unit("deg")
+                 .convertedBy(&degToRadByFactor)
+                 .min(0.0)
+                 .required()
+                 .doc("the per-trial std of the intended grasp's angle about the object axes"));
   }
 };
 
@@ -131,10 +158,18 @@ struct YieldPolicy {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(rate_translation), unit("m/s per N").range(0.0, 10.0).required());
-    a->Visit(TOV_NVP(rate_rotation), unit("rad/s per N m").range(0.0, 100.0).required());
-    a->Visit(TOV_NVP(target_still_speed), unit("m/s").range(0.0, 1.0).required());
-    a->Visit(TOV_NVP(target_still_rate), unit("rad/s").range(0.0, 10.0).required());
+    a->Visit(TOV_NVP(rate_translation), unit("m/s per N")
+                                            .range(0.0, 10.0)
+                                            .required()
+                                            .doc("how fast a guided person moves their aim per N of perceived cue"));
+    a->Visit(TOV_NVP(rate_rotation), unit("rad/s per N m")
+                                         .range(0.0, 100.0)
+                                         .required()
+                                         .doc("how fast a guided person turns their aim per N m of perceived cue"));
+    a->Visit(TOV_NVP(target_still_speed), unit("m/s").range(0.0, 1.0).required().doc(
+                                              "the aim speed below which a guided person counts it as still"));
+    a->Visit(TOV_NVP(target_still_rate), unit("rad/s").range(0.0, 10.0).required().doc(
+                                             "the aim turn rate below which a guided person counts it as still"));
   }
 };
 

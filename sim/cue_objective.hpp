@@ -35,13 +35,16 @@ struct CueObjectiveParams {
   /// Keys of the scenario's `haptic` section: cue_objective, and each cost's `<name>_cue`.
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("cue_objective", costs, kGraspCostNames, KeySpec().nonEmpty());
+    a->Visit("cue_objective", costs, kGraspCostNames,
+             KeySpec().nonEmpty().doc("the costs whose weighted gradients the cue follows"));
     for (std::size_t i = 0; i < kGraspCostCount; ++i) {
       const GraspCostEntry& e = kGraspCosts[i];
       if (!e.cue_key) continue;
       a->Section(e.cue_key, [&](auto* s) {
-        s->Visit("weight", terms[i].weight, unit(e.cue_weight_unit).range(0.0, 1e3));
-        s->Visit("rate_hz", terms[i].rate, unit("Hz").range(0.1, 1000.0));
+        s->Visit("weight", terms[i].weight,
+                 unit(e.cue_weight_unit).range(0.0, 1e3).doc("the weight of this cost's gradient in the cue"));
+        s->Visit("rate_hz", terms[i].rate,
+                 unit("Hz").range(0.1, 1000.0).doc("this cost's evaluations per second for the cue"));
       });
     }
     for (std::size_t i = 0; i < costs.size(); ++i)

@@ -40,14 +40,18 @@ struct ExecutionConfig {
   /// Keys of a scenario's `execution` section (limit_margin_deg is not one).
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(duration), unit("s").range(0.1, 600.0));
-    a->Visit(TOV_NVP(approach_height), unit("m").range(0.0, 0.5));
-    a->Visit(TOV_NVP(approach_speed), unit("m/s").range(1e-3, 1.0));
-    a->Visit(TOV_NVP(close_time), unit("s").range(0.0, 10.0));
-    a->Visit(TOV_NVP(hold_time), unit("s").range(0.0, 10.0));
-    a->Visit(TOV_NVP(arrival_position_tolerance), unit("m").range(0.0, 1.0));
-    a->Visit(TOV_NVP(arrival_angle_tolerance_deg), unit("deg").range(0.0, 180.0));
-    a->Visit(TOV_NVP(trace_every), unit("control ticks").range(0, 100000));
+    a->Visit(TOV_NVP(duration), unit("s").range(0.1, 600.0).doc("the time the post-grasp path takes"));
+    a->Visit(TOV_NVP(approach_height),
+             unit("m").range(0.0, 0.5).doc("the pre-grasp height above the grasp along -z_g"));
+    a->Visit(TOV_NVP(approach_speed), unit("m/s").range(1e-3, 1.0).doc("the approach's speed along z_g"));
+    a->Visit(TOV_NVP(close_time), unit("s").range(0.0, 10.0).doc("the time the gripper takes to close"));
+    a->Visit(TOV_NVP(hold_time), unit("s").range(0.0, 10.0).doc("the time the grip settles before the object moves"));
+    a->Visit(TOV_NVP(arrival_position_tolerance),
+             unit("m").range(0.0, 1.0).doc("the object's final position error that counts as arrived"));
+    a->Visit(TOV_NVP(arrival_angle_tolerance_deg),
+             unit("deg").range(0.0, 180.0).doc("the object's final angle error that counts as arrived"));
+    a->Visit(TOV_NVP(trace_every),
+             unit("control ticks").range(0, 100000).doc("control ticks between trace rows (0: no trace)"));
   }
 };
 

@@ -47,14 +47,17 @@ struct HapticLoopConfig {
   /// Keys of a scenario's `haptic` section (cues is not one: the condition sets it).
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("rate_hz", rate, unit("Hz").range(100.0, 10000.0));
+    a->Visit("rate_hz", rate, unit("Hz").range(100.0, 10000.0).doc("haptic ticks per second"));
     // Required: the right limit depends on the operator (past a person's own closing time; the
     // whole experiment for a follower that never closes), so no one default fits.
-    a->Visit("max_approach_time", duration, unit("s").range(0.01, 600.0).required());
-    a->Visit(TOV_NVP(trace_every), unit("haptic ticks").range(0, 1000000));
-    a->Visit("cue_rate_hz", cue_rate, unit("Hz").min(0.0));
+    a->Visit("max_approach_time", duration,
+             unit("s").range(0.01, 600.0).required().doc("the approach ends unexecuted at this time"));
+    a->Visit(TOV_NVP(trace_every),
+             unit("haptic ticks").range(0, 1000000).doc("haptic ticks between trace rows (0: no trace)"));
+    a->Visit("cue_rate_hz", cue_rate,
+             unit("Hz").min(0.0).doc("cue evaluations per second (0: at every change of the slave's state)"));
     a->Require(cue_rate <= rate, "cue_rate_hz", "must not exceed rate_hz");
-    a->Visit(TOV_NVP(device), KeySpec().file());
+    a->Visit(TOV_NVP(device), KeySpec().file().doc("the master device file (mass, damping, workspace, force limits)"));
     a->Visit(TOV_NVP(coupling));
     a->Visit("cue_gains", gains);
     cue_law.Serialize(a);        // cue_law, admissible_cue, barrier_cue

@@ -70,20 +70,24 @@ struct HapticScenario {
   void Serialize(Archive* a) {
     a->Present(present);
     loop.Serialize(a);  // the loop's keys are the section's own
-    a->Visit("operator", op, kOperatorKindNames);
-    a->Visit(TOV_NVP(human), KeySpec().file());
+    a->Visit("operator", op, kOperatorKindNames,
+             KeySpec().doc("who is at the master: a virtual operator of the registry"));
+    a->Visit(TOV_NVP(human), KeySpec().file().doc("the virtual person's file (hand, reach, noise, yield)"));
     a->Section("passive", [this](auto* s) {
-      s->Visit("damping_translation", passive_damping_translation, unit("N s/m").range(0.0, 1e4));
-      s->Visit("damping_rotation", passive_damping_rotation, unit("N m s/rad").range(0.0, 1e3));
+      s->Visit("damping_translation", passive_damping_translation,
+               unit("N s/m").range(0.0, 1e4).doc("the passive follower's viscous resistance"));
+      s->Visit("damping_rotation", passive_damping_rotation,
+               unit("N m s/rad").range(0.0, 1e3).doc("the passive follower's rotational viscous resistance"));
     });
-    a->Visit(TOV_NVP(conditions), kCueConditionNames, KeySpec().nonEmpty());
+    a->Visit(TOV_NVP(conditions), kCueConditionNames, KeySpec().nonEmpty().doc("the conditions each trial runs in"));
     a->Visit(TOV_NVP(cue_tov), KeySpec().extends("tov"));  // any tov key, overriding the scenario's
-    a->Visit(TOV_NVP(start_grasp), unit("m").pose());
-    a->Visit(TOV_NVP(start_at_intended));
+    a->Visit(TOV_NVP(start_grasp), unit("m").pose().doc("start with the arm holding this grasp (experiment 1)"));
+    a->Visit(TOV_NVP(start_at_intended), KeySpec().doc("start each trial holding the grasp its person aims at"));
     a->Require(!(start_at_intended && start_grasp), "start_at_intended", "excludes start_grasp");
-    a->Visit(TOV_NVP(intended_grasp), unit("m").pose());
-    a->Visit(TOV_NVP(execute));
-    a->Visit(TOV_NVP(table_z), unit("m").range(-10.0, 10.0));
+    a->Visit(TOV_NVP(intended_grasp),
+             unit("m").pose().doc("the grasp the person heads for (default: the scenario's grasp)"));
+    a->Visit(TOV_NVP(execute), KeySpec().doc("execute the chosen grasp along the path after the approach"));
+    a->Visit(TOV_NVP(table_z), unit("m").range(-10.0, 10.0).doc("the world height of the table top"));
     a->Visit(TOV_NVP(gripper));
     a->Visit(TOV_NVP(admissibility));
   }

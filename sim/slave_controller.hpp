@@ -37,11 +37,12 @@ struct SlaveControllerConfig {
   /// Keys of a scenario's `execution` section (next to ExecutionConfig's).
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(kp), unit("1/s^2").range(0.0, 1e6));
-    a->Visit(TOV_NVP(kd), unit("1/s").range(0.0, 1e5));
-    a->Visit(TOV_NVP(damping), KeySpec().range(0.0, 1.0));
-    a->Visit(TOV_NVP(grip_force), unit("N").range(0.0, 40.0));
-    a->Visit(TOV_NVP(max_joint_speed), unit("rad/s").positive());
+    a->Visit(TOV_NVP(kp), unit("1/s^2").range(0.0, 1e6).doc("computed-torque stiffness on the joint error"));
+    a->Visit(TOV_NVP(kd), unit("1/s").range(0.0, 1e5).doc("computed-torque damping on the joint velocity error"));
+    a->Visit(TOV_NVP(damping), KeySpec().range(0.0, 1.0).doc("the damped least squares' lambda near singularities"));
+    a->Visit(TOV_NVP(grip_force), unit("N").range(0.0, 40.0).doc("the gripper's closing force per finger"));
+    a->Visit(TOV_NVP(max_joint_speed),
+             unit("rad/s").positive().doc("joint speed limits, one per joint; all scale down together"));
   }
 };
 

@@ -48,12 +48,16 @@ struct EffortOptions {
   /// The keys of a scenario's `effort` section.
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(TOV_NVP(duration), unit("s").range(0.0, 600.0));
-    a->Visit(TOV_NVP(steps), unit("steps").range(2, 100000));
-    a->Visit(TOV_NVP(cue_steps), unit("steps").range(2, 100000));
-    a->Visit(TOV_NVP(weights), unit("1/(N m)^2").range(0.0, 1e6));
-    a->Visit(TOV_NVP(gravity));
-    a->Visit(TOV_NVP(gradient_step), unit("m or rad").range(1e-7, 1e-2));
+    a->Visit(TOV_NVP(duration),
+             unit("s").range(0.0, 600.0).doc("the path's duration T for the torque effort (0: the execution's)"));
+    a->Visit(TOV_NVP(steps), unit("steps").range(2, 100000).doc("time steps of the effort's quadrature over [0, T]"));
+    a->Visit(TOV_NVP(cue_steps),
+             unit("steps").range(2, 100000).doc("time steps of the effort when it is a cue objective"));
+    a->Visit(TOV_NVP(weights),
+             unit("1/(N m)^2").range(0.0, 1e6).doc("the diagonal of W, one per joint (default: all 1)"));
+    a->Visit(TOV_NVP(gravity), KeySpec().doc("whether the effort includes gravity"));
+    a->Visit(TOV_NVP(gradient_step),
+             unit("m or rad").range(1e-7, 1e-2).doc("the central-difference step of the effort's gradient"));
   }
 };
 

@@ -66,6 +66,10 @@ add_test(NAME format.clang_format COMMAND bash ${TOV_SOURCE_DIR}/scripts/check_f
 add_test(NAME Install.TheInstalledProgramFindsItsDataAndRunsFromAnywhere
          COMMAND bash ${TOV_SOURCE_DIR}/tests/check_install.sh ${CMAKE_BINARY_DIR} ${TOV_SOURCE_DIR})
 set_tests_properties(Install.TheInstalledProgramFindsItsDataAndRunsFromAnywhere PROPERTIES LABELS cli)
+# docs/keys.md is `tovsim keys --markdown`: regenerate it when a schema changes.
+add_test(NAME Keys.DocsKeysMdIsTheProgramsOutput
+         COMMAND bash -c "diff -u ${TOV_SOURCE_DIR}/docs/keys.md <($<TARGET_FILE:tovsim> keys --markdown) || { echo 'docs/keys.md is stale: tovsim keys --markdown > docs/keys.md'; exit 1; }")
+set_tests_properties(Keys.DocsKeysMdIsTheProgramsOutput PROPERTIES LABELS cli)
 set_tests_properties(format.clang_format PROPERTIES LABELS lint)
 
 # `tovsim live` over UDP with the reference client (scripts/live_client.py), headless.

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "config/execution_setup.hpp"
+#include "config/key_list_archive.hpp"
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
 #include "test_support.hpp"
@@ -415,6 +416,27 @@ TEST_F(ScenarioFile, ABadSetIsOneErrorLineNamingTheOptionAndTheKey) {
   EXPECT_EQ(errorOfSets(file, {"haptic.human.yield.speed=1"}),
             "--set haptic.human.yield.speed=1: 'haptic.human' names no file to set keys in");
   EXPECT_EQ(errorOfSets(file, {"tov.samples=20"}), "");
+}
+
+TEST(KeyReference, EveryListedKeyIsOneTheLoaderTakesAtItsDefaultAndHasADoc) {
+  // Each optional key the reference lists, set by --set to its listed default on a shipped haptic
+  // scenario (with its device and person files), loads; a key it does not list is refused.
+  const std::string file = test::sourcePath("scenarios/exp2_T1.yaml");
+  const std::vector<KeyInfo> keys = scenarioKeys();
+  EXPECT_GT(keys.size(), 130u);
+  int checked = 0;
+  for (const KeyInfo& k : keys) {
+    EXPECT_FALSE(k.doc.empty()) << k.key;
+    EXPECT_FALSE(k.type.empty()) << k.key;
+    const bool other_path = k.doc.find("(path.type:") != std::string::npos;
+    if (k.required || other_path || k.type.rfind("file", 0) == 0 || k.default_value.empty() ||
+        k.default_value == "none" || k.default_value == "...")
+      continue;
+    EXPECT_EQ(errorOfSets(file, {k.key + "=" + k.default_value}), "") << k.key;
+    ++checked;
+  }
+  EXPECT_GT(checked, 80);
+  EXPECT_NE(errorOfSets(file, {"haptic.cue_gains.yaw=1"}), "");
 }
 
 TEST(ParsePose, AcceptsSpacesAndCommasRejectsTheRest) {
