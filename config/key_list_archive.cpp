@@ -22,8 +22,8 @@ std::vector<KeyInfo> scenarioKeys() {
       const auto same = [&k](const KeyInfo& o) { return o.key == k.key; };
       if (std::find_if(keys.begin(), keys.end(), same) != keys.end()) continue;
       k.doc += std::string(k.doc.empty() ? "" : " ") + "(path.type: " + t.name + ")";
-      const auto after = std::find_if(keys.rbegin(), keys.rend(),
-                                      [](const KeyInfo& o) { return o.key.rfind("path.", 0) == 0; });
+      const auto after =
+          std::find_if(keys.rbegin(), keys.rend(), [](const KeyInfo& o) { return o.key.rfind("path.", 0) == 0; });
       keys.insert(after.base(), k);
     }
   }
@@ -39,7 +39,8 @@ std::string keysMarkdown(const std::vector<KeyInfo>& keys) {
     const std::string heading = nested ? top : "(top level)";
     if (heading != section) {
       section = heading;
-      out << "\n## " << heading << "\n\n| key | type | unit | range | default | required | meaning |\n|---|---|---|---|---|---|---|\n";
+      out << "\n## " << heading
+          << "\n\n| key | type | unit | range | default | required | meaning |\n|---|---|---|---|---|---|---|\n";
     }
     auto cell = [](std::string s) {
       for (std::size_t p = s.find('|'); p != std::string::npos; p = s.find('|', p + 2)) s.replace(p, 1, "\\|");

@@ -31,30 +31,41 @@ struct KeyInfo {
 
 class KeyListArchive {
  public:
-  KeyListArchive(std::vector<KeyInfo>* keys, std::string prefix) : keys_(keys), prefix_(std::move(prefix)) {}
+  /// Appends to `keys`, each key under `prefix`; numbers with `precision` significant digits
+  /// (17 gives every value exactly, for comparing loaded scenarios).
+  KeyListArchive(std::vector<KeyInfo>* keys, std::string prefix, int precision = 6)
+      : keys_(keys), prefix_(std::move(prefix)), precision_(precision) {}
 
-  void Visit(const char* key, double& value, const KeySpec& spec = {}) { add(key, "number", spec, number(value, spec)); }
+  void Visit(const char* key, double& value, const KeySpec& spec = {}) {
+    add(key, "number", spec, number(value, spec));
+  }
   void Visit(const char* key, int& value, const KeySpec& spec = {}) {
     add(key, "integer", spec, std::to_string(value));
   }
-  void Visit(const char* key, bool& value, const KeySpec& spec = {}) { add(key, "true | false", spec, value ? "true" : "false"); }
+  void Visit(const char* key, bool& value, const KeySpec& spec = {}) {
+    add(key, "true | false", spec, value ? "true" : "false");
+  }
   void Visit(const char* key, std::string& value, const KeySpec& spec = {}) {
     add(key, spec.form == KeySpec::Form::kFile ? "file" : "string", spec, value.empty() ? "\"\"" : value);
   }
   void Visit(const char* key, std::vector<double>& value, const KeySpec& spec = {}) {
     add(key, "list of numbers", spec, list(value.data(), value.size(), spec));
   }
-  void Visit(const char* key, Vec3& value, const KeySpec& spec = {}) { add(key, "3 numbers", spec, list(value.data(), 3, spec)); }
+  void Visit(const char* key, Vec3& value, const KeySpec& spec = {}) {
+    add(key, "3 numbers", spec, list(value.data(), 3, spec));
+  }
   template <std::size_t N>
   void Visit(const char* key, std::array<double, N>& value, const KeySpec& spec = {}) {
-    add(key, spec.form == KeySpec::Form::kPose ? "pose [x, y, z, qw, qx, qy, qz]" : std::to_string(N) + " numbers", spec,
-        list(value.data(), N, spec));
+    add(key, spec.form == KeySpec::Form::kPose ? "pose [x, y, z, qw, qx, qy, qz]" : std::to_string(N) + " numbers",
+        spec, list(value.data(), N, spec));
   }
   void Visit(const char* key, std::optional<Pose7>& value, const KeySpec& spec = {}) {
     add(key, "pose [x, y, z, qw, qx, qy, qz]", spec, value ? list(value->data(), 7, spec) : "none");
   }
   void Visit(const char* key, std::vector<Pose7>& value, const KeySpec& spec = {}) {
-    add(key, "list of poses", spec, value.empty() ? "[]" : "...");
+    std::string d = "[";
+    for (Pose7& p : value) d += (d.size() > 1 ? ", " : "") + list(p.data(), 7, spec);
+    add(key, "list of poses", spec, d + "]");
   }
   template <typename T, std::size_t N>
   void Visit(const char* key, T& value, const Named<T> (&names)[N], const KeySpec& spec = {}) {
@@ -70,25 +81,25 @@ class KeyListArchive {
   template <typename T>
   void Visit(const char* key, T& value, const KeySpec& spec = {}) {
     if (spec.form == KeySpec::Form::kFile) add(key, "file (of the keys below)", spec, "");
-    KeyListArchive sub(keys_, prefix_ + key + ".");
+    KeyListArchive sub(keys_, prefix_ + key + ".", precision_);
     value.Serialize(&sub);
   }
   template <typename F>
   void Section(const char* key, F&& visit, const KeySpec& = {}) {
-    KeyListArchive sub(keys_, prefix_ + key + ".");
+    KeyListArchive sub(keys_, prefix_ + key + ".", precision_);
     visit(&sub);
   }
   void Present(bool&) {}
   void Require(bool, const char*, const char*) const {}
 
  private:
-  static std::string number(double v, const KeySpec& spec) {
+  std::string number(double v, const KeySpec& spec) const {
     std::ostringstream out;
-    out.precision(6);
+    out.precision(precision_);
     out << (spec.convert ? radToDeg(v) : v);  // the converted keys are the _deg ones
     return out.str();
   }
-  static std::string list(const double* v, std::size_t n, const KeySpec& spec) {
+  std::string list(const double* v, std::size_t n, const KeySpec& spec) const {
     std::string s = "[";
     for (std::size_t i = 0; i < n; ++i) s += (i ? ", " : "") + number(v[i], spec);
     return s + "]";
@@ -113,6 +124,7 @@ class KeyListArchive {
 
   std::vector<KeyInfo>* keys_;
   std::string prefix_;
+  int precision_;
 };
 
 /// Every key of a scenario file (config/scenario.hpp) and of the files its keys name, in the order

@@ -1,92 +1,27 @@
 // The shipped scenarios after their bases are merged: the three paths of one experiment share
 // everything but the path section (and what a path needs of its own, named here).
 #include <map>
-#include <optional>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "config/key_list_archive.hpp"
 #include "config/scenario.hpp"
 #include "test_support.hpp"
 
 namespace tov {
 namespace {
 
-/// A second archive over the same Serialize templates: every key of a loaded struct, with its
-/// value (in the member's units) as text, under its full name ("haptic.cue_tov.samples").
-class KeyDump {
- public:
-  KeyDump(std::map<std::string, std::string>& out, std::string prefix) : out_(out), prefix_(std::move(prefix)) {}
-
-  void Visit(const char* key, double& v, const KeySpec& = {}) { put(key, text(v)); }
-  void Visit(const char* key, int& v, const KeySpec& = {}) { put(key, text(v)); }
-  void Visit(const char* key, bool& v, const KeySpec& = {}) { put(key, text(v)); }
-  void Visit(const char* key, std::string& v, const KeySpec& = {}) { put(key, v); }
-  void Visit(const char* key, std::vector<double>& v, const KeySpec& = {}) { put(key, list(v)); }
-  void Visit(const char* key, Vec3& v, const KeySpec& = {}) {
-    put(key, list(std::vector<double>(v.data(), v.data() + 3)));
-  }
-  template <std::size_t N>
-  void Visit(const char* key, std::array<double, N>& v, const KeySpec& = {}) {
-    put(key, list(v));
-  }
-  void Visit(const char* key, std::optional<Pose7>& v, const KeySpec& = {}) { put(key, v ? list(*v) : "none"); }
-  void Visit(const char* key, std::vector<Pose7>& v, const KeySpec& = {}) {
-    std::string t;
-    for (const Pose7& p : v) t += list(p) + "; ";
-    put(key, t);
-  }
-  template <typename T, std::size_t N>
-  void Visit(const char* key, T& v, const Named<T> (&names)[N], const KeySpec& = {}) {
-    put(key, nameIn(names, v));
-  }
-  template <typename T, std::size_t N>
-  void Visit(const char* key, std::vector<T>& v, const Named<T> (&names)[N], const KeySpec& = {}) {
-    std::string t;
-    for (const T& x : v) t += std::string(nameIn(names, x)) + " ";
-    put(key, t);
-  }
-  template <typename T>
-  void Visit(const char* key, T& v, const KeySpec& = {}) {
-    KeyDump sub(out_, prefix_ + key + ".");
-    v.Serialize(&sub);
-  }
-  template <typename F>
-  void Section(const char* key, F&& visit, const KeySpec& = {}) {
-    KeyDump sub(out_, prefix_ + key + ".");
-    visit(&sub);
-  }
-  void Present(bool&) {}
-  void Require(bool, const char*, const char*) {}
-
- private:
-  template <typename T>
-  static std::string text(const T& v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  }
-  template <typename List>
-  static std::string list(const List& v) {
-    std::string t;
-    for (double x : v) t += text(x) + " ";
-    return t;
-  }
-  void put(const char* key, const std::string& value) { out_[prefix_ + key] = value; }
-
-  std::map<std::string, std::string>& out_;
-  std::string prefix_;
-};
-
 std::map<std::string, std::string> keysOf(const std::string& name) {
   Scenario sc = loadScenario(test::sourcePath("scenarios/" + name));
+  // The key reference's archive over the loaded values, every digit (config/key_list_archive.hpp).
+  std::vector<KeyInfo> listed;
+  KeyListArchive archive(&listed, "", 17);
+  sc.Serialize(&archive);
   std::map<std::string, std::string> keys;
-  KeyDump dump(keys, "");
-  sc.Serialize(&dump);
+  for (const KeyInfo& k : listed) keys[k.key] = k.default_value;
   return keys;
 }
 
