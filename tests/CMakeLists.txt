@@ -70,6 +70,9 @@ set_tests_properties(Install.TheInstalledProgramFindsItsDataAndRunsFromAnywhere 
 add_test(NAME Keys.DocsKeysMdIsTheProgramsOutput
          COMMAND bash -c "diff -u ${TOV_SOURCE_DIR}/docs/keys.md <($<TARGET_FILE:tovsim> keys --markdown) || { echo 'docs/keys.md is stale: tovsim keys --markdown > docs/keys.md'; exit 1; }")
 set_tests_properties(Keys.DocsKeysMdIsTheProgramsOutput PROPERTIES LABELS cli)
+add_test(NAME PlotBatch.GroupStatisticsAgreeWithTheBatchSummaries
+         COMMAND bash ${TOV_SOURCE_DIR}/tests/check_plot_batch.sh $<TARGET_FILE:tovsim> ${TOV_SOURCE_DIR})
+set_tests_properties(PlotBatch.GroupStatisticsAgreeWithTheBatchSummaries PROPERTIES LABELS cli)
 set_tests_properties(format.clang_format PROPERTIES LABELS lint)
 
 # `tovsim live` over UDP with the reference client (scripts/live_client.py), headless.
