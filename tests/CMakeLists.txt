@@ -80,7 +80,10 @@ add_executable(tov_live_cli_tests test_cli_live.cpp)
 target_compile_definitions(tov_live_cli_tests PRIVATE ${TOV_TEST_DEFS} TOVSIM_EXE="$<TARGET_FILE:tovsim>")
 target_link_libraries(tov_live_cli_tests PRIVATE GTest::gtest GTest::gtest_main)
 add_dependencies(tov_live_cli_tests tovsim)
-gtest_discover_tests(tov_live_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+# Serial: they run the loop on the wall clock at 1 kHz against a client on its own clock, and a
+# stall from another test on the same 2 cores (a 108 ms one once tripped the watchdog mid-replay)
+# moves the replayed grasp past its tolerance.
+gtest_discover_tests(tov_live_cli_tests PROPERTIES LABELS cli RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
 
 # Under ThreadSanitizer: the reproducer of the llvmpipe fence race (tests/osmesa_fence_race.cpp),
 # with no suppressions. With llvmpipe's rasterizer threads it reports a race that involves one of
