@@ -13,6 +13,7 @@
 
 #include "config/yaml_strict.hpp"
 #include "core/atomic_file.hpp"
+#include "study/columns.hpp"
 #include "study/execution_batch.hpp"
 
 namespace tov {
@@ -64,9 +65,9 @@ Shard readShard(const std::string& dir, const fs::path& out) {
   Shard s;
   try {
     s.batch = readJson(batch_file);
-    s.index = s.batch.at("shard").at(0).get<int>();
-    s.count = s.batch.at("shard").at(1).get<int>();
-    s.batch.at("trials").get<int>();
+    s.index = jsonValue<int>(s.batch.at("shard").at(0));
+    s.count = jsonValue<int>(s.batch.at("shard").at(1));
+    jsonValue<int>(s.batch.at("trials"));
     s.batch.at("conditions").size();
   } catch (const std::exception&) {
     throw ConfigError(batch_file.string() + ": unreadable or not a batch description");
@@ -77,7 +78,7 @@ Shard readShard(const std::string& dir, const fs::path& out) {
 /// Shard `s`'s records (each checked to be one of its trials), copied into out/jobs and appended
 /// to `records`; then its trials' files, copied into `out`.
 void mergeShard(const std::string& dir, const Shard& s, const fs::path& out, std::vector<TrialRecord>& records) {
-  const int trials = s.batch["trials"].get<int>();
+  const int trials = jsonValue<int>(s.batch["trials"]);
   if (fs::exists(fs::path(dir) / kJobsFolder))
     for (const auto& entry : fs::directory_iterator(fs::path(dir) / kJobsFolder)) {
       if (entry.path().extension() != ".json") continue;
@@ -104,7 +105,7 @@ void mergeShard(const std::string& dir, const Shard& s, const fs::path& out, std
 
 /// The merged records, checked complete (`batch`: the shards' common description) and in job order.
 void checkAndSortMerged(std::vector<TrialRecord>& records, const nlohmann::json& batch) {
-  const int expected = batch["trials"].get<int>() * static_cast<int>(batch["conditions"].size());
+  const int expected = jsonValue<int>(batch["trials"]) * static_cast<int>(batch["conditions"].size());
   if (static_cast<int>(records.size()) != expected)
     throw ConfigError("merge: " + std::to_string(records.size()) + " of " + std::to_string(expected) +
                       " trials finished; rerun the unfinished shards (they resume)");

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <initializer_list>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -122,6 +123,25 @@ struct ColumnName {
   const char* csv = nullptr;
   const char* json = nullptr;
 };
+
+/// j as a T, read back from a record or batch file: an integer field takes only an integer in T's
+/// range (nlohmann's get<int>() of 1e84 converts out of range, which is undefined; found by
+/// fuzzing). Throws std::invalid_argument or std::out_of_range otherwise, and what get<T>()
+/// throws for the rest.
+template <typename T>
+T jsonValue(const nlohmann::json& j) {
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    if (!j.is_number_integer()) throw std::invalid_argument("an integer field holds " + j.dump());
+    if (j.is_number_unsigned()
+            ? j.get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<T>::max())
+            : j.get<long long>() < static_cast<long long>(std::numeric_limits<T>::min()) ||
+                  j.get<long long>() > static_cast<long long>(std::numeric_limits<T>::max()))
+      throw std::out_of_range("an integer field holds " + j.dump() + ", out of range");
+    return static_cast<T>(j.get<long long>());
+  } else {
+    return j.get<T>();
+  }
+}
 
 namespace columns_detail {
 
@@ -231,7 +251,7 @@ Column<typename columns_detail::MemberOf<decltype(First)>::Record> field(const c
   c.json = json;
   c.get = [](const R& r) { return columns_detail::cellOf(((r.*First).*....*Rest)); };
   if constexpr (!std::is_base_of_v<Eigen::EigenBase<T>, T>)
-    c.read = [](R& r, const nlohmann::json& j) { ((r.*First).*....*Rest) = j.get<T>(); };
+    c.read = [](R& r, const nlohmann::json& j) { ((r.*First).*....*Rest) = jsonValue<T>(j); };
   return c;
 }
 

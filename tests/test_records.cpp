@@ -341,6 +341,13 @@ TEST(Records, AMalformedRecordIsRefused) {
   missing.erase("H");
   refused(missing, "a key missing");
   refused(with("feasible", 1), "a number for a boolean");
+  // An integer field out of its type's range or not an integer (converting 1e84 to an int is
+  // undefined behaviour; found by fuzzing).
+  refused(with("trial", nlohmann::json::parse("1111111111111111111111111111111111111111111111111111111111111111")),
+          "a trial index past int");
+  refused(with("trial", 1e84), "a huge float for an integer");
+  refused(with("trial", 2.5), "a fraction for an integer");
+  refused(with("trial", 4294967296LL), "a trial index past int");
   refused(with("condition", "sometimes"), "an unknown condition");
   refused(with("H", 4.25), "a key that disagrees with its cell in the row");
   refused(rowWith("min_singular_value", "small"), "a cell that is not a number");
