@@ -194,7 +194,7 @@ include(GNUInstallDirs)
 install(TARGETS tovsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY scenarios models DESTINATION ${CMAKE_INSTALL_DATADIR}/tovsim)
 install(FILES renders/plot_figures.py renders/plot_cues.py renders/plot_effort.py renders/plot_sweep.py
-              renders/compare_studies.py renders/plot_batch.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tovsim/renders)
+              renders/compare_studies.py renders/plot_batch.py renders/plot_sensitivity.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tovsim/renders)
 install(FILES scripts/live_client.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tovsim/scripts)
 install(FILES README.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tovsim)
 

@@ -11,7 +11,7 @@ over the admissible, TOV-feasible trials for H and the executed ones for the joi
 (exp2.T*.paper). A point reproduces the paper's three observations when its H reductions are at
 least 80 % on T2, between 30 and 60 % on T1 and at most 5 % on T3 (the scene identification's
 bounds). Writes OUT_PREFIX.json (every point, its reductions and whether it reproduces them),
-OUT_PREFIX.png / .pdf (the reductions against each swept key, the others at their middle value,
+OUT_PREFIX.png / .pdf (the reductions against each swept key, the others at their lowest value,
 the paper's numbers as dashed lines) and OUT_PREFIX.md (a paragraph for the report).
 """
 import csv
@@ -82,9 +82,11 @@ def main(argv):
         json.dump({"swept": swept, "bounds": {t: list(b) for t, b in BOUNDS.items()}, "points": table}, f, indent=1,
                   default=lambda x: None)
 
-    # One column per swept key, the other keys at their middle value; rows: H and speed reductions.
+    # One column per swept key; rows: the H and the joint-speed reductions.
     values = {k: sorted({p[i] for p in points}, key=float) for i, k in enumerate(swept)}
-    middle = {k: v[len(v) // 2] for k, v in values.items()}
+    # The other keys at their lowest swept value: scripts/sensitivity.sh starts each at the
+    # default person's, so each panel moves one key away from the default person.
+    base = {k: v[0] for k, v in values.items()}
     fig, axes = plt.subplots(2, len(swept), figsize=(4.6 * len(swept), 7), squeeze=False)
     colours = {"T1": "#4c72b0", "T2": "#dd8452", "T3": "#55a868"}
     for j, k in enumerate(swept):
@@ -94,14 +96,16 @@ def main(argv):
             for t in ("T1", "T2", "T3"):
                 xs, ys = [], []
                 for v in values[k]:
-                    p = tuple(v if kk == k else middle[kk] for kk in swept)
+                    p = tuple(v if kk == k else base[kk] for kk in swept)
                     e = red.get((t, p))
                     if e and e[q] is not None:
                         xs.append(float(v))
                         ys.append(e[q])
                 ax.plot(xs, ys, "o-", color=colours[t], label=t)
                 ax.axhline(paper[t][pk], color=colours[t], linestyle="--", linewidth=1)
-            ax.set_xlabel(k.replace("haptic.human.", "") + ("" if len(swept) == 1 else "\n(others at their middle value)"))
+            ax.set_xticks([float(v) for v in values[k]])
+            ax.set_xticklabels(values[k])
+            ax.set_xlabel(k.replace("haptic.human.", "") + ("" if len(swept) == 1 else "\n(others at their lowest value)"))
             ax.set_ylabel(label)
             ax.legend(fontsize=8, title="dashed: the paper", title_fontsize=7)
     fig.suptitle("Which virtual person reproduces the paper? Reductions guided against unguided")
