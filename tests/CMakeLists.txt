@@ -73,6 +73,9 @@ set_tests_properties(Keys.DocsKeysMdIsTheProgramsOutput PROPERTIES LABELS cli)
 add_test(NAME PlotBatch.GroupStatisticsAgreeWithTheBatchSummaries
          COMMAND bash ${TOV_SOURCE_DIR}/tests/check_plot_batch.sh $<TARGET_FILE:tovsim> ${TOV_SOURCE_DIR})
 set_tests_properties(PlotBatch.GroupStatisticsAgreeWithTheBatchSummaries PROPERTIES LABELS cli)
+add_test(NAME PlotSensitivity.ReductionsAndTheReproducingPointsOfAKnownTable
+         COMMAND /usr/bin/python3 ${TOV_SOURCE_DIR}/tests/check_plot_sensitivity.py ${TOV_SOURCE_DIR})
+set_tests_properties(PlotSensitivity.ReductionsAndTheReproducingPointsOfAKnownTable PROPERTIES LABELS cli)
 set_tests_properties(format.clang_format PROPERTIES LABELS lint)
 
 # `tovsim live` over UDP with the reference client (scripts/live_client.py), headless.
