@@ -76,6 +76,9 @@ set_tests_properties(PlotBatch.GroupStatisticsAgreeWithTheBatchSummaries PROPERT
 add_test(NAME PlotSensitivity.ReductionsAndTheReproducingPointsOfAKnownTable
          COMMAND /usr/bin/python3 ${TOV_SOURCE_DIR}/tests/check_plot_sensitivity.py ${TOV_SOURCE_DIR})
 set_tests_properties(PlotSensitivity.ReductionsAndTheReproducingPointsOfAKnownTable PROPERTIES LABELS cli)
+add_test(NAME Readme.EveryTovsimCommandShownRunsAsShown
+         COMMAND /usr/bin/python3 ${TOV_SOURCE_DIR}/tests/check_readme_commands.py ${TOV_SOURCE_DIR} $<TARGET_FILE:tovsim>)
+set_tests_properties(Readme.EveryTovsimCommandShownRunsAsShown PROPERTIES LABELS cli)
 set_tests_properties(format.clang_format PROPERTIES LABELS lint)
 
 # `tovsim live` over UDP with the reference client (scripts/live_client.py), headless.
