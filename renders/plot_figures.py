@@ -494,7 +494,10 @@ def differences(s, cis):
         f"joint speed {share('T2', 'speed')}: the optimum tilts the approach by {tilt:.0f} deg from vertical, "
         "while the cue's torque (cue_gains.rotation) moves the noise-modelled person's hand by a few degrees "
         "only; the translational cue takes the grasp to the 5 cm centre-offset limit instead (Fig. 6). "
-        "The paper's people went further than the virtual ones do.",
+        "How readily the person yields is not what holds T2 back: the sensitivity study "
+        "(scripts/sensitivity.sh, in the README) makes the person yield up to four times as fast to the torque, "
+        "and T2's reduction barely moves while T3's grows away from the paper's none. The paper's people chose "
+        "grasps that this model's admissible set, or this scene, does not offer.",
         f"- *T3* (paper {paper_numbers(theirs['T3'])}): H falls by {share('T3', 'H')}. The paper's 'no significant "
         f"effect' came from {spelled(theirs['T3']['trials'])} trials per condition; with 100 paired virtual people a "
         "reduction of this size is highly significant. The "
