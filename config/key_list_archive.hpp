@@ -69,12 +69,12 @@ class KeyListArchive {
   }
   template <typename T, std::size_t N>
   void Visit(const char* key, T& value, const Named<T> (&names)[N], const KeySpec& spec = {}) {
-    add(key, "one of " + choices(names), spec, nameOf(names, value));
+    add(key, "one of " + choices(names), spec, nameIn(names, value));
   }
   template <typename T, std::size_t N>
   void Visit(const char* key, std::vector<T>& value, const Named<T> (&names)[N], const KeySpec& spec = {}) {
     std::string d = "[";
-    for (const T& v : value) d += (d.size() > 1 ? ", " : "") + nameOf(names, v);
+    for (const T& v : value) d += std::string(d.size() > 1 ? ", " : "") + nameIn(names, v);
     add(key, "list of " + choices(names), spec, d + "]");
   }
   /// A struct: its keys under `key.`; with spec.file() the key itself names a file of them.
@@ -109,12 +109,6 @@ class KeyListArchive {
     std::string s;
     for (const Named<T>& n : names) s += (s.empty() ? "" : " | ") + std::string(n.name);
     return s;
-  }
-  template <typename T, std::size_t N>
-  static std::string nameOf(const Named<T> (&names)[N], const T& v) {
-    for (const Named<T>& n : names)
-      if (n.value == v) return n.name;
-    return "?";
   }
   void add(const char* key, std::string type, const KeySpec& spec, std::string default_value) {
     const bool bounded = !std::isinf(spec.lo) || !std::isinf(spec.hi);

@@ -160,19 +160,33 @@ TEST(HumanOperator, TheSeedDeterminesEverything) {
   EXPECT_NE(a, c);
 }
 
+/// A quiet person who yields, perceiving forces above `force_threshold`, on the ideal loop with
+/// unit coupling from its intended grasp, and a constant cue of `force` N along +x.
+struct YieldingPerson {
+  static HumanParams params(double force_threshold) {
+    HumanParams p = quietHuman();
+    p.noise.force_threshold = force_threshold;
+    p.yield.enabled = true;
+    return p;
+  }
+  YieldingPerson(double force_threshold, double force)
+      : p(params(force_threshold)), op(p, intuitive(), boxProblem(), Coupling{}, kDt, 1) {
+    loop.coupling = Coupling{};
+    loop.T_og = op.initialTarget();
+    cue.wrench << force, 0, 0, 0, 0, 0;
+  }
+  HumanParams p;
+  IdealLoop loop;
+  HumanOperator op;
+  Cue cue;
+};
+
 TEST(HumanOperator, YieldsToAPerceivedCueAndIgnoresOneBelowThreshold) {
   // A constant cue along +x after the reach moves the intended grasp along +x when it is above
   // the force threshold (and the target stays admissible), and not at all below it.
   for (const double force : {0.2, 1.0}) {
-    HumanParams p = quietHuman();
-    p.noise.force_threshold = 0.3;
-    p.yield.enabled = true;
-    IdealLoop loop;
-    loop.coupling = Coupling{};
-    HumanOperator op(p, intuitive(), boxProblem(), loop.coupling, kDt, 1);
-    loop.T_og = op.initialTarget();
-    Cue cue;
-    cue.wrench << force, 0, 0, 0, 0, 0;
+    YieldingPerson y(0.3, force);
+    auto& [p, loop, op, cue] = y;
     for (int k = 0; k < 2000; ++k) loop.step(op, &cue);
     const double moved = op.state().T_og_target.translation().x() - op.initialTarget().translation().x();
     EXPECT_TRUE(checkGrasp(boxProblem(), op.state().T_og_target).admissible());
@@ -188,15 +202,8 @@ TEST(HumanOperator, ReaimsEveryPhysicsStepByTheYieldOfItsTicks) {
   // each exactly four ticks of the 2 cm/s yield, so it lags the per-tick integral by less than one
   // period. Pushed on into the aim limit (4.5 cm: 5 cm from the centre less the 5 mm tolerance),
   // it stays pinned there, counts as still, and the person closes.
-  HumanParams p = quietHuman();
-  p.noise.force_threshold = 0.0;
-  p.yield.enabled = true;
-  IdealLoop loop;
-  loop.coupling = Coupling{};
-  HumanOperator op(p, intuitive(), boxProblem(), loop.coupling, kDt, 1);
-  loop.T_og = op.initialTarget();
-  Cue cue;
-  cue.wrench << 1.0, 0, 0, 0, 0, 0;
+  YieldingPerson y(0.0, 1.0);
+  auto& [p, loop, op, cue] = y;
   const double x0 = op.initialTarget().translation().x(), step = p.yield.rate_translation * 1.0 * 0.004;
   int yield_ticks = 0, reaims = 0;
   double last = 0.0;
