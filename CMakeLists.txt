@@ -5,6 +5,10 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code throughout: the Python module links the static layers into a shared
+# library. -fno-semantic-interposition keeps the inlining within a library that -fPIE allows.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 option(TOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOV_BUILD_BENCHMARKS "Build the tovsim_bench target" ON)
@@ -95,6 +99,7 @@ add_library(tov_config STATIC
   config/scenario.cpp
   config/key_list_archive.cpp
   config/tov_setup.cpp
+  config/grasp_evaluator.cpp
   config/execution_setup.cpp
 )
 target_link_libraries(tov_config PUBLIC tov_sim yaml-cpp)
@@ -129,6 +134,7 @@ add_library(tov_study STATIC
   study/haptic_study.cpp
   study/batch_folder.cpp
   study/grasp_search.cpp
+  study/optimize_report.cpp
   study/placement_sweep.cpp
   study/key_sweep.cpp
   study/collect.cpp
@@ -186,6 +192,40 @@ add_executable(tovsim
 )
 target_link_libraries(tovsim PRIVATE tov_live CLI11::CLI11)
 target_compile_definitions(tovsim PRIVATE TOV_VERSION="${PROJECT_VERSION}")
+
+# ---- python: the module `tovsim` (pybind11): the package python/tovsim and its C++ part _tovsim,
+# put together in <build>/python/tovsim. Built for Debian's python3 unless Python3_EXECUTABLE says
+# another. ----
+option(TOV_PYTHON "Build the Python module (pybind11-dev, python3-dev)" ON)
+if(TOV_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
+  set(TOV_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/tovsim)
+  pybind11_add_module(_tovsim NO_EXTRAS
+    python/module.cpp
+    python/py_scenario.cpp
+    python/bind_scenario.cpp
+    python/bind_trial.cpp
+    python/bind_study.cpp
+  )
+  target_include_directories(_tovsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(_tovsim PRIVATE tov_study)
+  set_target_properties(_tovsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TOV_PYTHON_PACKAGE_DIR}
+                                           CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  file(GLOB TOV_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/tovsim/*.py)
+  foreach(f ${TOV_PYTHON_SOURCES})
+    get_filename_component(name ${f} NAME)
+    configure_file(${f} ${TOV_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
+  endforeach()
+  set(TOV_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+      CACHE STRING "where cmake --install puts the Python package, under the prefix")
+  install(TARGETS _tovsim LIBRARY DESTINATION ${TOV_PYTHON_INSTALL_DIR}/tovsim)
+  install(FILES ${TOV_PYTHON_SOURCES} DESTINATION ${TOV_PYTHON_INSTALL_DIR}/tovsim)
+endif()
 
 # ---- install: the program under <prefix>/bin, its data under <prefix>/share/tovsim ----
 # (study/data_folder.hpp finds the data beside the installed program; scenarios name the models

@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "app/command.hpp"
-#include "config/execution_setup.hpp"
-#include "config/tov_setup.hpp"
+#include "config/grasp_evaluator.hpp"
 #include "study/tov_report.hpp"
 
 namespace tov {
@@ -23,28 +22,15 @@ struct EvalArgs {
 
 int runEval(const EvalArgs& args) {
   return guardedCommand([&] {
-    const TovSetup setup = makeTovSetup(loadScenario(args.scenario, args.sets));
-    const Pose T_og = graspOption(args.grasp, setup.scenario);
-    TovData data(setup.chain, setup.model);
-    evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q);
-    // The scenario's other costs, along a feasible path; the scene (where there is one) gives the
-    // carried object.
-    const Scenario& sc = setup.scenario;
-    const MjModelPtr scene = sc.execution.present ? loadModel(sc.execution.scene) : nullptr;
-    const std::unique_ptr<ObjectPath> path = makeObjectPath(sc);
-    const std::vector<OwnedCost> costs =
-        makeGraspCosts(sc.costs, graspCostContext(setup, *path, setup.model, scene.get(), sc.effort), sc.file);
-    std::vector<std::unique_ptr<GraspCostData>> cost_data;
-    std::vector<EvaluatedCost> evaluated;
-    for (const OwnedCost& c : costs) {
-      cost_data.push_back(c.cost->makeData());
-      if (data.feasible) c.cost->evaluate(*cost_data.back(), T_og, setup.seed_q, CostOrder::kGradient);
-      evaluated.push_back({c.kind, cost_data.back().get()});
-    }
+    const GraspEvaluator evaluator(loadScenario(args.scenario, args.sets));
+    const Pose T_og = graspOption(args.grasp, evaluator.scenario());
+    GraspEvaluation e = evaluator.makeData();
+    evaluator.evaluate(e, T_og);
+    const std::vector<EvaluatedCost> costs = evaluatedCosts(evaluator, e);
     if (args.json)
-      std::cout << evalJson(setup, data, T_og, evaluated).dump(2) << "\n";
+      std::cout << evalJson(evaluator.setup(), e.tov, T_og, costs).dump(2) << "\n";
     else
-      std::cout << evalText(setup, data, T_og, evaluated);
+      std::cout << evalText(evaluator.setup(), e.tov, T_og, costs);
     return kExitOk;
   });
 }

@@ -91,13 +91,15 @@ GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex) {
   return makeGraspAdmissibility(size, ex.path->sample(0.0).T_ro, h.table_z, h.gripper, h.admissibility);
 }
 
-HapticTrialSetup hapticTrialSetup(const ExecutionSetup& ex) {
+HapticTrialSetup hapticTrialSetup(const ExecutionSetup& ex) { return hapticTrialSetup(ex, ex.scenario().haptic); }
+
+HapticTrialSetup hapticTrialSetup(const ExecutionSetup& ex, const HapticScenario& haptic) {
   const Scenario& sc = ex.scenario();
   return {ex.scene,
           *ex.path,
           ex.tov.model,
           ex.tov.seed_q,
-          sc.haptic,
+          haptic,
           sc.execution.config,
           sc.execution.controller,
           makeAdmissibility(ex),

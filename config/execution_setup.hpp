@@ -56,5 +56,7 @@ GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex);
 
 /// The inputs of a haptic trial of the scenario (references into `ex`).
 HapticTrialSetup hapticTrialSetup(const ExecutionSetup& ex);
+/// The same with another haptic section (`haptic` outlives the setup).
+HapticTrialSetup hapticTrialSetup(const ExecutionSetup& ex, const HapticScenario& haptic);
 
 }  // namespace tov

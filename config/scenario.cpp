@@ -65,8 +65,14 @@ Pose7 parsePose(const std::string& text, const std::string& what) {
       throw ConfigError(what + ": '" + token + "' is not a number");
     }
   }
+  return checkedPose(v, what);
+}
+
+Pose7 checkedPose(const std::vector<double>& v, const std::string& what) {
   if (v.size() != 7)
     throw ConfigError(what + ": expected 7 numbers \"x y z qw qx qy qz\", got " + std::to_string(v.size()));
+  for (double x : v)
+    if (!std::isfinite(x)) throw ConfigError(what + ": not finite");
   const double norm = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
   if (std::abs(norm - 1.0) > 1e-6) {
     std::ostringstream msg;

@@ -184,6 +184,9 @@ std::unique_ptr<ObjectPath> makeObjectPath(const Scenario& scenario);
 
 /// Parses "x y z qw qx qy qz" (spaces or commas). Throws ConfigError naming `what`.
 Pose7 parsePose(const std::string& text, const std::string& what);
+/// The pose of 7 numbers x y z qw qx qy qz (m): finite, its quaternion of unit norm to 1e-6.
+/// Throws ConfigError naming `what`.
+Pose7 checkedPose(const std::vector<double>& v, const std::string& what);
 
 /// The grasp T_og of a command: `--grasp` text if given (parsePose), else the scenario's grasp.
 Pose graspOption(const std::optional<std::string>& text, const Scenario& scenario);

@@ -15,6 +15,7 @@ packages=(
   clang libclang-rt-14-dev                       # libFuzzer harnesses (scripts/fuzz.sh)
   clang-format                                   # the format check (scripts/check_format.sh)
   python3 python3-matplotlib python3-numpy python3-scipy  # figures and the study statistics
+  python3-dev pybind11-dev python3-pytest python3-pandas  # the Python module, its tests and DataFrames
   libglfw3-dev libx11-dev libspnav-dev           # tovsim live: the window, the SpaceMouse (spacenavd)
   xvfb xauth x11-apps imagemagick xdotool        # the live window headless (xvfb-run), screenshot, keys
 )

@@ -61,22 +61,6 @@ HapticTrialResult failedTrial(CueCondition condition, const std::string& what) {
   return r;
 }
 
-namespace {
-
-/// The batch's close: the virtual operator's own, once it has settled.
-class OperatorCloses final : public TrialHooks {
- public:
-  explicit OperatorCloses(const Operator& op) : op_(op) {}
-  void afterStep(HapticTrial& trial) override {
-    if (trial.phase() == HapticPhase::kApproach && op_.state().wants_to_close) trial.press(TrialButton::kClose);
-  }
-
- private:
-  const Operator& op_;
-};
-
-}  // namespace
-
 HapticTrialResult runHapticTrial(const HapticTrialSetup& ex, mjData* d, const TovModel& cue_model, Operator& op,
                                  CueCondition condition, const HapticObserver& observer, TrialProfile* profile) {
   HapticTrialOptions options;

@@ -2,8 +2,14 @@
 // live/ maps its devices' button bits (live/live_protocol.hpp) onto these.
 #pragma once
 
+#include "core/enum_names.hpp"
+
 namespace tov {
 
 enum class TrialButton { kClose, kExecute, kReset, kQuit };
+inline constexpr Named<TrialButton> kTrialButtonNames[] = {{TrialButton::kClose, "close"},
+                                                           {TrialButton::kExecute, "execute"},
+                                                           {TrialButton::kReset, "reset"},
+                                                           {TrialButton::kQuit, "quit"}};
 
 }  // namespace tov

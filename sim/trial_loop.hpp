@@ -5,6 +5,7 @@
 // buttons and the view as its hooks (live/live_session.cpp).
 #pragma once
 
+#include "operators/operator.hpp"
 #include "sim/haptic_trial_system.hpp"
 
 namespace tov {
@@ -32,6 +33,17 @@ class TrialHooks {
   virtual void beforeStep(HapticTrial& /*trial*/) {}
   /// After the step (e.g. the buttons, the session's time, the view).
   virtual void afterStep(HapticTrial& /*trial*/) {}
+};
+
+/// The batch's close: the operator's own, once it has settled (its state's wants_to_close), in the
+/// approach.
+class OperatorCloses : public TrialHooks {
+ public:
+  explicit OperatorCloses(const Operator& op) : op_(op) {}
+  void afterStep(HapticTrial& trial) override;
+
+ private:
+  const Operator& op_;
 };
 
 /// Steps `trial` on `clock` until it is done.

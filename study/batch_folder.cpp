@@ -171,6 +171,24 @@ std::optional<TrialRecord> BatchFolder::finished(const HapticJob& job) const {
   }
 }
 
+std::vector<TrialRecord> BatchFolder::records() const {
+  std::vector<TrialRecord> out;
+  const fs::path jobs = fs::path(dir_) / kJobsFolder;
+  if (!fs::is_directory(jobs)) return out;
+  for (const auto& e : fs::directory_iterator(jobs)) {
+    if (e.path().extension() != ".json") continue;
+    try {
+      out.push_back(recordFromJson(readJson(e.path())));
+    } catch (const std::exception&) {
+      // a damaged record (a full disk) is no trial, as in finished()
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const TrialRecord& a, const TrialRecord& b) {
+    return std::make_pair(a.trial, a.condition) < std::make_pair(b.trial, b.condition);
+  });
+  return out;
+}
+
 void BatchFolder::writeTrial(const TrialRecord& record, const HapticTrialResult& result, int joints,
                              bool traces) const {
   const fs::path out(dir_);

@@ -46,6 +46,8 @@ class BatchFolder {
   /// The record of `job`, if the folder holds a readable one (a damaged one, as a full disk may
   /// leave, is none: the trial is redone).
   std::optional<TrialRecord> finished(const HapticJob& job) const;
+  /// Every readable record of the folder, by trial and then condition (the order of CueCondition).
+  std::vector<TrialRecord> records() const;
   /// Writes a finished trial: with `traces`, its haptic trace and (if it has one) its execution
   /// trace (`joints`: the arm's, for the columns); then its record, last, so that a record means
   /// the trial's files are whole.

@@ -43,18 +43,18 @@ Pose7 intendedStart(const ExecutionSetup& ex, const HapticJob& job, std::uint64_
   return poseToArray(makePerson(operatorContext(ex, job, seed), false)->initialTarget());
 }
 
+HapticScenario jobHaptic(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed) {
+  HapticScenario h = ex.scenario().haptic;
+  if (h.start_at_intended) h.start_grasp = intendedStart(ex, job, seed);
+  return h;
+}
+
 HapticTrialResult runHapticJob(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, const HapticJob& job,
                                std::uint64_t seed, const HapticObserver& observer) {
   try {
     std::unique_ptr<Operator> op = makeOperator(ex, job, seed);
-    const HapticTrialSetup setup = hapticTrialSetup(ex);
-    if (!ex.scenario().haptic.start_at_intended)
-      return runHapticTrial(setup, d, cue_model, *op, job.condition, observer);
-    HapticScenario h = ex.scenario().haptic;
-    h.start_grasp = intendedStart(ex, job, seed);
-    return runHapticTrial({setup.scene, setup.path, setup.model, setup.seed_q, h, setup.execution, setup.controller,
-                           setup.admissibility, setup.costs, setup.cue_costs},
-                          d, cue_model, *op, job.condition, observer);
+    const HapticScenario h = jobHaptic(ex, job, seed);
+    return runHapticTrial(hapticTrialSetup(ex, h), d, cue_model, *op, job.condition, observer);
   } catch (const std::exception& e) {
     return failedTrial(job.condition, e.what());
   }

@@ -30,6 +30,10 @@ std::unique_ptr<Operator> makeOperator(const ExecutionSetup& ex, const HapticJob
 /// of a scenario with haptic.start_at_intended.
 Pose7 intendedStart(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed);
 
+/// The scenario's haptic section for `job`: with haptic.start_at_intended, starting at its
+/// intendedStart.
+HapticScenario jobHaptic(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed);
+
 /// One job with its own operator; a trial that throws, or whose operator or start cannot be made,
 /// becomes failedTrial (sim/haptic_trial.hpp; the batch goes on).
 HapticTrialResult runHapticJob(const ExecutionSetup& ex, mjData* d, const TovModel& cue_model, const HapticJob& job,

@@ -25,7 +25,9 @@ json vectorJson(const Vector& v) {
   return out;
 }
 
-std::string reasonText(const TovSetup& setup, const TovData& d) {
+}  // namespace
+
+std::string feasibilityText(const TovSetup& setup, const TovData& d) {
   if (d.feasible) return "feasible";
   std::ostringstream out;
   out << infeasibilityName(d.reason) << " at s = " << d.failed_s;
@@ -37,7 +39,12 @@ std::string reasonText(const TovSetup& setup, const TovData& d) {
   return out.str();
 }
 
-}  // namespace
+std::vector<EvaluatedCost> evaluatedCosts(const GraspEvaluator& evaluator, const GraspEvaluation& e) {
+  std::vector<EvaluatedCost> out;
+  for (std::size_t k = 0; k < evaluator.costs().size(); ++k)
+    out.push_back({evaluator.costs()[k].kind, e.costs[k].get()});
+  return out;
+}
 
 bool nearSingularity(const TovModel& model, const TovData& data) {
   return data.min_singular_sample >= 0 && data.min_singular_value < model.options.near_singular_threshold;
@@ -50,7 +57,7 @@ json evalJson(const TovSetup& setup, const TovData& d, const Pose& T_og, const s
   out["grasp"] = poseJson(T_og);
   out["feasible"] = d.feasible;
   out["reason"] = infeasibilityName(d.reason);
-  out["reason_detail"] = reasonText(setup, d);
+  out["reason_detail"] = feasibilityText(setup, d);
   out["failed_s"] = d.feasible ? json(nullptr) : json(d.failed_s);
   out["H"] = d.feasible ? finiteOrNull(d.H) : json(nullptr);
   out["grad"] = d.feasible && model.options.gradient != GradientMethod::kNone ? vectorJson(d.grad) : json(nullptr);
@@ -114,7 +121,7 @@ std::string evalText(const TovSetup& setup, const TovData& d, const Pose& T_og,
   for (int i = 0; i < 7; ++i) out << (i ? " " : "") << g[i];
   out << "]\n";
   if (!d.feasible) {
-    out << "  infeasible: " << reasonText(setup, d) << "\n";
+    out << "  infeasible: " << feasibilityText(setup, d) << "\n";
   } else {
     out << "  H = " << d.H << "  (TOV over " << model.s.size() << " samples, "
         << quadratureName(model.options.quadrature) << ")\n";

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/grasp_evaluator.hpp"
 #include "config/tov_setup.hpp"
 #include "core/grasp_cost.hpp"
 #include "core/tov.hpp"
@@ -22,6 +23,13 @@ struct EvaluatedCost {
   GraspCostKind kind;
   const GraspCostData* data;
 };
+
+/// "feasible", or why not: the reason, where along the path, and for a joint limit the joint and
+/// its value (eval's reason_detail).
+std::string feasibilityText(const TovSetup& setup, const TovData& data);
+
+/// The costs of an evaluation, for the reports (pointers into `e`).
+std::vector<EvaluatedCost> evaluatedCosts(const GraspEvaluator& evaluator, const GraspEvaluation& e);
 
 /// The `tovsim eval --json` document. Infeasible evaluations have H, grad, mean_radius and
 /// joint_velocity_integral null, `reason` and `failed_s` set, and samples up to the failing one.
