@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,10 @@ struct ChainData {
   VecQ trig_base_angle;
   VecQ trig_base_cos;
   VecQ trig_base_sin;
+  /// Drops the base: the next FK computes every sin and cos anew. The base changes results only
+  /// at rounding, but that makes them depend on the data's history; an evaluation that starts
+  /// from it depends on its inputs alone.
+  void forgetTrigBase() { trig_base_angle.setConstant(std::numeric_limits<double>::quiet_NaN()); }
 
   /// Per joint, whether R_prev_body is a signed permutation (as DH twists of +-90 and 180 deg
   /// are), and which: column c of R * R_prev_body is then sign[c] * R.col(perm[c]).

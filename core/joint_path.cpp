@@ -187,7 +187,10 @@ void beginJointPath(const JointPathModel& model, JointPathData& data, const VecQ
   const int n = static_cast<int>(model.s.size());
   data.warm = seeding == Seeding::kWarm && data.resolution == JointResolution::kSquare && data.prev_feasible &&
               data.prev_evaluated == n;
-  if (data.warm) std::swap(data.q, data.q_prev);
+  if (data.warm)
+    std::swap(data.q, data.q_prev);
+  else
+    data.chain.forgetTrigBase();  // from the seed: the same bits however the data was used before
   data.feasible = true;
   data.reason = Infeasibility::kNone;
   data.failed_sample = -1;

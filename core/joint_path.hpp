@@ -165,7 +165,9 @@ struct JointPathData {
 };
 
 /// The first stage of following a path: no failure and no counts yet, the IK start of sample 0 at
-/// q_seed, and (Seeding::kWarm, square resolution, previous path complete) q_prev and q swapped.
+/// q_seed, and (Seeding::kWarm, square resolution, previous path complete) q_prev and q swapped;
+/// otherwise the chain data's trig base forgotten, so that a path from the seed is the same bits
+/// whatever the data computed before.
 void beginJointPath(const JointPathModel& model, JointPathData& data, const VecQ& q_seed, Seeding seeding);
 
 /// Tracks sample i (after sample i-1, whose dq_ds the caller set): its IK start (the predictor or

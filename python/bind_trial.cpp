@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "core/object_path.hpp"
 #include "python/module.hpp"
@@ -125,6 +126,12 @@ class PyTrial {
     rethrow();
   }
 
+  void begin() {
+    if (trial_->phase() != HapticPhase::kWaiting)
+      throw py::value_error("begin: the trial is " + phase() + ", not waiting");
+    trial_->begin();
+    rethrow();
+  }
   void step(long ticks) {
     for (long k = 0; k < ticks && !trial_->done(); ++k) {
       trial_->step();
@@ -156,7 +163,8 @@ class PyTrial {
   py::object result() const { return fromJson(recordJson(record())); }
 
   /// Writes the finished trial into `dir`: a batch folder whose batch.json says what ran it.
-  void save(const std::string& dir) const {
+  void save(const std::filesystem::path& path) const {
+    const std::string dir = path.string();
     if (!trial_->done()) throw py::value_error("the trial is not done: run() it first");
     const BatchFolder folder(dir);
     folder.create();
@@ -215,6 +223,7 @@ master frame), cue_wrench (the cue felt: N, N m, master frame), grasp (the gripp
 T_og, object frame), R_mo (the object frame in the master frame, 3 x 3); it returns the hand's
 wrench on the handle (N, N m, master frame, shape (6,)), or (wrench, buttons) with buttons a
 name or a list of names of close, execute, reset, quit. Made by Scenario.trial.)")
+      .def("begin", &PyTrial::begin, "Begins the approach from waiting (after a reset).")
       .def("step", &PyTrial::step, py::arg("ticks") = 1, "Steps the trial `ticks` haptic ticks (fewer if it ends).")
       .def("run", &PyTrial::run, "Steps the trial until it is done.")
       .def("press", &PyTrial::press, py::arg("button"),

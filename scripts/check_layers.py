@@ -7,6 +7,7 @@ The layers, lowest first (README "Architecture"); a file may include its own lay
 layers listed as below it, nothing else:
 
     core -> operators -> sim -> config, renders (siblings) -> study -> live -> app
+                                                                  study -> python (the module)
 """
 import re
 import sys
@@ -21,6 +22,7 @@ BELOW = {
     "study": {"core", "operators", "sim", "config", "renders"},
     "live": {"core", "operators", "sim", "config", "renders", "study"},
     "app": {"core", "operators", "sim", "config", "renders", "study", "live"},
+    "python": {"core", "operators", "sim", "config", "renders", "study"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 

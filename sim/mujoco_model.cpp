@@ -3,6 +3,7 @@
 #include <array>
 #include <cstring>
 #include <filesystem>
+#include <string>
 
 namespace tov {
 
@@ -20,6 +21,19 @@ void hookMujocoErrors() {
   (void)hooked;
 }
 
+/// MuJoCo's parser message on one line: its line breaks become "; ", trailing ones dropped.
+std::string oneLine(const char* message) {
+  std::string out;
+  for (const char* c = message; *c; ++c) {
+    if (*c != '\n') {
+      out += *c;
+    } else if (c[1] && c[1] != '\n') {
+      out += "; ";
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 MjModelPtr loadModel(const std::string& path) {
@@ -27,7 +41,7 @@ MjModelPtr loadModel(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw ModelError(path + ": model file not found");
   std::array<char, 1024> error{};
   MjModelPtr model(mj_loadXML(path.c_str(), nullptr, error.data(), error.size()));
-  if (!model) throw ModelError(path + ": " + error.data());
+  if (!model) throw ModelError(path + ": " + oneLine(error.data()));
   return model;
 }
 
@@ -44,7 +58,7 @@ MjModelPtr loadModelFromString(const std::string& xml) {
   std::array<char, 1024> error{};
   MjModelPtr model(mj_loadXML(name, vfs.get(), error.data(), error.size()));
   mj_deleteVFS(vfs.get());
-  if (!model) throw ModelError(std::string("inline model: ") + error.data());
+  if (!model) throw ModelError("inline model: " + oneLine(error.data()));
   return model;
 }
 

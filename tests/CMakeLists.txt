@@ -112,3 +112,13 @@ if(TOV_TSAN)
     FAIL_REGULAR_EXPRESSION "'llvmpipe-[0-9]+'"
     LABELS threads)
 endif()
+
+# The Python module (python/), by pytest (tests/python): a test per file, label python.
+if(TOV_PYTHON)
+  foreach(name evaluate errors optimize trial study examples)
+    add_test(NAME python.${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${TOV_SOURCE_DIR}/tests/python/test_${name}.py)
+    set_tests_properties(python.${name} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TOV_SOURCE_DIR=${TOV_SOURCE_DIR};TOVSIM_EXE=$<TARGET_FILE:tovsim>;MPLBACKEND=Agg")
+  endforeach()
+endif()

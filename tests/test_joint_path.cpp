@@ -142,6 +142,28 @@ TEST_F(JointPath, EverySampleReachesItsTargetAndResolvesItsTwist) {
   }
 }
 
+TEST_F(JointPath, APathFromTheSeedIsTheSameBitsWhateverTheDataComputedBefore) {
+  // The FK's trig base (core/chain.hpp) changes results at rounding; a path from the seed forgets
+  // it, so one workspace reused over many grasps gives each the numbers a fresh one does.
+  for (const Arm* arm : {&viper_, &panda_}) {
+    const JointPathOptions& options = arm == &viper_ ? viper_options_ : panda_options_;
+    const JointPathModel model = sampledModel(*arm->path, 101, options);
+    JointPathData used(arm->chain, model);
+    for (double dx : {0.004, -0.003, 0.002}) {
+      const Pose other = makePose(arm->T_og.translation() + Vec3(dx, 0.5 * dx, 0.0), arm->T_og.linear());
+      followJointPath(arm->chain, model, used, other, arm->seed);
+    }
+    JointPathData fresh(arm->chain, model);
+    ASSERT_TRUE(followJointPath(arm->chain, model, fresh, arm->T_og, arm->seed));
+    ASSERT_TRUE(followJointPath(arm->chain, model, used, arm->T_og, arm->seed));
+    for (int i = 0; i < 101; ++i) {
+      EXPECT_EQ(used.q[i], fresh.q[i]) << arm->chain.dof() << " joints, sample " << i;
+      EXPECT_EQ(used.dq_ds[i], fresh.dq_ds[i]) << arm->chain.dof() << " joints, sample " << i;
+    }
+    EXPECT_EQ(used.ik_iterations, fresh.ik_iterations);
+  }
+}
+
 TEST_F(JointPath, DqDsMatchesCentralDifferencesOfTheFollowedPath) {
   // The square path is the IK of each sample's pose: its central differences are second order in
   // ds. The redundant path is Euler's scheme with a projection: first order.

@@ -47,6 +47,18 @@ TEST_F(MujocoErrors, AnExhaustedStackThrowsAndTheDataCanBeResetAndReused) {
   EXPECT_LT(d2->qpos[2], 0.0);  // it fell
 }
 
+TEST(MujocoModelErrors, AParseErrorIsOneLine) {
+  // MuJoCo's XML parser reports over several lines; the command line prints one.
+  try {
+    loadModelFromString("<mujoco><worldbody><body></mujoco>");
+    FAIL() << "no ModelError";
+  } catch (const ModelError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_NE(what.find("XML_ERROR_MISMATCHED_ELEMENT"), std::string::npos) << what;
+  }
+}
+
 TEST_F(MujocoErrors, InABatchEachTrialFailsWithTheMessageAndTheBatchFinishes) {
   // The table-top scene with the smallest mjData stack it compiles with (the compiler's own
   // forward pass, at rest): a trial needs more (the gripper's contacts) and hits mju_error.

@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Optimise the grasp of the paper's path T2 and plot H along the way.
+
+A descent on H with its exact gradient (tovsim's evaluate), in the grasp's own coordinates
+x = (dt, dtheta): t_og += dt, R_og <- exp([dtheta]x) R_og (object frame), with a backtracking line
+search; beside it, tovsim's own admissible optimum (Scenario.optimize, as `tovsim optimize`).
+
+    PYTHONPATH=build/release/python python3 examples/optimize_grasp.py [--steps 40] [--out out/examples]
+"""
+import argparse
+import os
+from pathlib import Path
+
+import numpy as np
+
+import tovsim
+
+
+def perturbed(grasp, x):
+    """The grasp moved by x = (dt (m), dtheta (rad)), as tovsim's perturbGrasp."""
+    angle = np.linalg.norm(x[3:])
+    axis = x[3:] / angle if angle > 0 else np.zeros(3)
+    w1, v1 = np.cos(angle / 2), np.sin(angle / 2) * axis
+    w0, v0 = grasp[3], grasp[4:7]
+    q = np.r_[w1 * w0 - v1 @ v0, w1 * v0 + w0 * v1 + np.cross(v1, v0)]
+    return np.r_[grasp[:3] + x[:3], q / np.linalg.norm(q)]
+
+
+def descend(sc, grasp, steps):
+    """H at each step of a gradient descent from `grasp`; the last grasp."""
+    r = sc.evaluate(grasp)
+    history = [r["H"]]
+    step = 1e-3  # m per unit of gradient, to start
+    for _ in range(steps):
+        g = r["grad"]
+        while step > 1e-9:
+            trial = perturbed(grasp, -step * g)
+            t = sc.evaluate(trial)
+            if t["feasible"] and t["H"] < r["H"]:
+                grasp, r = trial, t
+                step *= 1.5
+                break
+            step *= 0.5
+        history.append(r["H"])
+    return np.array(history), grasp
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--steps", type=int, default=40)
+    p.add_argument("--out", default="out/examples")
+    a = p.parse_args()
+    scenario = Path(tovsim.data_folder()) / "scenarios" / "exp2_T2.yaml"
+    sc = tovsim.load(scenario)
+    history, grasp = descend(sc, sc.grasp, a.steps)
+    best = sc.optimize()
+    print("descent: H %.4f -> %.4f in %d steps; grasp %s" % (history[0], history[-1], a.steps, np.round(grasp, 4)))
+    print("tovsim optimize: H %.4f -> %.4f (admissible)" % (best["start"]["H"], best["optimum"]["H"]))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5, 3.2))
+    ax.plot(history, "o-", ms=3, label="gradient descent (evaluate)")
+    ax.axhline(best["optimum"]["H"], color="k", ls="--", lw=1, label="admissible optimum (optimize)")
+    ax.set_xlabel("step")
+    ax.set_ylabel("H (TOV over path T2)")
+    ax.set_title("Optimising the grasp of T2")
+    ax.legend()
+    fig.tight_layout()
+    os.makedirs(a.out, exist_ok=True)
+    fig.savefig(Path(a.out) / "optimize_grasp.png", dpi=120)
+    print("wrote", Path(a.out) / "optimize_grasp.png")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,37 @@
+"""Every example of examples/ runs, small, and says what it should."""
+import os
+import re
+import subprocess
+import sys
+
+from conftest import SOURCE
+
+
+def run_example(name, *args):
+    env = dict(os.environ, MPLBACKEND="Agg")
+    p = subprocess.run([sys.executable, str(SOURCE / "examples" / name), *args], capture_output=True, text=True,
+                       env=env)
+    assert p.returncode == 0, p.stderr
+    return p.stdout
+
+
+def test_optimize_grasp(tmp):
+    out = run_example("optimize_grasp.py", "--steps", "15", "--out", str(tmp))
+    start, end = map(float, re.search(r"descent: H ([\d.]+) -> ([\d.]+)", out).groups())
+    assert end < 0.9 * start, out
+    assert (tmp / "optimize_grasp.png").stat().st_size > 10000
+
+
+def test_sweep_cue_gain(tmp):
+    out = run_example("sweep_cue_gain.py", "--trials", "4", "--values", "0.1", "0.4", "--out", str(tmp))
+    assert len(re.findall(r"H reduction (-?[\d.]+) %", out)) == 2, out
+    assert (tmp / "sweep_cue_gain.png").stat().st_size > 10000
+
+
+def test_delayed_follower(tmp):
+    out = run_example("delayed_follower.py", "--delays", "0", "0.1", "--out", str(tmp))
+    lines = re.findall(r"H along the approach ([\d.]+) -> ([\d.]+)", out)
+    assert len(lines) == 2, out
+    for start, end in lines:
+        assert float(end) < float(start), out  # following the cue, even late, lowers H
+    assert (tmp / "delayed_follower.png").stat().st_size > 10000
