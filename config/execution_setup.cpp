@@ -84,11 +84,14 @@ EffortModel makeEffortModel(const TovSetup& tov) {
   return makeEffortModel(tov, scene.get());
 }
 
+GraspAdmissibility scenarioAdmissibility(const Scenario& scenario, const Pose& T_ro0) {
+  const HapticScenario& h = scenario.haptic;
+  const Vec3 size(scenario.object.size[0], scenario.object.size[1], scenario.object.size[2]);
+  return makeGraspAdmissibility(size, T_ro0, h.table_z, h.gripper, h.admissibility);
+}
+
 GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex) {
-  const Scenario& sc = ex.scenario();
-  const HapticScenario& h = sc.haptic;
-  const Vec3 size(sc.object.size[0], sc.object.size[1], sc.object.size[2]);
-  return makeGraspAdmissibility(size, ex.path->sample(0.0).T_ro, h.table_z, h.gripper, h.admissibility);
+  return scenarioAdmissibility(ex.scenario(), ex.path->sample(0.0).T_ro);
 }
 
 HapticTrialSetup hapticTrialSetup(const ExecutionSetup& ex) { return hapticTrialSetup(ex, ex.scenario().haptic); }

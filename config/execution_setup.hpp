@@ -51,6 +51,10 @@ GraspCostContext graspCostContext(const TovSetup& tov, const ObjectPath& path, c
 std::vector<OwnedCost> makeGraspCosts(const std::vector<GraspCostKind>& kinds, const GraspCostContext& context,
                                       const std::string& file);
 
+/// The admissibility problem of a scenario's object at its initial pose (its `haptic` gripper,
+/// limits and table height; the defaults without a haptic section).
+GraspAdmissibility scenarioAdmissibility(const Scenario& scenario, const Pose& T_ro0);
+
 /// The admissibility problem of the scenario's object on its table.
 GraspAdmissibility makeAdmissibility(const ExecutionSetup& ex);
 

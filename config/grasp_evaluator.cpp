@@ -8,7 +8,8 @@ GraspEvaluator::GraspEvaluator(const Scenario& scenario)
     : setup_(makeTovSetup(scenario)),
       model_without_sigma_(setup_.model),
       scene_(scenario.execution.present ? loadModel(scenario.execution.scene) : nullptr),
-      path_(makeObjectPath(scenario)) {
+      path_(makeObjectPath(scenario)),
+      admissibility_(scenarioAdmissibility(scenario, path_->sample(0.0).T_ro)) {
   model_without_sigma_.options.report_min_singular_value = false;
   costs_ = makeGraspCosts(scenario.costs, graspCostContext(setup_, *path_, setup_.model, scene_.get(), scenario.effort),
                           scenario.file);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "config/tov_setup.hpp"
+#include "core/grasp_admissibility.hpp"
 #include "core/grasp_cost.hpp"
 #include "core/object_path.hpp"
 #include "core/tov.hpp"
@@ -37,6 +38,8 @@ class GraspEvaluator {
   const TovSetup& setup() const { return setup_; }
   const Scenario& scenario() const { return setup_.scenario; }
   const ObjectPath& path() const { return *path_; }
+  /// The admissibility problem of the scenario's object at T_ro(0) (its gripper, limits, table).
+  const GraspAdmissibility& admissibility() const { return admissibility_; }
   /// The scenario's `costs`, built on its TOV model.
   const std::vector<OwnedCost>& costs() const { return costs_; }
 
@@ -55,6 +58,7 @@ class GraspEvaluator {
   TovModel model_without_sigma_;  // setup_.model without the exact sigma_min
   MjModelPtr scene_;              // read by the costs' context (the carried object); null without a scene
   std::unique_ptr<ObjectPath> path_;
+  GraspAdmissibility admissibility_;
   std::vector<OwnedCost> costs_;
 };
 

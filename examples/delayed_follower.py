@@ -3,10 +3,11 @@
 
 At each haptic tick the hand pushes the handle with the cue it felt `delay` seconds ago, scaled by
 `gain` (a person who yields to the cue late), against a viscous resistance of its own; once the
-handle has been still for half a second it closes the gripper. Run in experiment 1's scene (a poor
-start near the object, the cue guiding), for a few delays: H along each trial and at the close.
+handle has moved slower than 2 cm/s for half a second it closes the gripper. Run in experiment 1's
+scene (a poor start near the object, the cue guiding), for a few delays: H along each trial and at
+the close. A long delay shows as a bump: the hand pushes on where the cue has already eased.
 
-    PYTHONPATH=build/release/python python3 examples/delayed_follower.py [--delays 0 0.05 0.15] [--out out/examples]
+    PYTHONPATH=build/release/python python3 examples/delayed_follower.py [--delays 0 0.2 0.4] [--out out/examples]
 """
 import argparse
 import collections
@@ -22,7 +23,7 @@ import tovsim
 class DelayedFollower:
     """The operator: a callable of the trial's state returning the hand's wrench and buttons."""
 
-    def __init__(self, delay, gain=1.0, damping=(4.0, 0.02), still_speed=2e-3, still_time=0.5):
+    def __init__(self, delay, gain=1.0, damping=(4.0, 0.02), still_speed=0.02, still_time=0.5):
         self.delay, self.gain, self.damping = delay, gain, damping
         self.still_speed, self.still_time = still_speed, still_time
         self.felt = collections.deque()  # (t, cue wrench) of the last `delay` seconds
@@ -36,7 +37,7 @@ class DelayedFollower:
         late_cue = self.felt[0][1]
         v = state["master_twist"]
         wrench = self.gain * late_cue - np.r_[self.damping[0] * v[:3], self.damping[1] * v[3:]]
-        # Settled: the handle still (m/s) for still_time, after a first second of following.
+        # Settled: the handle slower than still_speed (m/s) for still_time, after a first second.
         if np.linalg.norm(v[:3]) > self.still_speed or t < 1.0:
             self.still_since = None
         elif self.still_since is None:
@@ -47,7 +48,7 @@ class DelayedFollower:
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--delays", type=float, nargs="+", default=[0.0, 0.05, 0.15])
+    p.add_argument("--delays", type=float, nargs="+", default=[0.0, 0.2, 0.4])
     p.add_argument("--out", default="out/examples")
     a = p.parse_args()
     scenario = Path(tovsim.data_folder()) / "scenarios" / "exp1_follow_cues.yaml"

@@ -177,6 +177,19 @@ py::object optimize(PyScenario& s, const std::optional<py::object>& grasp, bool 
   return fromJson(report.json);
 }
 
+py::dict check(const PyScenario& s, const py::object& grasp) {
+  const GraspCheck c = checkGrasp(s.evaluator().admissibility(), poseFromArray(graspArg(grasp, "grasp")));
+  py::dict out;
+  out["admissible"] = c.admissible();
+  out["fault"] = graspFaultName(c.fault);
+  out["table_height"] = c.table_height;
+  return out;
+}
+
+py::array_t<double> project(const PyScenario& s, const py::object& grasp) {
+  return poseArray(projectGrasp(s.evaluator().admissibility(), poseFromArray(graspArg(grasp, "grasp"))));
+}
+
 std::vector<std::string> jointNames(const PyScenario& s) {
   std::vector<std::string> names;
   for (const ChainJoint& j : s.evaluator().setup().chain.joints) names.push_back(j.name);
@@ -249,6 +262,13 @@ Returns a dict of arrays: H (N,), grad (N, 6), min_singular_value (N,), feasible
            R"(Trial `trial` of the scenario in `condition` (one of its haptic conditions: unguided, guided, ...),
 stepped one haptic tick at a time (a tovsim.Trial, begun). operator: None for the scenario's own, seeded
 as trial `trial` of a batch of seed `seed`; or a Python callable of the trial's state (see Trial).)")
+      .def("check", &check, py::arg("grasp"),
+           R"(Whether the grasp is admissible: the gripper's fingers close across a pair of the box's faces,
+within the scenario's limits, clear of the table (core/grasp_admissibility.hpp). Returns a dict:
+admissible, fault ("ok", or what is wrong), table_height (m, the lowest fingertip above the table).)")
+      .def("project", &project, py::arg("grasp"),
+           R"(A nearby admissible grasp (as the optimizer and the admissible cue project): x y z qw qx qy qz,
+shape (7,). An admissible grasp comes back unchanged.)")
       .def("optimize", &optimize, py::arg("grasp") = py::none(), py::arg("local") = false,
            R"(The admissible grasp of least H at the scenario's placement, as `tovsim optimize --json`
 gives it (a dict; "optimum" is None if no start reached a feasible admissible grasp).

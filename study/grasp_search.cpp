@@ -65,12 +65,6 @@ Scenario placeScenario(const Scenario& base, double x, double y, double yaw_deg,
   return s;
 }
 
-GraspAdmissibility scenarioAdmissibility(const Scenario& scenario, const Pose& T_ro0) {
-  const HapticScenario& h = scenario.haptic;
-  const Vec3 size(scenario.object.size[0], scenario.object.size[1], scenario.object.size[2]);
-  return makeGraspAdmissibility(size, T_ro0, h.table_z, h.gripper, h.admissibility);
-}
-
 PlacedProblem makePlacedProblem(const Chain& chain, const Scenario& base, const VecQ& base_seed,
                                 const Scenario& placed) {
   PlacedProblem p;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "config/execution_setup.hpp"
 #include "config/tov_setup.hpp"
 #include "core/grasp_optimizer.hpp"
 
@@ -18,10 +19,6 @@ TovOptions scoringOptions(const TovOptions& options);
 /// The scenario with its object placed at (x, y) on the table (m, world; height kept), turned by
 /// yaw_deg about world z, and the path's rotation multiplied by rotation_sign (+1 or -1).
 Scenario placeScenario(const Scenario& base, double x, double y, double yaw_deg, int rotation_sign);
-
-/// The admissibility problem of a scenario's object at its initial pose (its `haptic` gripper,
-/// limits and table height; the defaults without a haptic section).
-GraspAdmissibility scenarioAdmissibility(const Scenario& scenario, const Pose& T_ro0);
 
 /// One placement's grasp problem: the scored TOV model, the admissibility, and the arm holding
 /// the object with the scenario's (intuitive) grasp at s = 0.

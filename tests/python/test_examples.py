@@ -1,8 +1,11 @@
 """Every example of examples/ runs, small, and says what it should."""
+import json
 import os
 import re
 import subprocess
 import sys
+
+import pytest
 
 from conftest import SOURCE
 
@@ -24,7 +27,11 @@ def test_optimize_grasp(tmp):
 
 def test_sweep_cue_gain(tmp):
     out = run_example("sweep_cue_gain.py", "--trials", "4", "--values", "0.1", "0.4", "--out", str(tmp))
-    assert len(re.findall(r"H reduction (-?[\d.]+) %", out)) == 2, out
+    found = re.findall(r"= ([\d.]+): H reduction (-?[\d.]+) %", out)
+    assert [v for v, _ in found] == ["0.1", "0.4"], out
+    for v, reduction in found:  # the example's reduction from the table is the batch summary's
+        summary = json.loads((tmp / ("haptic.cue_gains.translation=" + v) / "summary.json").read_text())
+        assert float(reduction) == pytest.approx(summary["H_reduction_pct"], abs=0.051)
     assert (tmp / "sweep_cue_gain.png").stat().st_size > 10000
 
 
