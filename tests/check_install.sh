@@ -21,4 +21,16 @@ diff <(grep -v '"model":' installed.json) <(grep -v '"model":' built.json) ||
 grep -qF "\"model\": \"$data/models/viper_s850.xml\"" installed.json || { echo "the installed eval read another model"; exit 1; }
 "$exe" run "$data/scenarios/exp2_T3.yaml" --trials 1 --no-traces --threads 1 --out run 2> run.err || { cat run.err; exit 1; }
 [ -f run/trials.csv ] || { echo "no trials.csv"; exit 1; }
-echo "installed into $tmp/prefix: --version, eval (same as the build tree's) and a batch run from $PWD"
+# The Python module, installed beside the program: it imports from the installed package, finds
+# the installed data, and gives eval's H.
+py=/usr/bin/python3
+site="$tmp/prefix/lib/python$($py -c 'import sys; print("%d.%d" % sys.version_info[:2])')/dist-packages"
+[ -f "$site/tovsim/__init__.py" ] || { echo "the Python package is not installed under $site"; exit 1; }
+PYTHONPATH="$site" $py -c "
+import json, tovsim
+assert tovsim.__file__.startswith('$site'), tovsim.__file__
+assert tovsim.data_folder() == '$data', tovsim.data_folder()
+h = tovsim.load('$data/scenarios/exp2_T1.yaml').evaluate()['H']
+assert h == json.load(open('installed.json'))['H'], h
+" || { echo "the installed Python module failed"; exit 1; }
+echo "installed into $tmp/prefix: --version, eval (same as the build tree's), a batch run from $PWD, and the Python module"

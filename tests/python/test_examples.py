@@ -42,3 +42,16 @@ def test_delayed_follower(tmp):
     for start, end in lines:
         assert float(end) < float(start), out  # following the cue, even late, lowers H
     assert (tmp / "delayed_follower.png").stat().st_size > 10000
+
+
+def test_the_readmes_python_block_runs_as_shown(tmp):
+    """The README's ```python block, in a folder that holds the source's scenarios and models."""
+    text = (SOURCE / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    assert len(blocks) == 1
+    for name in ["scenarios", "models"]:
+        os.symlink(SOURCE / name, tmp / name)
+    p = subprocess.run([sys.executable, "-c", blocks[0] + "\nprint(len(frame), r['H'] > 0, many['H'].shape)"],
+                       capture_output=True, text=True, cwd=tmp)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.split() == ["21", "True", "(1000,)"], p.stdout
