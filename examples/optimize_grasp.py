@@ -18,16 +18,6 @@ import numpy as np
 import tovsim
 
 
-def perturbed(grasp, x):
-    """The grasp moved by x = (dt (m), dtheta (rad)), as tovsim's perturbGrasp."""
-    angle = np.linalg.norm(x[3:])
-    axis = x[3:] / angle if angle > 0 else np.zeros(3)
-    w1, v1 = np.cos(angle / 2), np.sin(angle / 2) * axis
-    w0, v0 = grasp[3], grasp[4:7]
-    q = np.r_[w1 * w0 - v1 @ v0, w1 * v0 + w0 * v1 + np.cross(v1, v0)]
-    return np.r_[grasp[:3] + x[:3], q / np.linalg.norm(q)]
-
-
 def descend(sc, grasp, steps):
     """H at each step of a projected gradient descent from `grasp`; the last grasp."""
     r = sc.evaluate(grasp)
@@ -36,7 +26,7 @@ def descend(sc, grasp, steps):
     for _ in range(steps):
         g = r["grad"]
         while step > 1e-9:
-            trial = sc.project(perturbed(grasp, -step * g))
+            trial = sc.project(tovsim.perturb_grasp(grasp, -step * g))
             t = sc.evaluate(trial)
             if t["feasible"] and t["H"] < r["H"]:
                 grasp, r = trial, t

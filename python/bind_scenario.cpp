@@ -198,7 +198,20 @@ std::vector<std::string> jointNames(const PyScenario& s) {
 
 }  // namespace
 
+py::array_t<double> perturb(const py::object& grasp, const py::object& x) {
+  const DoubleArray a = DoubleArray::ensure(x);
+  if (!a || a.ndim() != 1 || a.shape(0) != 6)
+    throw py::value_error("x: expected shape (6,) (dt m, dtheta rad; object frame)" +
+                          (a ? ", got shape " + shapeText(a) : std::string()));
+  const Vec6 v = Vec6::Map(a.data());
+  if (!v.allFinite()) throw py::value_error("x: not finite");
+  return poseArray(perturbGrasp(poseFromArray(graspArg(grasp, "grasp")), v));
+}
+
 void bindScenario(py::module_& m) {
+  m.def("perturb_grasp", &perturb, py::arg("grasp"), py::arg("x"),
+        R"(The grasp moved by x = (dt, dtheta), shape (6,), as the gradients are taken: t_og += dt (m),
+R_og <- exp([dtheta]x) R_og (rad; object frame). Returns x y z qw qx qy qz, shape (7,).)");
   py::class_<PyScenario, std::shared_ptr<PyScenario>>(m, "Scenario",
                                                       "A scenario file loaded by tovsim's strict loader (tovsim.load).")
       .def(py::init<std::string, std::vector<std::string>>(), py::arg("file"), py::arg("sets"))

@@ -33,10 +33,7 @@ import tovsim  # noqa: E402
 
 def turned(base, axis, angle, shift):
     axis = np.asarray(axis, float) / np.linalg.norm(axis)
-    w1, v1 = np.cos(angle / 2), np.sin(angle / 2) * axis
-    w0, v0 = base[3], np.asarray(base[4:7])
-    q = np.r_[w1 * w0 - v1 @ v0, w1 * v0 + w0 * v1 + np.cross(v1, v0)]
-    return np.r_[np.asarray(base[:3]) + shift, q / np.linalg.norm(q)]
+    return tovsim.perturb_grasp(base, np.r_[shift, angle * axis])
 
 
 def median_us(fn, n, repetitions):

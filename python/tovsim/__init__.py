@@ -20,11 +20,11 @@ import json
 import os
 from pathlib import Path
 
-from ._tovsim import ConfigError, Interrupted, ModelError, Scenario, Trial
+from ._tovsim import ConfigError, Interrupted, ModelError, Scenario, Trial, perturb_grasp
 from . import _tovsim
 
 __all__ = ["ConfigError", "ModelError", "Interrupted", "Scenario", "Trial", "load", "run", "read", "read_frame",
-           "data_folder"]
+           "data_folder", "perturb_grasp"]
 
 
 def _sets(overrides):

@@ -10,12 +10,9 @@ EXP2 = ["exp2_T1.yaml", "exp2_T2.yaml", "exp2_T3.yaml"]
 
 
 def turned(base, axis, angle, shift):
-    """`base` (x y z qw qx qy qz) moved by `shift` (m) and turned by `angle` (rad) about `axis`."""
+    """`base` moved by `shift` (m) and turned by `angle` (rad) about `axis` (object frame)."""
     axis = np.asarray(axis, float) / np.linalg.norm(axis)
-    w1, v1 = np.cos(angle / 2), np.sin(angle / 2) * axis
-    w0, v0 = base[3], np.asarray(base[4:7])
-    q = np.r_[w1 * w0 - v1 @ v0, w1 * v0 + w0 * v1 + np.cross(v1, v0)]
-    return np.r_[np.asarray(base[:3]) + shift, q / np.linalg.norm(q)]
+    return tovsim.perturb_grasp(base, np.r_[shift, angle * axis])
 
 
 def random_grasps(base, n, seed):
@@ -83,6 +80,23 @@ def test_warm_seeding_is_the_same_numbers_to_the_ik_tolerance_whatever_the_threa
     np.testing.assert_allclose(warm1["H"], cold["H"], rtol=1e-8)
     np.testing.assert_allclose(warm1["grad"], cold["grad"], rtol=1e-6, atol=1e-8 * np.abs(cold["grad"]).max())
     assert warm1["ik_iterations"].sum() < 0.8 * cold["ik_iterations"].sum()
+
+
+def test_perturb_grasp_is_the_gradients_coordinates():
+    """H along x against the gradient: a central difference in perturb_grasp's x is grad . x."""
+    sc = tovsim.load(scenario("exp2_T1.yaml"), overrides={"costs": []})
+    r = sc.evaluate()
+    for k in range(6):
+        x = np.zeros(6)
+        x[k] = 1e-6
+        fd = (sc.evaluate(tovsim.perturb_grasp(sc.grasp, x))["H"] -
+              sc.evaluate(tovsim.perturb_grasp(sc.grasp, -x))["H"]) / 2e-6
+        assert fd == pytest.approx(r["grad"][k], rel=1e-5, abs=1e-6 * np.abs(r["grad"]).max())
+    g = tovsim.perturb_grasp(sc.grasp, [0.01, 0, 0, 0, 0, np.pi / 2])
+    np.testing.assert_allclose(g[:3], sc.grasp[:3] + [0.01, 0, 0], atol=1e-15)
+    with pytest.raises(ValueError) as e:
+        tovsim.perturb_grasp(sc.grasp, [1, 2, 3])
+    assert "got shape (3,)" in str(e.value)
 
 
 def test_overrides_are_the_command_lines_set():
