@@ -67,6 +67,7 @@ enum class Seeding {
   /// path did not cover all samples, and for the redundant resolution (its path is fixed by the seed).
   kWarm,
 };
+inline constexpr Named<Seeding> kSeedingNames[] = {{Seeding::kContinuation, "continuation"}, {Seeding::kWarm, "warm"}};
 
 /// How a TCP twist becomes joint velocities (see the top of this file).
 enum class JointResolution {

@@ -18,15 +18,11 @@ namespace tov::python {
 
 namespace {
 
+using namespace pybind11::literals;
+
 /// evaluate_many's grasps per job: with warm seeding the first of each block starts from the seed,
 /// so the results do not depend on the thread count.
 constexpr py::ssize_t kBlock = 64;
-
-Seeding seedingArg(const std::string& name) {
-  if (name == "continuation") return Seeding::kContinuation;
-  if (name == "warm") return Seeding::kWarm;
-  throw py::value_error("seeding: '" + name + "' is not one of continuation, warm");
-}
 
 Pose graspOrDefault(const PyScenario& s, const std::optional<py::object>& grasp) {
   return poseFromArray(grasp ? graspArg(*grasp, "grasp") : s.scenario().grasp);
@@ -44,13 +40,13 @@ py::dict evaluationDict(const PyScenario& s, const GraspEvaluation& e, const Pos
   out["reason"] = infeasibilityName(d.reason);
   out["reason_detail"] = feasibilityText(ev.setup(), d);
   out["failed_s"] = d.feasible ? none : py::float_(d.failed_s);
-  out["H"] = d.feasible ? py::float_(d.H) : none;
+  out["H"] = d.feasible ? finiteOrNone(d.H) : none;
   out["grad"] =
       d.feasible && model.options.gradient != GradientMethod::kNone ? py::object(vectorArray(d.grad.data(), 6)) : none;
-  out["mean_radius"] = d.feasible ? py::float_(d.mean_radius) : none;
-  out["joint_velocity_integral"] = d.feasible ? py::float_(d.joint_velocity_integral) : none;
+  out["mean_radius"] = d.feasible ? finiteOrNone(d.mean_radius) : none;
+  out["joint_velocity_integral"] = d.feasible ? finiteOrNone(d.joint_velocity_integral) : none;
   const bool sigma = d.min_singular_sample >= 0;
-  out["min_singular_value"] = sigma ? py::float_(d.min_singular_value) : none;
+  out["min_singular_value"] = sigma ? finiteOrNone(d.min_singular_value) : none;
   out["min_singular_s"] = sigma ? py::float_(model.s[d.min_singular_sample]) : none;
   out["near_singularity"] = nearSingularity(model, d);
   out["ik_iterations"] = d.ik_iterations;
@@ -61,7 +57,7 @@ py::dict evaluationDict(const PyScenario& s, const GraspEvaluation& e, const Pos
   for (std::size_t k = 0; k < ev.costs().size(); ++k) {
     const GraspCostEntry& entry = graspCostEntry(ev.costs()[k].kind);
     const GraspCostData& c = *e.costs[k];
-    out[entry.name] = c.feasible ? py::float_(c.value) : none;
+    out[entry.name] = c.feasible ? finiteOrNone(c.value) : none;
     out[(std::string(entry.name) + "_grad").c_str()] = c.grad_valid ? py::object(vectorArray(c.grad.data(), 6)) : none;
   }
   return out;
@@ -95,7 +91,7 @@ std::vector<Pose> graspRows(const py::object& grasps) {
 py::dict evaluateMany(PyScenario& s, const py::object& grasps, int threads, const std::string& seeding_name,
                       bool min_singular_value) {
   if (threads < 0) throw py::value_error("threads: must be >= 0 (0: all cores), got " + std::to_string(threads));
-  const Seeding seeding = seedingArg(seeding_name);
+  const Seeding seeding = enumArg(kSeedingNames, seeding_name, "seeding");
   const std::vector<Pose> rows = graspRows(grasps);
   const GraspEvaluator& ev = s.evaluator();
   const py::ssize_t n = static_cast<py::ssize_t>(rows.size());
@@ -120,6 +116,8 @@ py::dict evaluateMany(PyScenario& s, const py::object& grasps, int threads, cons
     pcv.push_back(cost_value[k].mutable_data());
     pcg.push_back(cost_grad[k].mutable_data());
   }
+  const bool gradient = ev.setup().model.options.gradient != GradientMethod::kNone;
+  const auto orNan = [nan](bool exists, double x) { return exists && std::isfinite(x) ? x : nan; };
   const std::size_t blocks = static_cast<std::size_t>((n + kBlock - 1) / kBlock);
   {
     py::gil_scoped_release release;
@@ -135,15 +133,15 @@ py::dict evaluateMany(PyScenario& s, const py::object& grasps, int threads, cons
         pf[i] = d.feasible;
         reasons[i] = d.reason;
         pi[i] = d.ik_iterations;
-        pH[i] = d.feasible ? d.H : nan;
-        pr[i] = d.feasible ? d.mean_radius : nan;
-        pj[i] = d.feasible ? d.joint_velocity_integral : nan;
-        ps[i] = d.min_singular_sample >= 0 ? d.min_singular_value : nan;
-        for (int c = 0; c < 6; ++c) pg[6 * i + c] = d.feasible ? d.grad[c] : nan;
+        pH[i] = orNan(d.feasible, d.H);
+        pr[i] = orNan(d.feasible, d.mean_radius);
+        pj[i] = orNan(d.feasible, d.joint_velocity_integral);
+        ps[i] = orNan(d.min_singular_sample >= 0, d.min_singular_value);
+        for (int c = 0; c < 6; ++c) pg[6 * i + c] = orNan(d.feasible && gradient, d.grad[c]);
         for (std::size_t k = 0; k < costs; ++k) {
           const GraspCostData& cd = *e.costs[k];
-          pcv[k][i] = cd.feasible ? cd.value : nan;
-          for (int c = 0; c < 6; ++c) pcg[k][6 * i + c] = cd.grad_valid ? cd.grad[c] : nan;
+          pcv[k][i] = orNan(cd.feasible, cd.value);
+          for (int c = 0; c < 6; ++c) pcg[k][6 * i + c] = orNan(cd.grad_valid, cd.grad[c]);
         }
       }
     });
@@ -155,7 +153,7 @@ py::dict evaluateMany(PyScenario& s, const py::object& grasps, int threads, cons
   out["grad"] = grad;
   out["min_singular_value"] = sigma;
   out["feasible"] = feasible;
-  out["reason"] = py::module_::import("numpy").attr("array")(reason);
+  out["reason"] = py::module_::import("numpy").attr("array")(reason, "dtype"_a = "str");
   out["mean_radius"] = radius;
   out["joint_velocity_integral"] = jvi;
   out["ik_iterations"] = iterations;

@@ -20,15 +20,6 @@ namespace tov::python {
 
 namespace {
 
-/// A name of `table`, or ValueError listing them.
-template <typename T, std::size_t N>
-T enumArg(const Named<T> (&table)[N], const std::string& name, const std::string& what) {
-  if (const T* v = valueIn(table, name)) return *v;
-  std::string names;
-  for (const Named<T>& e : table) names += (names.empty() ? "" : ", ") + std::string(e.name);
-  throw py::value_error(what + ": '" + name + "' is not one of " + names);
-}
-
 /// An operator written in Python: a callable of the trial's state (a dict) returning the hand's
 /// wrench, or (wrench, buttons). Called at each haptic tick of the approach, under the GIL.
 class PythonOperator final : public Operator {
@@ -85,18 +76,25 @@ class PythonOperator final : public Operator {
   }
 };
 
-/// The trial's closes: the scenario operator's own when it settles, the Python operator's buttons.
-class TrialButtons final : public OperatorCloses {
+/// What tovsim.Trial adds to each step: a trial reset (by press or by its operator) begins again at
+/// the next step, as a person at the device would; after it, the closes (the scenario operator's own
+/// when it settles, the Python operator's buttons) and, every 1000 ticks, Python's signals (Ctrl-C).
+class PyTrialHooks final : public OperatorCloses {
  public:
-  TrialButtons(const Operator& op, PythonOperator* python) : OperatorCloses(op), python_(python) {}
+  PyTrialHooks(const Operator& op, PythonOperator* python) : OperatorCloses(op), python_(python) {}
+  void beforeStep(HapticTrial& trial) override {
+    if (trial.phase() == HapticPhase::kWaiting) trial.begin();
+  }
   void afterStep(HapticTrial& trial) override {
     OperatorCloses::afterStep(trial);
     if (python_)
       for (TrialButton b : python_->takeButtons()) trial.press(b);
+    if (++ticks_ % 1000 == 0 && PyErr_CheckSignals() != 0) throw py::error_already_set();
   }
 
  private:
   PythonOperator* python_;
+  long ticks_ = 0;
 };
 
 class PyTrial {
@@ -120,42 +118,44 @@ class PyTrial {
       python_ = python.get();
       op_ = std::move(python);
     }
-    hooks_ = std::make_unique<TrialButtons>(*op_, python_);
+    hooks_ = std::make_unique<PyTrialHooks>(*op_, python_);
     trial_ = std::make_unique<HapticTrial>(setup_, data_.get(), cue_model_, *op_, job_.condition);
     trial_->begin();
     rethrow();
   }
 
   void begin() {
-    if (trial_->phase() != HapticPhase::kWaiting)
-      throw py::value_error("begin: the trial is " + phase() + ", not waiting");
-    trial_->begin();
-    rethrow();
+    guard([&] {
+      if (trial_->phase() != HapticPhase::kWaiting)
+        throw py::value_error("begin: the trial is " + phase() + ", not waiting");
+      trial_->begin();
+    });
   }
   void step(long ticks) {
-    for (long k = 0; k < ticks && !trial_->done(); ++k) {
-      trial_->step();
-      hooks_->afterStep(*trial_);
-    }
-    rethrow();
+    guard([&] {
+      for (long k = 0; k < ticks && !trial_->done(); ++k) {
+        hooks_->beforeStep(*trial_);
+        trial_->step();
+        hooks_->afterStep(*trial_);
+      }
+    });
   }
   void run() {
-    SimulatedClock clock;
-    runTrialLoop(*trial_, clock, *hooks_);
-    rethrow();
+    guard([&] {
+      SimulatedClock clock;
+      runTrialLoop(*trial_, clock, *hooks_);
+    });
   }
   bool press(const std::string& button) {
-    const bool changed = trial_->press(enumArg(kTrialButtonNames, button, "button"));
-    rethrow();
+    bool changed = false;
+    guard([&] { changed = trial_->press(enumArg(kTrialButtonNames, button, "button")); });
     return changed;
   }
   std::string phase() const { return hapticPhaseName(trial_->phase()); }
   bool done() const { return trial_->done(); }
   double time() const {
     const HapticPhase p = trial_->phase();
-    return p == HapticPhase::kWaiting || trial_->result().outcome == TrialOutcome::kStartUnreachable
-               ? 0.0
-               : trial_->loop().time();
+    return p == HapticPhase::kWaiting || !trial_->started() ? 0.0 : trial_->loop().time();
   }
   TrialRecord record() const {
     return makeRecord(job_, trial_->result(), haptic_.execute, scenario_->scenario().costs);
@@ -186,16 +186,36 @@ class PyTrial {
   MjDataPtr data_;
   std::unique_ptr<Operator> op_;
   PythonOperator* python_ = nullptr;
-  std::unique_ptr<TrialButtons> hooks_;
+  std::unique_ptr<PyTrialHooks> hooks_;
   std::unique_ptr<HapticTrial> trial_;
+  bool busy_ = false;      // in a step (guard)
+  bool reported_ = false;  // the trial's error raised once
 
   static HapticScenario hapticOf(const ExecutionSetup& ex, const HapticJob& job, std::uint64_t seed) {
     if (!ex.scenario().haptic.present) throw ConfigError(ex.scenario().file + ": no 'haptic' section: no trial");
     return jobHaptic(ex, job, seed);
   }
-  /// What the trial's error was (a Python operator's exception comes back as itself).
-  void rethrow() const {
-    if (trial_->error()) std::rethrow_exception(trial_->error());
+  /// Runs `f` on the trial, then raises the error that ended the trial (a Python operator's
+  /// exception comes back as itself), once. Not from inside the trial's own step: its operator
+  /// (or another thread while the operator runs) must not step, press or begin it.
+  template <typename F>
+  void guard(F&& f) {
+    if (busy_) throw std::runtime_error("the trial is being stepped: its operator cannot step, press or begin it");
+    busy_ = true;
+    try {
+      f();
+    } catch (...) {
+      busy_ = false;
+      throw;
+    }
+    busy_ = false;
+    rethrow();
+  }
+  void rethrow() {
+    if (trial_->error() && !reported_) {
+      reported_ = true;
+      std::rethrow_exception(trial_->error());
+    }
   }
   nlohmann::json description() const {
     const Scenario& sc = scenario_->scenario();
@@ -222,10 +242,12 @@ master_pose (x y z qw qx qy qz of the handle, master frame, m), master_twist (v 
 master frame), cue_wrench (the cue felt: N, N m, master frame), grasp (the gripper's current
 T_og, object frame), R_mo (the object frame in the master frame, 3 x 3); it returns the hand's
 wrench on the handle (N, N m, master frame, shape (6,)), or (wrench, buttons) with buttons a
-name or a list of names of close, execute, reset, quit. Made by Scenario.trial.)")
-      .def("begin", &PyTrial::begin, "Begins the approach from waiting (after a reset).")
+name or a list of names of close, execute, reset, quit, pressed after the tick. A reset trial
+begins again at the next step. The error that ends a trial (the operator's exception, a bad
+wrench) is raised once, from the call that met it. Made by Scenario.trial.)")
+      .def("begin", &PyTrial::begin, "Begins the approach from waiting (after a reset; step and run do it too).")
       .def("step", &PyTrial::step, py::arg("ticks") = 1, "Steps the trial `ticks` haptic ticks (fewer if it ends).")
-      .def("run", &PyTrial::run, "Steps the trial until it is done.")
+      .def("run", &PyTrial::run, "Steps the trial until it is done (Ctrl-C stops it, raising KeyboardInterrupt).")
       .def("press", &PyTrial::press, py::arg("button"),
            "Presses close, execute, reset or quit; returns whether it changed the trial.")
       .def_property_readonly("phase", &PyTrial::phase, "waiting, approach, closed, executing or done")

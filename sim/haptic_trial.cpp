@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/one_line.hpp"
 #include "sim/haptic_trial_system.hpp"
 #include "sim/trial_loop.hpp"
 
@@ -57,7 +58,7 @@ HapticTrialResult failedTrial(CueCondition condition, const std::string& what) {
   HapticTrialResult r;
   r.condition = condition;
   r.outcome = TrialOutcome::kError;
-  r.reason = "error: " + what;
+  r.reason = "error: " + oneLine(what);  // a record's cell: a Python traceback spans lines
   return r;
 }
 

@@ -170,7 +170,7 @@ std::vector<CueTerm> cueTerms(const HapticTrialSetup& setup, const CueObjectiveP
 /// Whether the scored grasp can be executed (admissible and feasible).
 bool canExecute(const HapticTrialResult& result);
 
-/// A trial that could not run: outcome error, reason "error: <what>", nothing else set.
+/// A trial that could not run: outcome error, reason "error: <what>" (on one line), nothing else set.
 HapticTrialResult failedTrial(CueCondition condition, const std::string& what);
 
 /// Runs one trial in `d` (a data of setup.scene.model) with `op`: a HapticTrial

@@ -81,7 +81,9 @@ class HapticTrial {
 
   HapticPhase phase() const { return phase_; }
   bool done() const { return phase_ == HapticPhase::kDone; }
-  /// The approach's loop (a trial that reached its start: not start_unreachable, nor an error there).
+  /// Whether the trial reached its start (not start_unreachable, nor an error there): loop() exists.
+  bool started() const { return loop_.has_value(); }
+  /// The approach's loop (started() only).
   const HapticLoop& loop() const { return *loop_; }
   /// The result so far; complete once done.
   const HapticTrialResult& result() const { return result_; }

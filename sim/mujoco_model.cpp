@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "core/one_line.hpp"
+
 namespace tov {
 
 namespace {
@@ -19,19 +21,6 @@ void hookMujocoErrors() {
     return true;
   }();
   (void)hooked;
-}
-
-/// MuJoCo's parser message on one line: its line breaks become "; ", trailing ones dropped.
-std::string oneLine(const char* message) {
-  std::string out;
-  for (const char* c = message; *c; ++c) {
-    if (*c != '\n') {
-      out += *c;
-    } else if (c[1] && c[1] != '\n') {
-      out += "; ";
-    }
-  }
-  return out;
 }
 
 }  // namespace

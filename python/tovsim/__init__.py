@@ -53,6 +53,13 @@ def run(scenario_path, out, trials=1, seed=1, threads=0, overrides=None, traces=
                         quiet)
 
 
+def _integer(cell):
+    try:
+        return int(cell)
+    except ValueError:
+        return None
+
+
 def _number(cell):
     try:
         return float(cell) if cell != "" else float("nan")
@@ -69,8 +76,11 @@ def _columns(text):
     out = {}
     for i, name in enumerate(header):
         cells = [r[i] for r in body]
+        integers = [_integer(c) for c in cells]
         numbers = [_number(c) for c in cells]
-        if cells and all(n is not None for n in numbers) and any(c != "" for c in cells):
+        if cells and all(n is not None for n in integers):  # trial numbers, counts, seeds: exact
+            out[name] = np.array(integers, dtype=np.uint64 if max(integers) >= 2**63 else np.int64)
+        elif cells and all(n is not None for n in numbers) and any(c != "" for c in cells):
             out[name] = np.array(numbers, dtype=float)  # empty cells (values that do not exist) are NaN
         else:
             out[name] = cells
@@ -80,7 +90,8 @@ def _columns(text):
 def read(*folders, traces=False):
     """Every trial of the batches below `folders` (a run, a sweep's points, a reproduce, shards, live
     sessions, saved Python trials) as one table, as `tovsim collect`: a dict of columns, numeric ones
-    as float arrays (NaN for an empty cell), the others as lists of str. With traces=True, a pair
+    as int64 arrays where every cell is an integer, else float arrays (NaN for an empty cell), the
+    others as lists of str. With traces=True, a pair
     (trials, trace rows)."""
     t = _tovsim._collect([os.fspath(f) for f in folders], traces)
     return (_columns(t["csv"]), _columns(t["traces_csv"])) if traces else _columns(t["csv"])
@@ -97,5 +108,6 @@ def read_frame(*folders, traces=False):
 def data_folder():
     """The folder of tovsim's scenarios/ and models/: <prefix>/share/tovsim beside an installed
     module, else the source tree it was built from."""
-    installed = Path(__file__).resolve().parents[4] / "share" / "tovsim"
-    return str(installed) if (installed / "scenarios").is_dir() else _tovsim._data_folder()
+    here = Path(__file__).resolve().parents  # <prefix>/lib/python3.X/dist-packages/tovsim/__init__.py
+    installed = here[4] / "share" / "tovsim" if len(here) > 4 else None
+    return str(installed) if installed and (installed / "scenarios").is_dir() else _tovsim._data_folder()

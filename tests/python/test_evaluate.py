@@ -99,6 +99,16 @@ def test_perturb_grasp_is_the_gradients_coordinates():
     assert "got shape (3,)" in str(e.value)
 
 
+def test_what_does_not_exist_is_none_and_nan():
+    sc = tovsim.load(scenario("exp2_T1.yaml"), overrides={"tov.gradient": "none", "costs": []})
+    r = sc.evaluate()
+    assert r["feasible"] and r["H"] > 0 and r["grad"] is None
+    m = sc.evaluate_many(np.tile(sc.grasp, (2, 1)))
+    assert np.isnan(m["grad"]).all() and (m["H"] == r["H"]).all()
+    empty = sc.evaluate_many(np.zeros((0, 7)))
+    assert empty["H"].shape == (0,) and empty["grad"].shape == (0, 6) and empty["reason"].dtype.kind == "U"
+
+
 def test_overrides_are_the_command_lines_set():
     sc = tovsim.load(scenario("exp2_T1.yaml"), overrides={"tov.samples": 51, "tov.max_joint_step": 0.4})
     r = sc.evaluate()

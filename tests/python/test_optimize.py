@@ -18,7 +18,6 @@ def test_optimize_is_the_command_lines(name, local):
     assert got == json.loads(out)
     assert got["optimum"] is not None and got["optimum"]["admissible"]
     assert got["optimum"]["H"] < got["start"]["H"]
-    # The optimum is a local minimum of H: evaluate agrees on its H, and its gradient is small
-    # against the start's (an admissible optimum may sit on the admissible set's boundary).
+    # evaluate agrees on the optimum's H (the optimizer seeds the IK along its own descent).
     r = sc.evaluate(got["optimum"]["grasp"])
     assert r["H"] == pytest.approx(got["optimum"]["H"], rel=1e-9)

@@ -92,5 +92,60 @@ def test_reset_and_quit():
     assert t.phase == "approach" and t.time == pytest.approx(0.02)
     assert t.press("quit") and t.done
     r = t.result()
-    assert r["reason"] == "abandoned" or r["status"] == "failed", r
+    # Abandoned: no grasp was chosen, none scored.
+    assert r["status"] == "failed" and not r["operator_closed"] and not r["admissible"], r
+    assert r["approach_time"] == 0.0 and ",not_checked," in r["csv_row"], r
     assert not t.press("close")
+
+
+def test_a_reset_from_the_operator_begins_the_trial_again():
+    sc = tovsim.load(scenario("exp2_T1.yaml"))
+    calls = []
+
+    def resets_once(state):
+        calls.append(state["t"])
+        if len(calls) == 50:
+            return np.zeros(6), "reset"
+        return (np.zeros(6), "close") if state["t"] >= 0.1 and len(calls) > 50 else np.zeros(6)
+
+    t = sc.trial(resets_once, condition="unguided")
+    t.run()  # returns: the reset trial begins again, and closes 0.1 s into its second approach
+    assert t.done and t.result()["operator_closed"]
+    assert calls[49] == pytest.approx(0.049) and calls[50] == 0.0
+    assert t.result()["approach_time"] == pytest.approx(0.1, abs=2e-3)
+
+
+def test_an_operators_error_is_raised_once_and_its_record_reads_back(tmp):
+    sc = tovsim.load(scenario("exp1_follow_cues.yaml"), overrides={"haptic.max_approach_time": 0.5})
+
+    def boom(state):
+        if state["t"] >= 0.01:
+            raise KeyError("lost the handle")
+        return np.zeros(6)
+
+    t = sc.trial(boom)
+    with pytest.raises(KeyError):
+        t.run()
+    t.run()  # done: nothing to raise again, and the interpreter lives
+    t.step(5)
+    assert t.done
+    r = t.result()
+    assert r["status"] == "error" and r["reason"].startswith("error: ") and "lost the handle" in r["reason"]
+    assert "\n" not in r["reason"]  # the traceback pybind11 appends, on one line
+    t.save(tmp / "err")
+    table = tovsim.read(tmp / "err")
+    assert table["status"] == ["error"] and "lost the handle" in table["reason"][0]
+
+
+def test_the_operator_cannot_step_its_own_trial():
+    sc = tovsim.load(scenario("exp2_T1.yaml"))
+    box = {}
+
+    def meddles(state):
+        box["trial"].press("reset")
+        return np.zeros(6)
+
+    box["trial"] = sc.trial(meddles, condition="unguided")
+    with pytest.raises(RuntimeError) as e:
+        box["trial"].step()
+    assert "its operator cannot step, press or begin it" in str(e.value)
