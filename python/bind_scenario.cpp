@@ -88,6 +88,17 @@ std::vector<Pose> graspRows(const py::object& grasps) {
   return rows;
 }
 
+/// One float64 output of evaluate_many: its array (n rows of `width`) and where the workers write.
+struct Column {
+  Column(std::string name, py::ssize_t n, py::ssize_t width)
+      : name(std::move(name)),
+        array(width == 1 ? py::array_t<double>(n) : py::array_t<double>({n, width})),
+        data(array.mutable_data()) {}
+  std::string name;
+  py::array_t<double> array;
+  double* data;  // written by the workers without the GIL, each row by one
+};
+
 py::dict evaluateMany(PyScenario& s, const py::object& grasps, int threads, const std::string& seeding_name,
                       bool min_singular_value) {
   if (threads < 0) throw py::value_error("threads: must be >= 0 (0: all cores), got " + std::to_string(threads));
@@ -96,27 +107,26 @@ py::dict evaluateMany(PyScenario& s, const py::object& grasps, int threads, cons
   const GraspEvaluator& ev = s.evaluator();
   const py::ssize_t n = static_cast<py::ssize_t>(rows.size());
   const std::size_t costs = ev.costs().size();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  py::array_t<double> H(n), grad({n, py::ssize_t{6}}), sigma(n), radius(n), jvi(n);
+  // The TOV's columns, then each cost's value and gradient, in the order of the returned dict.
+  std::vector<Column> col;
+  col.emplace_back("H", n, 1);
+  col.emplace_back("grad", n, 6);
+  col.emplace_back("min_singular_value", n, 1);
+  col.emplace_back("mean_radius", n, 1);
+  col.emplace_back("joint_velocity_integral", n, 1);
+  for (const OwnedCost& c : ev.costs()) {
+    const std::string name = graspCostEntry(c.kind).name;
+    col.emplace_back(name, n, 1);
+    col.emplace_back(name + "_grad", n, 6);
+  }
+  enum { kH, kGrad, kSigma, kRadius, kJvi, kCosts };
   py::array_t<bool> feasible(n);
   py::array_t<int> iterations(n);
-  std::vector<py::array_t<double>> cost_value, cost_grad;
-  for (std::size_t k = 0; k < costs; ++k) {
-    cost_value.emplace_back(n);
-    cost_grad.emplace_back(std::vector<py::ssize_t>{n, 6});
-  }
-  std::vector<Infeasibility> reasons(rows.size());
-  // Raw pointers into the arrays, written by the workers without the GIL (each row by one).
-  double *pH = H.mutable_data(), *pg = grad.mutable_data(), *ps = sigma.mutable_data(), *pr = radius.mutable_data(),
-         *pj = jvi.mutable_data();
   bool* pf = feasible.mutable_data();
   int* pi = iterations.mutable_data();
-  std::vector<double*> pcv, pcg;
-  for (std::size_t k = 0; k < costs; ++k) {
-    pcv.push_back(cost_value[k].mutable_data());
-    pcg.push_back(cost_grad[k].mutable_data());
-  }
+  std::vector<Infeasibility> reasons(rows.size());
   const bool gradient = ev.setup().model.options.gradient != GradientMethod::kNone;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto orNan = [nan](bool exists, double x) { return exists && std::isfinite(x) ? x : nan; };
   const std::size_t blocks = static_cast<std::size_t>((n + kBlock - 1) / kBlock);
   {
@@ -133,15 +143,15 @@ py::dict evaluateMany(PyScenario& s, const py::object& grasps, int threads, cons
         pf[i] = d.feasible;
         reasons[i] = d.reason;
         pi[i] = d.ik_iterations;
-        pH[i] = orNan(d.feasible, d.H);
-        pr[i] = orNan(d.feasible, d.mean_radius);
-        pj[i] = orNan(d.feasible, d.joint_velocity_integral);
-        ps[i] = orNan(d.min_singular_sample >= 0, d.min_singular_value);
-        for (int c = 0; c < 6; ++c) pg[6 * i + c] = orNan(d.feasible && gradient, d.grad[c]);
+        col[kH].data[i] = orNan(d.feasible, d.H);
+        col[kRadius].data[i] = orNan(d.feasible, d.mean_radius);
+        col[kJvi].data[i] = orNan(d.feasible, d.joint_velocity_integral);
+        col[kSigma].data[i] = orNan(d.min_singular_sample >= 0, d.min_singular_value);
+        for (int c = 0; c < 6; ++c) col[kGrad].data[6 * i + c] = orNan(d.feasible && gradient, d.grad[c]);
         for (std::size_t k = 0; k < costs; ++k) {
           const GraspCostData& cd = *e.costs[k];
-          pcv[k][i] = orNan(cd.feasible, cd.value);
-          for (int c = 0; c < 6; ++c) pcg[k][6 * i + c] = orNan(cd.grad_valid, cd.grad[c]);
+          col[kCosts + 2 * k].data[i] = orNan(cd.feasible, cd.value);
+          for (int c = 0; c < 6; ++c) col[kCosts + 2 * k + 1].data[6 * i + c] = orNan(cd.grad_valid, cd.grad[c]);
         }
       }
     });
@@ -149,19 +159,10 @@ py::dict evaluateMany(PyScenario& s, const py::object& grasps, int threads, cons
   py::list reason;
   for (Infeasibility r : reasons) reason.append(infeasibilityName(r));
   py::dict out;
-  out["H"] = H;
-  out["grad"] = grad;
-  out["min_singular_value"] = sigma;
+  for (const Column& c : col) out[c.name.c_str()] = c.array;
   out["feasible"] = feasible;
   out["reason"] = py::module_::import("numpy").attr("array")(reason, "dtype"_a = "str");
-  out["mean_radius"] = radius;
-  out["joint_velocity_integral"] = jvi;
   out["ik_iterations"] = iterations;
-  for (std::size_t k = 0; k < costs; ++k) {
-    const std::string name = graspCostEntry(ev.costs()[k].kind).name;
-    out[name.c_str()] = cost_value[k];
-    out[(name + "_grad").c_str()] = cost_grad[k];
-  }
   return out;
 }
 

@@ -87,22 +87,25 @@ def _columns(text):
     return out
 
 
+def _collected(folders, traces, table):
+    """`tovsim collect` of the folders, each CSV made a table by `table`."""
+    t = _tovsim._collect([os.fspath(f) for f in folders], traces)
+    return (table(t["csv"]), table(t["traces_csv"])) if traces else table(t["csv"])
+
+
 def read(*folders, traces=False):
     """Every trial of the batches below `folders` (a run, a sweep's points, a reproduce, shards, live
     sessions, saved Python trials) as one table, as `tovsim collect`: a dict of columns, numeric ones
     as int64 arrays where every cell is an integer, else float arrays (NaN for an empty cell), the
-    others as lists of str. With traces=True, a pair
-    (trials, trace rows)."""
-    t = _tovsim._collect([os.fspath(f) for f in folders], traces)
-    return (_columns(t["csv"]), _columns(t["traces_csv"])) if traces else _columns(t["csv"])
+    others as lists of str. With traces=True, a pair (trials, trace rows)."""
+    return _collected(folders, traces, _columns)
 
 
 def read_frame(*folders, traces=False):
     """read() as a pandas DataFrame (Debian's python3-pandas), or a pair of them with traces=True."""
     import pandas as pd
-    t = _tovsim._collect([os.fspath(f) for f in folders], traces)
-    frame = lambda text: pd.read_csv(io.StringIO(text), keep_default_na=False, na_values=[""])
-    return (frame(t["csv"]), frame(t["traces_csv"])) if traces else frame(t["csv"])
+    return _collected(folders, traces, lambda text: pd.read_csv(io.StringIO(text), keep_default_na=False,
+                                                               na_values=[""]))
 
 
 def data_folder():
