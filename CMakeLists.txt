@@ -133,6 +133,9 @@ add_library(tov_study STATIC
   study/haptic_results.cpp
   study/haptic_study.cpp
   study/batch_folder.cpp
+  study/latin_square.cpp
+  study/study_schedule.cpp
+  study/participant_folder.cpp
   study/grasp_search.cpp
   study/optimize_report.cpp
   study/placement_sweep.cpp
@@ -165,7 +168,7 @@ add_library(tov_live STATIC
   live/live_device.cpp
   live/input_devices.cpp
   live/live_session.cpp
-  live/live_recorder.cpp
+  live/live_hooks.cpp
   live/live_window.cpp
 )
 target_link_libraries(tov_live PUBLIC tov_study PRIVATE glfw X11::X11)
@@ -192,6 +195,9 @@ add_executable(tovsim
 )
 target_link_libraries(tovsim PRIVATE tov_live CLI11::CLI11)
 target_compile_definitions(tovsim PRIVATE TOV_VERSION="${PROJECT_VERSION}")
+
+# ---- clients: the reference device client over the UDP protocol (and the bare deadline loop). ----
+add_subdirectory(clients)
 
 # ---- python: the module `tovsim` (pybind11): the package python/tovsim and its C++ part _tovsim,
 # put together in <build>/python/tovsim. Built for Debian's python3 unless Python3_EXECUTABLE says

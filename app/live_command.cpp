@@ -22,6 +22,7 @@ struct LiveArgs {
   double watchdog_ms = UdpBridge::kDefaultWatchdog * 1e3;
   bool headless = false;
   bool no_realtime = false;
+  bool no_workload = false;
 };
 
 int runLiveCommand(LiveArgs& a) {
@@ -34,6 +35,10 @@ int runLiveCommand(LiveArgs& a) {
         known = true;
       }
     if (!known) throw std::invalid_argument("--condition " + a.condition + ": expected guided or unguided");
+    if (o.scenario.empty() == o.schedule.empty())
+      throw std::invalid_argument("give a scenario, or a --schedule with --participant (not both)");
+    o.workload = !o.participant.empty() && !a.no_workload;
+    o.version = TOV_VERSION;
     if (!(a.watchdog_ms > 0.0)) throw std::invalid_argument("--watchdog-ms must be positive");
     o.watchdog = a.watchdog_ms * 1e-3;
     o.realtime = !a.no_realtime;
@@ -66,10 +71,13 @@ int runLiveCommand(LiveArgs& a) {
       loop.join();
       if (failure) std::rethrow_exception(failure);
     }
-    std::cout << "live: " << deadlineLine(r) << "\n";
+    std::cout << "live: " << (o.lockstep ? "lockstep: paced by the device, no deadlines" : deadlineLine(r)) << "\n";
     std::cout << "live: " << r.device << "\n";
+    if (r.dropped_torque_ticks > 0)
+      std::cout << "live: the device renders no torque: the cue's torque was dropped at " << r.dropped_torque_ticks
+                << " ticks (peak " << r.dropped_torque_peak << " N m)\n";
     std::cout << "live: " << r.trials << " trials recorded" << (o.record_dir.empty() ? "" : " in " + o.record_dir)
-              << "\n";
+              << "; " << r.done << " of " << r.scheduled << " scheduled trials done\n";
     return kExitOk;
   });
 }
@@ -79,16 +87,26 @@ int runLiveCommand(LiveArgs& a) {
 Command addLiveCommand(CLI::App& app) {
   auto args = std::make_shared<LiveArgs>();
   CLI::App* cmd = app.add_subcommand("live", "a person at the master in real time: window, input device, UDP bridge");
-  cmd->add_option("scenario", args->options.scenario, "scenario YAML file with a 'haptic' section")->required();
+  cmd->add_option("scenario", args->options.scenario, "scenario YAML file with a 'haptic' section (or --schedule)");
+  cmd->add_option("--participant", args->options.participant,
+                  "the participant's ID: record into DIR/ID, ask the NASA-TLX after each trial, pause between trials");
+  cmd->add_option("--schedule", args->options.schedule,
+                  "a schedule YAML file (trials: a list; balanced: a Latin square per participant)");
   addSetOption(cmd, args->options.sets);
   cmd->add_option("--device", args->options.device, "mouse | keyboard | spacemouse | udp:PORT (a real master)")
       ->capture_default_str();
   cmd->add_option("--condition", args->condition, "guided (the TOV cue) or unguided")->capture_default_str();
   cmd->add_option("--record", args->options.record_dir, "write the trials' records and traces into DIR");
   cmd->add_option("--duration", args->options.duration, "session wall time (s)")->capture_default_str();
-  cmd->add_option("--trials", args->options.trials, "end after this many recorded trials")->capture_default_str();
+  cmd->add_option("--trials", args->options.trials, "without a schedule: the trials of the scenario")
+      ->capture_default_str();
   cmd->add_option("--watchdog-ms", args->watchdog_ms, "udp: hold the slave and zero the force after this silence (ms)")
       ->capture_default_str();
+  cmd->add_option("--ramp-in", args->options.ramp_in, "fade the wrench in over each approach's first S seconds")
+      ->capture_default_str();
+  cmd->add_flag("--no-workload", args->no_workload, "with --participant: no NASA-TLX and no pause between trials");
+  cmd->add_flag("--lockstep", args->options.lockstep,
+                "udp: one client datagram per tick, waited for (a simulated device; deterministic)");
   cmd->add_flag("--headless", args->headless, "no window (udp and spacemouse only)");
   cmd->add_flag("--quiet", args->options.quiet, "no per-trial lines on stderr");
   cmd->add_flag("--no-realtime", args->no_realtime, "keep the normal scheduling class (no SCHED_FIFO)");

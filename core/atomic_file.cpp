@@ -89,4 +89,14 @@ int removeStaleTemporaries(const std::string& dir) {
   return removed;
 }
 
+bool createFileExclusive(const std::string& path, const std::string& contents) {
+  const std::string temp = path + ".tmp." + std::to_string(::getpid()) + ".claim";
+  writeFileAtomic(temp, contents);
+  const bool created = ::link(temp.c_str(), path.c_str()) == 0;
+  const int error = errno;
+  ::unlink(temp.c_str());
+  if (!created && error != EEXIST) throw FileError(path + ": cannot create (" + std::strerror(error) + ")");
+  return created;
+}
+
 }  // namespace tov

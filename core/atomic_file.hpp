@@ -41,6 +41,11 @@ class AtomicOutput {
 /// FileError (a full disk leaves the target as it was).
 void writeFileAtomic(const std::string& path, const std::string& contents);
 
+/// Creates `path` with `contents` unless it exists (then false): a whole file hard-linked into
+/// place, so that of two processes creating one name at once exactly one succeeds, and no reader
+/// sees it partly written. Throws FileError for another failure.
+bool createFileExclusive(const std::string& path, const std::string& contents);
+
 /// Removes the temporaries in `dir` (not below it) that a process no longer running left behind,
 /// as a run killed by SIGKILL or a crash does: files named "<target>.tmp.<pid>.<suffix>" whose
 /// pid is gone. Those of live processes (another run, or this one) stay. Returns how many were

@@ -14,11 +14,13 @@ Cue saturateCue(const Vec6& raw, const MasterDeviceParams& device) {
   cue.raw = raw;
   cue.wrench = cue.raw;
   const double f = cue.raw.head<3>().norm(), t = cue.raw.tail<3>().norm();
-  if (f > device.max_force) {
+  // A part the device has no channels for is not saturated: it is dropped where it is rendered
+  // (HapticLoop::rendered), and counted there.
+  if (device.force_channels > 0 && f > device.max_force) {
     cue.wrench.head<3>() *= device.max_force / f;
     cue.force_saturated = true;
   }
-  if (t > device.max_torque) {
+  if (device.torque_channels > 0 && t > device.max_torque) {
     cue.wrench.tail<3>() *= device.max_torque / t;
     cue.torque_saturated = true;
   }

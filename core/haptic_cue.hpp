@@ -1,4 +1,4 @@
-// Velocity coupling (paper eq. 18) and the TOV force cue (eq. 19).
+// The TOV force cue (eq. 19); the coupling of eq. (18) is the device's (core/master_device.hpp).
 #pragma once
 
 #include "core/master_device.hpp"
@@ -6,27 +6,6 @@
 #include "core/se3.hpp"
 
 namespace tov {
-
-/// Lambda of eq. (18): slave TCP twist (world frame) = diag(scale_translation I, scale_rotation I)
-/// times the master handle twist (master frame, parallel to the world frame).
-struct Coupling {
-  double scale_translation = 1.0;
-  double scale_rotation = 1.0;
-  Vec6 slaveTwist(const Vec6& master_twist) const {
-    Vec6 V;
-    V.head<3>() = scale_translation * master_twist.head<3>();
-    V.tail<3>() = scale_rotation * master_twist.tail<3>();
-    return V;
-  }
-
-  template <typename Archive>
-  void Serialize(Archive* a) {
-    a->Visit("translation", scale_translation,
-             KeySpec().range(1e-3, 100.0).doc("Lambda_t: slave TCP velocity per master handle velocity"));
-    a->Visit("rotation", scale_rotation,
-             KeySpec().range(1e-3, 100.0).doc("Lambda_r: slave angular velocity per master angular velocity"));
-  }
-};
 
 struct CueGains {
   double translation = 0.02;  ///< K_m for the force: N per (unit of H per m)

@@ -11,6 +11,27 @@
 
 namespace tov {
 
+/// Lambda of eq. (18): slave TCP twist (world frame) = diag(scale_translation I, scale_rotation I)
+/// times the master handle twist (master frame, parallel to the world frame).
+struct Coupling {
+  double scale_translation = 1.0;
+  double scale_rotation = 1.0;
+  Vec6 slaveTwist(const Vec6& master_twist) const {
+    Vec6 V;
+    V.head<3>() = scale_translation * master_twist.head<3>();
+    V.tail<3>() = scale_rotation * master_twist.tail<3>();
+    return V;
+  }
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("translation", scale_translation,
+             KeySpec().range(1e-3, 100.0).doc("Lambda_t: slave TCP velocity per master handle velocity"));
+    a->Visit("rotation", scale_rotation,
+             KeySpec().range(1e-3, 100.0).doc("Lambda_r: slave angular velocity per master angular velocity"));
+  }
+};
+
 struct MasterDeviceParams {
   /// Effective handle mass (kg) and rotational inertia (kg m^2), isotropic: with a constant,
   /// isotropic inertia the Coriolis term C vanishes.
@@ -25,6 +46,14 @@ struct MasterDeviceParams {
   /// Continuous force (N) and torque (N m) the device can render: cue saturation.
   double max_force = 10.0;
   double max_torque = 1.0;
+  /// The wrench channels the device renders: 3 (all three axes) or 0 (none). A 3-DoF device (a
+  /// Touch, a Falcon) has torque_channels 0: the cue's torque is dropped (and counted) before it is
+  /// sent or simulated.
+  int force_channels = 3;
+  int torque_channels = 3;
+  /// The workspace scale: the slave's twist per handle twist (eq. 18). The device's, since it maps
+  /// that device's workspace onto the slave's; a scenario's haptic.coupling overrides it.
+  Coupling coupling;
 
   /// A device file (scenarios/devices/) describes one device completely: every key is required.
   /// The initializers serve code that builds a device without a file.
@@ -49,6 +78,12 @@ struct MasterDeviceParams {
              unit("N").range(0.0, 1e3).required().doc("the continuous force the device can render"));
     a->Visit(TOV_NVP(max_torque),
              unit("N m").range(0.0, 1e2).required().doc("the continuous torque the device can render"));
+    a->Visit(TOV_NVP(force_channels), KeySpec().range(0, 3).required().doc("force axes rendered: 3 or 0"));
+    a->Visit(TOV_NVP(torque_channels),
+             KeySpec().range(0, 3).required().doc("torque axes rendered: 3, or 0 for a 3-DoF device"));
+    a->Require(force_channels == 0 || force_channels == 3, "force_channels", "must be 0 or 3");
+    a->Require(torque_channels == 0 || torque_channels == 3, "torque_channels", "must be 0 or 3");
+    a->Visit(TOV_NVP(coupling), KeySpec().required().doc("the workspace scale (eq. 18) on this device"));
   }
 };
 

@@ -31,6 +31,7 @@ enum InputKey : std::uint32_t {
 /// What the window has read from the keyboard and mouse, shared with the loop's thread.
 struct InputState {
   std::atomic<std::uint32_t> keys{0};  ///< InputKey bits held now
+  std::atomic<std::uint32_t> held{0};  ///< LiveButton bits held now (the clutch: Space)
   /// The mouse drag's force (N, frame m), set by the window from the drag and the camera.
   std::atomic<float> drag_fx{0.0f}, drag_fy{0.0f}, drag_fz{0.0f};
 };
@@ -51,7 +52,7 @@ class KeyboardDevice final : public LiveDevice {
  public:
   KeyboardDevice(const InputState& input, const HandInput& hand = {}) : input_(input), hand_(hand) {}
   Vec6 handWrench(const OperatorInput& in) override;
-  std::uint32_t buttons() const override { return 0; }
+  std::uint32_t buttons() const override { return input_.held.load(); }
   std::string describe() const override { return "keyboard"; }
   std::string name() const override { return "keyboard"; }
 
@@ -65,7 +66,7 @@ class MouseDevice final : public LiveDevice {
  public:
   MouseDevice(const InputState& input, const HandInput& hand = {}) : input_(input), hand_(hand) {}
   Vec6 handWrench(const OperatorInput& in) override;
-  std::uint32_t buttons() const override { return 0; }
+  std::uint32_t buttons() const override { return input_.held.load(); }
   std::string describe() const override { return "mouse"; }
   std::string name() const override { return "mouse"; }
 

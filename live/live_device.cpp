@@ -14,6 +14,8 @@ std::string UdpDevice::describe() const {
                 s.dropped_invalid, s.dropped_order, s.sent, bridge_.watchdog() * 1e3, s.watchdog_trips,
                 s.watchdog_ticks);
   std::string line = buf;
+  if (s.workload > 0) line += "; " + std::to_string(s.workload) + " workload packets";
+  if (bridge_.lockstep()) line += "; lockstep";
   if (s.first_trip_time_s >= 0.0) {
     std::snprintf(buf, sizeof buf, "; first trip at t = %.3f s, %.1f ms after the last valid packet",
                   s.first_trip_time_s, s.first_trip_gap_s * 1e3);

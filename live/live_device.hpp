@@ -41,9 +41,13 @@ class LiveDevice : public Operator {
   virtual bool ready() const { return true; }
   /// The buttons held now (LiveButton bits).
   virtual std::uint32_t buttons() const = 0;
-  /// While no haptic tick runs (waiting to start, gripper closed): tells the device, at loop time
-  /// `t`, that the wrench is zero, with LiveFlag `flags`.
+  /// While no haptic tick runs (waiting to start, gripper closed, between trials): tells the device,
+  /// at time `t` (s; the loop's, or the pause's), that the wrench is zero, with LiveFlag `flags`.
   virtual void idle(double /*t*/, std::uint32_t /*flags*/) {}
+  /// The schedule index the device is told of (the trial running, rated or next).
+  virtual void setTrial(int /*trial*/) {}
+  /// The NASA-TLX ratings of trial `trial`, if the device has sent them since the last call.
+  virtual bool takeWorkload(int /*trial*/, Workload& /*w*/) { return false; }
   /// A line for the session's report.
   virtual std::string describe() const = 0;
   /// Its short name, e.g. "udp:47000" (the port bound) or "keyboard".
@@ -56,12 +60,16 @@ class LiveDevice : public Operator {
 /// A real master over UDP (live/udp_bridge.hpp).
 class UdpDevice final : public LiveDevice {
  public:
-  UdpDevice(int port, double watchdog) : bridge_(port, watchdog) {}
+  UdpDevice(int port, double watchdog, bool lockstep = false) : bridge_(port, watchdog, lockstep) {}
   MasterSource* masterSource() override { return &bridge_; }
   void poll() override { bridge_.poll(); }
   bool ready() const override { return bridge_.started(); }
   std::uint32_t buttons() const override { return bridge_.buttons(); }
   void idle(double t, std::uint32_t flags) override { bridge_.sendIdle(t, flags); }
+  void setTrial(int trial) override { bridge_.setTrial(static_cast<std::uint32_t>(trial)); }
+  bool takeWorkload(int trial, Workload& w) override {
+    return bridge_.takeWorkload(static_cast<std::uint32_t>(trial), w);
+  }
   std::string describe() const override;
   std::string name() const override { return "udp:" + std::to_string(bridge_.port()); }
   const UdpBridge& bridge() const { return bridge_; }

@@ -66,6 +66,8 @@ const char* packetErrorName(PacketError e) {
       return "non-finite value";
     case PacketError::kQuaternion:
       return "quaternion not unit";
+    case PacketError::kRange:
+      return "rating outside 0..100";
   }
   return "?";
 }
@@ -105,7 +107,8 @@ PacketError decodeMasterPacket(const unsigned char* b, std::size_t n, MasterPack
 }
 
 // WrenchPacket layout: 0 magic u32, 4 version u16, 6 type u16, 8 sequence u32, 12 echo_sequence
-// u32, 16 timestamp f64, 24 echo_timestamp f64, 32 wrench 6 f64, 80 flags u32, 84 12 bytes zero.
+// u32, 16 timestamp f64, 24 echo_timestamp f64, 32 wrench 6 f64, 80 flags u32, 84 trial u32, 88 8
+// bytes zero.
 void encodeWrenchPacket(const WrenchPacket& p, unsigned char* o) {
   std::memset(o, 0, kWrenchPacketSize);
   putHeader(o, kWrenchPacketType);
@@ -115,6 +118,7 @@ void encodeWrenchPacket(const WrenchPacket& p, unsigned char* o) {
   putF64(o + 24, p.echo_timestamp);
   for (int i = 0; i < 6; ++i) putF64(o + 32 + 8 * i, p.wrench[i]);
   putU32(o + 80, p.flags);
+  putU32(o + 84, p.trial);
 }
 
 PacketError decodeWrenchPacket(const unsigned char* b, std::size_t n, WrenchPacket& p) {
@@ -126,7 +130,37 @@ PacketError decodeWrenchPacket(const unsigned char* b, std::size_t n, WrenchPack
   p.echo_timestamp = getF64(b + 24);
   for (int i = 0; i < 6; ++i) p.wrench[i] = getF64(b + 32 + 8 * i);
   p.flags = getU32(b + 80);
+  p.trial = getU32(b + 84);
   return PacketError::kNone;
+}
+
+// WorkloadPacket layout: 0 magic u32, 4 version u16, 6 type u16, 8 sequence u32, 12 trial u32,
+// 16 ratings 6 f64.
+void encodeWorkloadPacket(const WorkloadPacket& p, unsigned char* o) {
+  putHeader(o, kWorkloadPacketType);
+  putU32(o + 8, p.sequence);
+  putU32(o + 12, p.trial);
+  for (int i = 0; i < kTlxScales; ++i) putF64(o + 16 + 8 * i, p.ratings[i]);
+}
+
+PacketError decodeWorkloadPacket(const unsigned char* b, std::size_t n, WorkloadPacket& p) {
+  const PacketError header = checkHeader(b, n, kWorkloadPacketSize, kWorkloadPacketType);
+  if (header != PacketError::kNone) return header;
+  double r[kTlxScales];
+  for (int i = 0; i < kTlxScales; ++i) {
+    r[i] = getF64(b + 16 + 8 * i);
+    if (!std::isfinite(r[i])) return PacketError::kNonFinite;
+    if (r[i] < 0.0 || r[i] > 100.0) return PacketError::kRange;
+  }
+  p.sequence = getU32(b + 8);
+  p.trial = getU32(b + 12);
+  for (int i = 0; i < kTlxScales; ++i) p.ratings[i] = r[i];
+  return PacketError::kNone;
+}
+
+std::uint16_t packetType(const unsigned char* b, std::size_t n) {
+  if (n < 8 || getU32(b) != kLiveMagic || getU16(b + 4) != kLiveVersion) return 0;
+  return getU16(b + 6);
 }
 
 }  // namespace tov

@@ -8,31 +8,26 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
-#include <thread>
 
 #include "config/execution_setup.hpp"
 #include "config/scenario.hpp"
 #include "live/input_devices.hpp"
-#include "live/live_recorder.hpp"
+#include "live/live_hooks.hpp"
 #include "live/realtime_clock.hpp"
 #include "sim/haptic_trial_system.hpp"
 #include "sim/trial_loop.hpp"
-#include "study/interrupt.hpp"
+#include "study/grasp_search.hpp"
+#include "study/participant_folder.hpp"
 
 namespace tov {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-}  // namespace
-
 std::unique_ptr<LiveDevice> makeLiveDevice(const LiveOptions& o, const InputState* input) {
+  if (o.lockstep && o.device.rfind("udp:", 0) != 0)
+    throw std::invalid_argument("--lockstep needs --device udp:PORT (a simulated device over UDP)");
   if (o.device == "keyboard" || o.device == "mouse") {
     if (!input) throw std::invalid_argument("--device " + o.device + " needs the window (drop --headless)");
     if (o.device == "keyboard") return std::make_unique<KeyboardDevice>(*input);
@@ -50,7 +45,7 @@ std::unique_ptr<LiveDevice> makeLiveDevice(const LiveOptions& o, const InputStat
     }
     if (p.empty() || used != p.size() || port < 0 || port > 65535)
       throw std::invalid_argument("--device " + o.device + ": expected udp:PORT with PORT in 0..65535");
-    return std::make_unique<UdpDevice>(port, o.watchdog);
+    return std::make_unique<UdpDevice>(port, o.watchdog, o.lockstep);
   }
   throw std::invalid_argument("--device " + o.device + ": unknown device (mouse, keyboard, spacemouse or udp:PORT)");
 }
@@ -63,182 +58,84 @@ std::string deadlineLine(const LiveReport& r) {
   return buf;
 }
 
+/// A scenario of the schedule with what its trials need (the setup refers into `ex`).
+struct LiveSession::Scenario {
+  std::string file;
+  std::unique_ptr<ExecutionSetup> ex;
+  std::unique_ptr<TovModel> cue_model;
+  std::unique_ptr<HapticTrialSetup> setup;
+  std::string robot, path;  // the records' columns
+};
+
+namespace {
+
+/// A participant ID names a folder: letters, digits, '-', '_' and '.', not starting with '.'.
+void checkParticipant(const std::string& id) {
+  const bool ok = !id.empty() && id.front() != '.' && id.size() <= 64 && std::all_of(id.begin(), id.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  });
+  if (!ok) throw ConfigError("--participant '" + id + "': use letters, digits, '-', '_' and '.' (a folder name)");
+}
+
+bool sameScene(const mjModel* a, const mjModel* b) {
+  return a->nq == b->nq && a->nv == b->nv && a->nu == b->nu && a->nbody == b->nbody && a->ngeom == b->ngeom;
+}
+
+}  // namespace
+
 LiveSession::LiveSession(const LiveOptions& o) : o_(o) {
   if (o.trials < 1) throw ConfigError("--trials must be at least 1");
   if (!(o.duration > 0.0)) throw ConfigError("--duration must be positive (s)");
-  ex_ = std::make_unique<ExecutionSetup>(makeExecutionSetup(loadScenario(o.scenario, o.sets)));
-  const Scenario& sc = ex_->scenario();
-  if (!sc.haptic.present) throw ConfigError(sc.file + ": no 'haptic' section: nothing to run live");
+  if (!(o.ramp_in >= 0.0) || !std::isfinite(o.ramp_in)) throw ConfigError("--ramp-in must be 0 or more (s)");
+  if (!o.participant.empty()) checkParticipant(o.participant);
+  if (!o.schedule.empty() && o.participant.empty()) throw ConfigError("--schedule needs --participant ID");
+  schedule_ =
+      o.schedule.empty() ? singleSchedule(o.scenario, o.condition, o.trials) : loadSchedule(o.schedule, o.participant);
+  for (const ScheduledTrial& t : schedule_.trials) {
+    auto it = std::find_if(scenarios_.begin(), scenarios_.end(), [&](const auto& s) { return s->file == t.scenario; });
+    if (it == scenarios_.end()) {
+      auto s = std::make_unique<Scenario>();
+      s->file = t.scenario;
+      s->ex = std::make_unique<ExecutionSetup>(makeExecutionSetup(loadScenario(t.scenario, o.sets)));
+      const tov::Scenario& sc = s->ex->scenario();
+      if (!sc.haptic.present) throw ConfigError(sc.file + ": no 'haptic' section: nothing to run live");
+      if (!scenarios_.empty()) {
+        const tov::Scenario& first = scenarios_.front()->ex->scenario();
+        if (!sameScene(scenarios_.front()->ex->scene.model.get(), s->ex->scene.model.get()))
+          throw ConfigError(sc.file + ": its scene is not " + first.file + "'s: a session's scenarios share one scene");
+        if (sc.haptic.loop.rate != first.haptic.loop.rate)
+          throw ConfigError(sc.file + ": haptic rate_hz differs from " + first.file + "'s: a session has one rate");
+      }
+      s->cue_model = std::make_unique<TovModel>(makeTovModel(*s->ex->path, sc.haptic.cue_tov));
+      s->setup = std::make_unique<HapticTrialSetup>(hapticTrialSetup(*s->ex));
+      s->robot = fs::path(sc.robot.model).stem().string();
+      s->path = pathLabel(sc, 1, false);
+      scenarios_.push_back(std::move(s));
+      it = scenarios_.end() - 1;
+    }
+    scenario_of_.push_back(static_cast<int>(it - scenarios_.begin()));
+  }
 }
 
 LiveSession::~LiveSession() = default;
 
-const mjModel* LiveSession::model() const { return ex_->scene.model.get(); }
+const mjModel* LiveSession::model() const { return scenarios_.front()->ex->scene.model.get(); }
 
 LiveReport runLive(const LiveOptions& o, LiveDevice& device, LiveView* view, const std::atomic<bool>* stop) {
   return LiveSession(o).run(device, view, stop);
 }
 
+nlohmann::json LiveSession::studyJson() const {
+  return {{"kind", "study"},
+          {"name", o_.participant},
+          {"participant", o_.participant},
+          {"schedule_file", o_.schedule.empty() ? "" : fs::absolute(o_.schedule).lexically_normal().string()},
+          {"overrides", o_.sets},
+          {"workload", o_.workload},
+          {"schedule", scheduleJson(schedule_)}};
+}
+
 namespace {
-
-/// A trial's buttons in the order the session presses them, the first one the trial takes winning:
-/// in the approach close and execute win over reset and quit; once closed, quit and reset win over
-/// execute.
-constexpr TrialButton kApproachButtons[] = {TrialButton::kExecute, TrialButton::kClose, TrialButton::kReset,
-                                            TrialButton::kQuit};
-constexpr TrialButton kClosedButtons[] = {TrialButton::kQuit, TrialButton::kReset, TrialButton::kExecute,
-                                          TrialButton::kClose};
-
-/// What the session adds to the trial loop: the device before each step (polled; told idle while no
-/// haptic tick runs), its and the view's buttons after it, the session's time, and the view.
-class LiveHooks final : public TrialHooks {
- public:
-  LiveHooks(const LiveOptions& o, LiveDevice& device, LiveView* view, const mjData* d, const RealTimeClock& clock,
-            const HapticTrialSetup& setup, const std::atomic<bool>* stop)
-      : o_(o),
-        device_(device),
-        view_(view),
-        d_(d),
-        clock_(clock),
-        admissibility_(setup.admissibility),
-        T_ro0_(setup.path.sample(0.0).T_ro),
-        publish_every_(std::max(1L, std::lround(setup.haptic.loop.rate / 60.0))),
-        stop_(stop) {
-    hud_.condition = conditionName(o.condition);
-  }
-
-  void beforeStep(HapticTrial& trial) override;
-  void afterStep(HapticTrial& trial) override;
-  /// The view's observer: the execution's frames, paced to the wall clock (the person watches it).
-  void observe(const mjData* d, double t);
-
-  /// A stop (SIGINT, SIGTERM, the window closed) ends the session as quit does.
-  bool stopped() const { return stopSignal() != 0 || (stop_ && stop_->load()); }
-  /// The session's duration has passed, or a stop came.
-  bool timeUp() const { return secondsSince(start_) > o_.duration || stopped(); }
-  /// Quit was taken: the session ends with this trial.
-  bool quit() const { return quit_; }
-
- private:
-  const LiveOptions& o_;
-  LiveDevice& device_;
-  LiveView* view_;
-  const mjData* d_;
-  const RealTimeClock& clock_;
-  const GraspAdmissibility& admissibility_;
-  const Pose T_ro0_;
-  const long publish_every_;  // steps between views (about 60 a second)
-  const std::atomic<bool>* stop_;
-  const Clock::time_point start_ = Clock::now();
-  LiveHud hud_;
-  long steps_ = 0;
-  bool quit_ = false;
-  bool releasing_ = false;  // a reset was taken: the next approach begins once it is released
-  bool executing_ = false;  // this step is the execution
-  Clock::time_point exec_start_{};
-  double exec_t0_ = 0.0;  // s, the trial's time at the execution's start
-
-  /// The device's buttons held now and the view's pressed since the last call (LiveButton bits).
-  std::uint32_t buttons() { return device_.buttons() | (view_ ? view_->takeButtons() : 0u); }
-  void press(HapticTrial& trial);
-  void publish(const HapticTrial& trial);
-};
-
-void LiveHooks::beforeStep(HapticTrial& trial) {
-  switch (trial.phase()) {
-    case HapticPhase::kWaiting:
-      // One press of reset abandons one approach: the next begins once the button is released.
-      releasing_ = releasing_ && (buttons() & kButtonReset);
-      if (releasing_) return device_.idle(trial.loop().time(), kFlagClosed);
-      device_.poll();
-      if (device_.ready()) trial.begin();  // the trial's clock starts at the device's first word
-      return;
-    case HapticPhase::kApproach:
-      return device_.poll();
-    case HapticPhase::kClosed:
-      return device_.idle(trial.loop().time(), kFlagClosed);
-    case HapticPhase::kExecuting:
-      hud_.phase = hapticPhaseName(HapticPhase::kExecuting);
-      executing_ = true;
-      exec_start_ = Clock::now();
-      exec_t0_ = trial.result().approach_time;
-      return;
-    case HapticPhase::kDone:
-      return;
-  }
-}
-
-void LiveHooks::afterStep(HapticTrial& trial) {
-  executing_ = false;
-  if (view_ && !trial.done() && steps_++ % publish_every_ == 0) publish(trial);
-  if (trial.phase() == HapticPhase::kApproach || trial.phase() == HapticPhase::kClosed) press(trial);
-  // The time ends an approach as a timeout (scored, not executed); an execution asked for goes ahead.
-  if (timeUp()) trial.expire();
-}
-
-void LiveHooks::press(HapticTrial& trial) {
-  const bool approach = trial.phase() == HapticPhase::kApproach;
-  const std::uint32_t held = buttons() | (stopped() ? kButtonQuit : 0u);
-  for (TrialButton b : approach ? kApproachButtons : kClosedButtons) {
-    if (!(held & buttonBit(b)) || !trial.press(b)) continue;
-    quit_ = b == TrialButton::kQuit;
-    releasing_ = approach && b == TrialButton::kReset;
-    return;
-  }
-}
-
-void LiveHooks::publish(const HapticTrial& trial) {
-  hud_.phase = hapticPhaseName(trial.phase());
-  if (trial.phase() == HapticPhase::kApproach) {
-    const HapticLoop& loop = trial.loop();
-    hud_.t = loop.time();
-    hud_.H = loop.tov().H;
-    hud_.feasible = loop.tov().feasible;
-    hud_.force = loop.cue().wrench.head<3>().norm();
-    hud_.cue_force = loop.cue().wrench.head<3>();
-    hud_.admissible = checkGrasp(admissibility_, loop.grasp()).admissible();
-    hud_.tcp = (T_ro0_ * loop.grasp()).translation();
-  }
-  if (trial.phase() == HapticPhase::kClosed) hud_.admissible = trial.result().admissibility.admissible();
-  hud_.ticks = clock_.ticks();
-  hud_.missed = clock_.missed();
-  view_->publish(d_, hud_);
-}
-
-void LiveHooks::observe(const mjData* d, double t) {
-  if (!executing_) return;
-  hud_.t = t;
-  view_->publish(d, hud_);
-  std::this_thread::sleep_until(
-      exec_start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t - exec_t0_)));
-}
-
-/// The session's report, also written to live.json.
-LiveReport sessionReport(const LiveOptions& o, const RealTimeClock& clock, LiveRecorder& recorder, bool realtime,
-                         const LiveDevice& device, double rate) {
-  LiveReport report;
-  report.ticks = clock.ticks();
-  report.missed = clock.missed();
-  report.stalls = clock.stalls();
-  report.missed_percent = clock.missedPercent();
-  report.worst_late_ms = clock.worstLate() * 1e3;
-  report.trials = recorder.count();
-  report.realtime = realtime;
-  report.device = device.describe();
-  recorder.finish({{"scenario", fs::absolute(o.scenario).lexically_normal().string()},
-                   {"device", o.device},
-                   {"condition", conditionName(o.condition)},
-                   {"rate_hz", rate},
-                   {"ticks", report.ticks},
-                   {"missed", report.missed},
-                   {"missed_percent", report.missed_percent},
-                   {"stalls", report.stalls},
-                   {"worst_late_ms", report.worst_late_ms},
-                   {"sched_fifo", report.realtime},
-                   {"trials", report.trials},
-                   {"device_report", report.device}});
-  return report;
-}
 
 std::string silentDevice(const LiveDevice& device, double duration) {
   char buf[200];
@@ -247,46 +144,203 @@ std::string silentDevice(const LiveDevice& device, double duration) {
   return buf;
 }
 
+/// The screens between trials, ticking at the loop's rate with the device told idle: the pause
+/// before a trial and the NASA-TLX form after one.
+class BetweenTrials {
+ public:
+  BetweenTrials(LiveSessionState& session, LiveDevice& device, LiveView* view, TickClock& clock, double rate)
+      : session_(session), device_(device), view_(view), clock_(clock), dt_(1.0 / rate) {}
+
+  /// The pause before trial `k`, until the person asks for it: close pressed and released on the
+  /// device, or pressed in the view. False if the session ends instead (quit, stop, time).
+  bool pause(LiveHud hud) {
+    hud.screen = LiveScreen::kPause;
+    bool held = false;
+    // The pause's time runs from the device's first word (a UDP master may come later).
+    for (long i = 0, ticks = 0;; ++i) {
+      clock_.wait();
+      device_.idle(ticks * dt_, kFlagPaused);
+      ticks += device_.ready();
+      const std::uint32_t b = device_.buttons(), v = view_ ? view_->takeButtons() : 0u;
+      if (((b | v) & kButtonQuit) || session_.timeUp()) return false;
+      if ((held && !(b & kButtonClose)) || (v & kButtonClose)) return true;
+      held = b & kButtonClose;
+      if (view_ && i % 30 == 0) view_->publish(nullptr, hud);
+    }
+  }
+
+  /// The ratings of trial `k` from the device or the view; nothing if the session ends instead.
+  std::optional<Workload> workload(LiveHud hud) {
+    hud.screen = LiveScreen::kWorkload;
+    Workload w;
+    for (long i = 0, ticks = 0;; ++i) {
+      clock_.wait();
+      device_.idle(ticks * dt_, kFlagWorkload);
+      ticks += device_.ready();
+      if (device_.takeWorkload(hud.trial, w) || (view_ && view_->takeWorkload(w))) return w;
+      const std::uint32_t b = device_.buttons() | (view_ ? view_->takeButtons() : 0u);
+      if ((b & kButtonQuit) || session_.timeUp()) return std::nullopt;
+      if (view_ && i % 30 == 0) view_->publish(nullptr, hud);
+    }
+  }
+
+ private:
+  LiveSessionState& session_;
+  LiveDevice& device_;
+  LiveView* view_;
+  TickClock& clock_;
+  double dt_;
+};
+
 }  // namespace
 
 LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomic<bool>* stop) {
-  const ExecutionSetup& ex = *ex_;
-  const Scenario& sc = ex.scenario();
-  const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
-  const HapticTrialSetup setup = hapticTrialSetup(ex);
-  MjDataPtr data = makeData(ex.scene.model.get());
-  const double rate = sc.haptic.loop.rate;
+  const int scheduled = static_cast<int>(schedule_.trials.size());
+  std::optional<ParticipantFolder> folder;
+  std::vector<DoneTrial> done;
+  if (!o_.record_dir.empty()) {
+    folder.emplace(o_.participant.empty() ? o_.record_dir : (fs::path(o_.record_dir) / o_.participant).string());
+    folder->claim(studyJson());
+    done = folder->done();
+  }
+  auto isDone = [&](int k) {
+    return std::any_of(done.begin(), done.end(), [k](const DoneTrial& d) { return d.study.trial == k; });
+  };
+  int next = 0;
+  while (next < scheduled && isDone(next)) ++next;
 
-  const bool realtime = o_.realtime && requestRealTimePriority();
-  LiveRecorder recorder(o_.record_dir, ex.scene.chain.dof());
-  RealTimeClock clock(1.0 / rate);
-  LiveHooks hooks(o_, device, view, data.get(), clock, setup, stop);
-  HapticTrialOptions options;
-  options.master = device.masterSource();
-  options.max_approach_time = o_.duration;  // the session's time (expire) ends it first
-  options.await_execute = true;
-  if (view) options.observer = [&hooks](const mjData* d, double t, const Cue&) { hooks.observe(d, t); };
+  const double rate = scenarios_.front()->ex->scenario().haptic.loop.rate;
+  const bool realtime = !o_.lockstep && o_.realtime && requestRealTimePriority();
+  RealTimeClock wall_clock(1.0 / rate);
+  SimulatedClock device_paced;  // lockstep: the device's answers set the pace
+  TickClock& clock = o_.lockstep ? static_cast<TickClock&>(device_paced) : wall_clock;
+  LiveSessionState session{o_, stop};
+  BetweenTrials between(session, device, view, clock, rate);
 
-  while (!hooks.quit() && recorder.count() < o_.trials && !hooks.timeUp()) {
-    HapticTrial trial(setup, data.get(), cue_model, device, o_.condition, options);
+  nlohmann::json sitting = {{"started_at", wallClockNow()}, {"first_trial", next},     {"scheduled", scheduled},
+                            {"device", o_.device},          {"lockstep", o_.lockstep}, {"version", o_.version},
+                            {"participant", o_.participant}};
+  const int sitting_n = folder ? folder->newSession(sitting) : -1;
+
+  LiveReport report;
+  report.scheduled = scheduled;
+  LiveHud hud;
+  hud.trials = scheduled;
+  auto rate_trial = [&](int k) {
+    hud.trial = k;
+    device.setTrial(k);
+    const std::optional<Workload> w = between.workload(hud);
+    if (!w) return false;
+    if (folder) {
+      folder->writeWorkload(k, *w);
+      done = folder->done();
+      folder->writeTables(done);
+    }
+    return true;
+  };
+  // A trial done in an earlier sitting but not rated (the sitting ended in its form) is rated first.
+  bool ended = false;
+  if (o_.workload && !done.empty() && !done.back().workload) ended = !rate_trial(done.back().study.trial);
+
+  for (int k = next; k < scheduled && !ended && !session.quit && !session.timeUp(); ++k) {
+    if (isDone(k)) continue;
+    const ScheduledTrial& planned = schedule_.trials[static_cast<std::size_t>(k)];
+    const Scenario& s = *scenarios_[static_cast<std::size_t>(scenario_of_[static_cast<std::size_t>(k)])];
+    const tov::Scenario& sc = s.ex->scenario();
+    hud.trial = k;
+    hud.condition = conditionName(planned.condition);
+    std::snprintf(hud.next, sizeof hud.next, "%s, %s%s", sc.name.c_str(), conditionName(planned.condition),
+                  planned.practice ? ", practice" : "");
+    device.setTrial(k);
+    if (o_.workload && !between.pause(hud)) break;
+    if (!o_.lockstep) wall_clock.restart();
+
+    MjDataPtr data = makeData(s.ex->scene.model.get());
+    hud.screen = LiveScreen::kTrial;
+    LiveHooks hooks(session, device, view, data.get(), wall_clock, *s.setup, hud);
+    HapticTrialOptions options;
+    options.master = device.masterSource();
+    options.max_approach_time = o_.duration;  // the session's time (expire) ends it first
+    options.await_execute = true;
+    options.ramp_in = o_.ramp_in;
+    if (view) options.observer = [&hooks](const mjData* d, double t, const Cue&) { hooks.observe(d, t); };
+    HapticTrial trial(*s.setup, data.get(), *s.cue_model, device, planned.condition, options);
     if (!o_.quiet && !trial.done() && !device.ready())
       std::cerr << "live: waiting for the device (" << device.name() << ")\n";
-    clock.restart();
+    const std::string started_at = wallClockNow();
     runTrialLoop(trial, clock, hooks);
     if (trial.error()) std::rethrow_exception(trial.error());
     HapticTrialResult result = trial.takeResult();
     if (result.outcome == TrialOutcome::kStartUnreachable) throw ConfigError(sc.file + ": " + result.reason);
     if (!device.ready()) throw std::runtime_error(silentDevice(device, o_.duration));
     if (result.outcome == TrialOutcome::kAbandoned) break;  // an unfinished approach is not a trial
-    const int k = recorder.count();
-    recorder.record(k, result, result.outcome == TrialOutcome::kExecuted || result.outcome == TrialOutcome::kRefused,
-                    sc.costs);
+
+    StudyTrial st;
+    st.participant = o_.participant;
+    st.trial = k;
+    st.scenario = sc.name;
+    st.robot = s.robot;
+    st.path = s.path;
+    st.condition = planned.condition;
+    st.practice = planned.practice;
+    st.repetition = planned.repetition;
+    st.clutch_ticks = hooks.clutchTicks();
+    if (trial.started()) {
+      st.dropped_torque_ticks = static_cast<int>(trial.loop().droppedTorqueTicks());
+      st.dropped_torque_peak = trial.loop().droppedTorquePeak();
+    }
+    st.started_at = started_at;
+    st.ended_at = wallClockNow();
+    st.version = o_.version;
+    report.dropped_torque_ticks += st.dropped_torque_ticks;
+    report.dropped_torque_peak = std::max(report.dropped_torque_peak, st.dropped_torque_peak);
+    const bool executes = result.outcome == TrialOutcome::kExecuted || result.outcome == TrialOutcome::kRefused;
+    const TrialRecord record = makeRecord({k, planned.condition}, result, executes, sc.costs);
+    if (folder) {
+      folder->writeTrial(st, record, result, s.ex->scene.chain.dof());
+      done = folder->done();
+      folder->writeTables(done);
+    } else {
+      done.push_back({st, record, std::nullopt});
+    }
+    ++report.trials;
     if (!o_.quiet)
-      std::cerr << "live: trial " << k << " " << conditionName(o_.condition) << ": " << result.reason << ", H "
+      std::cerr << "live: trial " << k << " " << conditionName(planned.condition)
+                << (planned.practice ? " (practice)" : "") << ": " << result.reason << ", H "
                 << (result.feasible ? std::to_string(result.tov.H) : std::string("-")) << ", approach "
                 << result.approach_time << " s\n";
+    if (o_.workload && !rate_trial(k)) break;
   }
-  return sessionReport(o_, clock, recorder, realtime, device, rate);
+  if (view) {
+    hud.screen = LiveScreen::kDone;
+    view->publish(nullptr, hud);
+  }
+
+  report.ticks = wall_clock.ticks();
+  report.missed = wall_clock.missed();
+  report.stalls = wall_clock.stalls();
+  report.missed_percent = wall_clock.missedPercent();
+  report.worst_late_ms = wall_clock.worstLate() * 1e3;
+  report.realtime = realtime;
+  report.device = device.describe();
+  report.done = static_cast<int>(done.size());
+  if (folder) {
+    sitting["ended_at"] = wallClockNow();
+    sitting["trials"] = report.trials;
+    sitting["done"] = report.done;
+    sitting["rate_hz"] = rate;
+    sitting["ticks"] = report.ticks;
+    sitting["missed"] = report.missed;
+    sitting["missed_percent"] = report.missed_percent;
+    sitting["stalls"] = report.stalls;
+    sitting["worst_late_ms"] = report.worst_late_ms;
+    sitting["sched_fifo"] = report.realtime;
+    sitting["device_report"] = report.device;
+    sitting["dropped_torque_ticks"] = report.dropped_torque_ticks;
+    sitting["dropped_torque_peak_Nm"] = report.dropped_torque_peak;
+    folder->writeSession(sitting_n, sitting);
+  }
+  return report;
 }
 
 }  // namespace tov

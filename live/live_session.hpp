@@ -1,15 +1,18 @@
-// `tovsim live`: a person at the master in real time (docs/design.md section 7). The haptic loop
-// of a scenario's trial runs at its rate (1 kHz) on the wall clock, the slave in MuJoCo, the device
-// in the loop (live/live_device.hpp), the cue back to it. Each finished trial leaves the same
-// files as a batch of virtual operators (study/haptic_results.hpp): trace_<k>_<condition>.csv,
-// execution_<k>_<condition>.csv, jobs/<k>_<condition>.json, trials.csv and summary.json, plus
-// live.json (the session: device, ticks, missed deadlines).
+// `tovsim live`: a person at the master in real time (docs/design.md section 7; running a study:
+// docs/study_protocol.md). The haptic loop of each trial runs at its scenario's rate (1 kHz) on the
+// wall clock (or, in lockstep, at the pace of a simulated device's answers), the slave in MuJoCo,
+// the device in the loop (live/live_device.hpp), the cue back to it.
 //
-// A trial (sim/haptic_trial_system.hpp, on the trial loop of sim/trial_loop.hpp with the wall
-// clock): reset to the scenario's start; wait for the device (a UDP master's first packet: the
-// trial's t = 0); the approach until the person presses close (or execute), or the session's
-// duration passes; the grasp is scored; execute runs the post-grasp path (at full speed headless, on
-// the wall clock in a window), reset abandons it, quit ends the session; then the next trial.
+// A session runs a schedule (study/study_schedule.hpp) trial by trial: a given one, or N trials of
+// one scenario and condition. Each trial: reset to its scenario's start; wait for the device (a UDP
+// master's first packet: the trial's t = 0); the approach until the person presses close (or
+// execute), or the session's duration passes; the grasp is scored; execute runs the post-grasp
+// path (at full speed headless, on the wall clock in a window), reset abandons it, quit ends the
+// session. Then, in a participant's session, the NASA-TLX ratings of the trial (from the window
+// or the device) and a pause until the person asks for the next trial.
+//
+// With --record every trial goes into a participant folder (study/participant_folder.hpp) the
+// moment it ends, never over another's: a later session into it resumes at its first trial not done.
 #pragma once
 
 #include <atomic>
@@ -19,23 +22,39 @@
 
 #include <mujoco/mujoco.h>
 
+#include <nlohmann/json.hpp>
+
+#include "core/workload.hpp"
 #include "live/live_device.hpp"
 #include "sim/haptic_trial.hpp"
+#include "study/study_schedule.hpp"
 
 namespace tov {
 
 struct LiveOptions {
-  std::string scenario;
-  std::vector<std::string> sets;    ///< --set key=value overrides of the scenario's keys
+  std::string scenario;             ///< without a schedule: the one scenario
+  std::string schedule;             ///< a schedule file (study/study_schedule.hpp); empty: `trials` of `scenario`
+  std::string participant;          ///< the participant's ID (empty: none; the folder is record_dir itself)
+  std::vector<std::string> sets;    ///< --set key=value overrides of every scenario's keys
   std::string device = "keyboard";  ///< mouse | keyboard | spacemouse | udp:PORT
-  CueCondition condition = CueCondition::kGuided;
-  std::string record_dir;                         ///< empty: record nothing
-  double duration = 120.0;                        ///< s of wall time; an approach still going then ends (not executed)
+  CueCondition condition = CueCondition::kGuided;  ///< without a schedule
+  std::string record_dir;   ///< empty: record nothing; else the participant's folder is record_dir/participant
+  double duration = 120.0;  ///< s of wall time; an approach still going then ends (not executed)
   double watchdog = UdpBridge::kDefaultWatchdog;  ///< s (udp)
-  int trials = 1;                                 ///< the session ends after this many recorded trials
+  int trials = 1;                                 ///< without a schedule: its length
+  /// Ask for the NASA-TLX ratings after each trial and pause before the next (a participant's
+  /// session: on by default with a participant).
+  bool workload = false;
+  double ramp_in = 0.5;   ///< s: the rendered wrench fades in over each approach's first ramp_in s
+  bool lockstep = false;  ///< udp: one client datagram per tick, waited for (a simulated device)
+  std::string version;    ///< tovsim's, for the records
   bool quiet = false;
   bool realtime = true;  ///< ask for SCHED_FIFO for the loop's thread (kept normal if refused)
 };
+
+/// What the window shows besides the trial: nothing else, the pause before trial `trial`, or the
+/// NASA-TLX form of trial `trial`.
+enum class LiveScreen { kTrial, kPause, kWorkload, kDone };
 
 /// What the window shows (live/live_window.hpp), published by the loop.
 struct LiveHud {
@@ -48,6 +67,10 @@ struct LiveHud {
   const char* phase = "";                             ///< the trial's (hapticPhaseName)
   Vec3 tcp = Vec3::Zero(), cue_force = Vec3::Zero();  ///< world frame (m, N)
   long ticks = 0, missed = 0;
+  bool clutched = false;
+  LiveScreen screen = LiveScreen::kTrial;
+  int trial = 0, trials = 0;  ///< the schedule index shown (running, rated or next) and the schedule's length
+  char next[160] = "";        ///< the pause: what trial `trial` is (scenario, condition, practice)
 };
 
 /// A view of the session (the GLFW window) fed from the loop's thread.
@@ -58,14 +81,20 @@ class LiveView {
   virtual void publish(const mjData* d, const LiveHud& hud) = 0;
   /// Buttons pressed in the view since the last call (LiveButton bits).
   virtual std::uint32_t takeButtons() = 0;
+  /// The NASA-TLX ratings entered for the trial the workload screen shows, once (then false).
+  virtual bool takeWorkload(Workload& /*w*/) { return false; }
 };
 
 struct LiveReport {
   long ticks = 0, missed = 0, stalls = 0;  ///< stalls: runs of consecutive missed ticks
   double missed_percent = 0.0, worst_late_ms = 0.0;
-  int trials = 0;
-  bool realtime = false;  ///< the loop ran in SCHED_FIFO
-  std::string device;     ///< the device's report line
+  int trials = 0;                    ///< recorded in this session
+  int done = 0;                      ///< of the schedule, done in all sessions
+  int scheduled = 0;                 ///< the schedule's length
+  bool realtime = false;             ///< the loop ran in SCHED_FIFO
+  std::string device;                ///< the device's report line
+  long dropped_torque_ticks = 0;     ///< ticks whose cue torque the device could not render
+  double dropped_torque_peak = 0.0;  ///< N m
 };
 
 struct InputState;
@@ -75,9 +104,8 @@ struct InputState;
 /// read `input` (the window's; std::invalid_argument without one).
 std::unique_ptr<LiveDevice> makeLiveDevice(const LiveOptions& options, const InputState* input = nullptr);
 
-struct ExecutionSetup;
-
-/// A session's scenario, loaded (throws ConfigError for a bad scenario or one without `haptic`).
+/// A session's schedule and scenarios, loaded (throws ConfigError for a bad schedule or scenario,
+/// one without `haptic`, or scenarios of different scenes).
 class LiveSession {
  public:
   explicit LiveSession(const LiveOptions& options);
@@ -85,18 +113,24 @@ class LiveSession {
   LiveSession(const LiveSession&) = delete;
   LiveSession& operator=(const LiveSession&) = delete;
 
-  /// The scene's model (for a view).
+  /// The scene's model (for a view): every scenario of the schedule has the same scene.
   const mjModel* model() const;
 
-  /// Runs the session with `device` (and `view`, if given) until its trials are recorded, quit,
-  /// the duration passes, a SIGINT or SIGTERM arrives (study/interrupt.hpp), or `stop` becomes
-  /// true (these two as quit: an unfinished approach is not recorded). Throws std::runtime_error
-  /// when the device never speaks.
+  /// Runs the session with `device` (and `view`, if given) from the first trial not done until the
+  /// schedule is done, quit, the duration passes, a SIGINT or SIGTERM arrives
+  /// (study/interrupt.hpp), or `stop` becomes true (these two as quit: an unfinished approach is
+  /// not recorded). Throws std::runtime_error when the device never speaks, ConfigError when the
+  /// record folder holds another study.
   LiveReport run(LiveDevice& device, LiveView* view = nullptr, const std::atomic<bool>* stop = nullptr);
 
  private:
+  struct Scenario;  // a scenario of the schedule, loaded
   LiveOptions o_;
-  std::unique_ptr<ExecutionSetup> ex_;
+  StudySchedule schedule_;
+  std::vector<std::unique_ptr<Scenario>> scenarios_;  // in order of first appearance
+  std::vector<int> scenario_of_;                      // trial -> scenarios_ index
+
+  nlohmann::json studyJson() const;
 };
 
 /// LiveSession(options).run(device, view, stop).

@@ -1,11 +1,13 @@
 #include "live/live_window.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "renders/camera.hpp"
 #include "renders/image.hpp"
@@ -29,7 +31,59 @@ namespace {
 std::string g_glfw_error;  // the last GLFW error (GLFW reports through a callback)
 void onGlfwError(int, const char* text) { g_glfw_error = text ? text : "?"; }
 
-constexpr double kArrowMPerN = 0.04;     ///< cue arrow length (m) per N (as the trial videos)
+constexpr double kArrowMPerN = 0.04;  ///< cue arrow length (m) per N (as the trial videos)
+
+/// "[##########----------]": a rating's bar, one mark per 5.
+std::string ratingBar(double rating) {
+  const int filled = static_cast<int>(std::lround(rating / 5.0));
+  return "[" + std::string(static_cast<std::size_t>(filled), '#') +
+         std::string(static_cast<std::size_t>(20 - filled), '-') + "]";
+}
+
+/// The HUD of the trial, or the screen between trials over the scene.
+void drawHud(const LiveHud& hud, const Workload& form, int form_scale, const mjrRect& viewport, const mjrContext* con) {
+  char text[1024], values[1024];
+  switch (hud.screen) {
+    case LiveScreen::kTrial:
+      std::snprintf(values, sizeof values, "%s\n%.2f s\n%s\n%.2f N\n%s\n%s%s\n%ld / %ld", hud.condition, hud.t,
+                    hud.feasible ? (std::to_string(hud.H).substr(0, 6)).c_str() : "-", hud.force,
+                    hud.admissible ? "yes" : "NO", hud.phase, hud.clutched ? " (clutch)" : "", hud.missed, hud.ticks);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "condition\ntime\nH\n|f|\nadmissible\nphase\nmissed / ticks",
+                  values, con);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
+                  "arrows, PgUp/PgDn: move   Z/X: yaw   mouse: drag   Space: clutch\n"
+                  "C close   E execute   R reset   Q quit",
+                  nullptr, con);
+      return;
+    case LiveScreen::kPause:
+      std::snprintf(text, sizeof text, "Trial %d of %d", hud.trial + 1, hud.trials);
+      std::snprintf(values, sizeof values, "%s\n\nPress Enter (or close on the handle) to begin", hud.next);
+      mjr_overlay(mjFONT_BIG, mjGRID_TOPRIGHT, viewport, text, nullptr, con);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "Next\n\n", values, con);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, "Enter / C: begin   Q: end the session", nullptr, con);
+      return;
+    case LiveScreen::kWorkload: {
+      std::string names, marks;
+      for (int i = 0; i < kTlxScales; ++i) {
+        names += std::string(i == form_scale ? "> " : "  ") + kTlxScaleNames[i] + "\n";
+        marks += ratingBar(form.ratings[static_cast<std::size_t>(i)]) + " " +
+                 std::to_string(static_cast<int>(std::lround(form.ratings[static_cast<std::size_t>(i)]))) + "\n";
+      }
+      std::snprintf(text, sizeof text, "Workload of trial %d of %d (NASA-TLX)", hud.trial + 1, hud.trials);
+      mjr_overlay(mjFONT_BIG, mjGRID_TOPRIGHT, viewport, text, nullptr, con);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, names.c_str(), marks.c_str(), con);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
+                  "Up/Down: scale   Left/Right: -5/+5 (0 very low, 100 very high; performance: 0 perfect, 100 "
+                  "failure)\nEnter: record the six ratings",
+                  nullptr, con);
+      return;
+    }
+    case LiveScreen::kDone:
+      std::snprintf(text, sizeof text, "Session over: %d trials", hud.trials);
+      mjr_overlay(mjFONT_BIG, mjGRID_TOPRIGHT, viewport, text, nullptr, con);
+      return;
+  }
+}
 constexpr double kDragNPerPixel = 0.02;  ///< mouse drag force (N) per pixel
 
 }  // namespace
@@ -54,6 +108,10 @@ struct LiveWindow::Impl {
   std::mutex mutex;
   std::vector<double> qpos;
   LiveHud hud;
+  // The NASA-TLX form (under the mutex): its ratings, the scale chosen, and whether Enter gave them.
+  Workload form;
+  int form_scale = 0;
+  bool form_given = false;
   bool have_state = false;
   // The mouse drag.
   bool left = false, right = false;
@@ -72,7 +130,25 @@ struct LiveWindow::Impl {
         if (action == GLFW_PRESS) input->keys.fetch_or(m.bit);
         if (action == GLFW_RELEASE) input->keys.fetch_and(~m.bit);
       }
+    if (key == GLFW_KEY_SPACE && action == GLFW_PRESS) input->held.fetch_or(kButtonClutch);
+    if (key == GLFW_KEY_SPACE && action == GLFW_RELEASE) input->held.fetch_and(~kButtonClutch);
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+    LiveScreen screen;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      screen = hud.screen;
+      if (screen == LiveScreen::kWorkload) {
+        if (key == GLFW_KEY_UP) form_scale = (form_scale + kTlxScales - 1) % kTlxScales;
+        if (key == GLFW_KEY_DOWN) form_scale = (form_scale + 1) % kTlxScales;
+        double& r = form.ratings[static_cast<std::size_t>(form_scale)];
+        if (key == GLFW_KEY_LEFT) r = std::max(0.0, r - 5.0);
+        if (key == GLFW_KEY_RIGHT) r = std::min(100.0, r + 5.0);
+        if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) form_given = true;
+      }
+    }
     if (action != GLFW_PRESS) return;
+    if (screen == LiveScreen::kPause && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER))
+      buttons.fetch_or(kButtonClose);
     if (key == GLFW_KEY_C) buttons.fetch_or(kButtonClose);
     if (key == GLFW_KEY_E) buttons.fetch_or(kButtonExecute);
     if (key == GLFW_KEY_R) buttons.fetch_or(kButtonReset);
@@ -169,12 +245,27 @@ LiveWindow::~LiveWindow() {
 void LiveWindow::publish(const mjData* d, const LiveHud& hud) {
   Impl& w = *impl_;
   std::lock_guard<std::mutex> lock(w.mutex);
-  mju_copy(w.qpos.data(), d->qpos, w.model->nq);
+  if (d) mju_copy(w.qpos.data(), d->qpos, w.model->nq);  // between trials the arm stays as last seen
+  // A new form for each trial rated: every scale at the middle of its range.
+  if (hud.screen == LiveScreen::kWorkload && (w.hud.screen != LiveScreen::kWorkload || w.hud.trial != hud.trial)) {
+    w.form.ratings.fill(50.0);
+    w.form_scale = 0;
+    w.form_given = false;
+  }
   w.hud = hud;
   w.have_state = true;
 }
 
 std::uint32_t LiveWindow::takeButtons() { return impl_->buttons.exchange(0); }
+
+bool LiveWindow::takeWorkload(Workload& out) {
+  Impl& w = *impl_;
+  std::lock_guard<std::mutex> lock(w.mutex);
+  if (!w.form_given || w.hud.screen != LiveScreen::kWorkload) return false;
+  out = w.form;
+  w.form_given = false;
+  return true;
+}
 
 bool LiveWindow::frame() {
   Impl& w = *impl_;
@@ -191,7 +282,8 @@ bool LiveWindow::frame() {
 
   w.context->makeCurrent();
   mjv_updateScene(w.model, d, &w.option, nullptr, &w.camera, mjCAT_ALL, &w.scene);
-  if (hud.cue_force.norm() > 0.0) addArrow(&w.scene, hud.tcp, hud.cue_force, kArrowMPerN, 0.008, kOverlayOrange);
+  if (hud.screen == LiveScreen::kTrial && hud.cue_force.norm() > 0.0)
+    addArrow(&w.scene, hud.tcp, hud.cue_force, kArrowMPerN, 0.008, kOverlayOrange);
   // The view's horizontal axes, for the mouse drag.
   const mjvGLCamera& c = w.scene.camera[0];
   Vec3 fwd(c.forward[0], c.forward[1], 0.0), up(c.up[0], c.up[1], c.up[2]);
@@ -203,15 +295,14 @@ bool LiveWindow::frame() {
   const mjrRect viewport = w.context->viewport();
   mjr_render(viewport, &w.scene, w.context->mjr());
 
-  char values[512];
-  std::snprintf(values, sizeof values, "%s\n%.2f s\n%s\n%.2f N\n%s\n%s\n%ld / %ld", hud.condition, hud.t,
-                hud.feasible ? (std::to_string(hud.H).substr(0, 6)).c_str() : "-", hud.force,
-                hud.admissible ? "yes" : "NO", hud.phase, hud.missed, hud.ticks);
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "condition\ntime\nH\n|f|\nadmissible\nphase\nmissed / ticks",
-              values, w.context->mjr());
-  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
-              "arrows, PgUp/PgDn: move   Z/X: yaw   mouse: drag\nC close   E execute   R reset   Q quit", nullptr,
-              w.context->mjr());
+  Workload form;
+  int form_scale = 0;
+  {
+    std::lock_guard<std::mutex> lock(w.mutex);
+    form = w.form;
+    form_scale = w.form_scale;
+  }
+  drawHud(hud, form, form_scale, viewport, w.context->mjr());
 
   w.frame.resize(w.width, w.height);
   mjr_readPixels(w.frame.pixels.data(), nullptr, viewport, w.context->mjr());

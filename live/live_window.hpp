@@ -10,8 +10,10 @@
 // (copies under a mutex) and the window renders the latest at about 30 frames a second.
 //
 // Keys: arrows +-x, +-y (frame m = world), Page Up / Page Down +-z, Z / X yaw; C close, E execute,
-// R reset, Q or Escape quit. Mouse (--device mouse): left drag moves in the view's horizontal
-// plane, right drag up and down.
+// R reset, Q or Escape quit; Space held: the clutch (the simulated handle re-centres, the slave
+// holds). Mouse (--device mouse): left drag moves in the view's horizontal plane, right drag up and
+// down. Between trials: the pause screen (Enter or C begins the next trial) and the NASA-TLX form
+// (Up / Down choose a scale, Left / Right move its rating by 5, Enter records the six).
 #pragma once
 
 #include <memory>
@@ -37,6 +39,7 @@ class LiveWindow final : public LiveView {
 
   void publish(const mjData* d, const LiveHud& hud) override;
   std::uint32_t takeButtons() override;
+  bool takeWorkload(Workload& w) override;
 
   /// The keyboard and mouse as read by the window.
   const InputState& input() const { return input_; }

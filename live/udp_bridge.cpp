@@ -1,17 +1,20 @@
 #include "live/udp_bridge.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include <arpa/inet.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 namespace tov {
 
-UdpBridge::UdpBridge(int port, double watchdog) : watchdog_(watchdog) {
+UdpBridge::UdpBridge(int port, double watchdog, bool lockstep) : watchdog_(watchdog), lockstep_(lockstep) {
   if (port < 0 || port > 65535) throw std::invalid_argument("udp:" + std::to_string(port) + ": port not in 0..65535");
   if (!(watchdog > 0.0)) throw std::invalid_argument("watchdog must be positive (s)");
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
@@ -41,18 +44,43 @@ bool UdpBridge::silent() const {
 }
 
 void UdpBridge::poll() {
-  unsigned char buf[512];
+  if (!lockstep_) {
+    while (receive(0)) {
+    }
+    return;
+  }
+  if (owed_) return;
+  // Lockstep: the one answer to the last WrenchPacket (or, before any, the device's first word).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(watchdog_);
   for (;;) {
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0.0) return;
+    if (receive(std::max(1, static_cast<int>(std::ceil(left * 1e3))))) {
+      owed_ = true;
+      return;
+    }
+  }
+}
+
+bool UdpBridge::receive(int timeout_ms) {
+  for (;;) {
+    if (timeout_ms > 0) {
+      pollfd p{fd_, POLLIN, 0};
+      if (::poll(&p, 1, timeout_ms) <= 0) return false;
+    }
+    unsigned char buf[512];
     sockaddr_in from{};
     socklen_t len = sizeof from;
     // MSG_TRUNC: the datagram's real length, so that a long one is refused, not read in part.
     const ssize_t n =
         ::recvfrom(fd_, buf, sizeof buf, MSG_DONTWAIT | MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &len);
-    if (n < 0) break;  // EAGAIN: nothing more (or an error: the watchdog covers it)
+    if (n < 0) return false;  // EAGAIN: nothing more (or an error: the watchdog covers it)
     ++stats_.received;
-    MasterPacket p;
     const std::size_t size = static_cast<std::size_t>(n) > sizeof buf ? sizeof buf + 1 : static_cast<std::size_t>(n);
-    const PacketError e = decodeMasterPacket(buf, size, p);
+    MasterPacket p;
+    WorkloadPacket w;
+    const bool is_workload = packetType(buf, size) == kWorkloadPacketType;
+    const PacketError e = is_workload ? decodeWorkloadPacket(buf, size, w) : decodeMasterPacket(buf, size, p);
     switch (e) {
       case PacketError::kNone:
         break;
@@ -66,20 +94,37 @@ void UdpBridge::poll() {
         continue;
       case PacketError::kNonFinite:
       case PacketError::kQuaternion:
+      case PacketError::kRange:
         ++stats_.dropped_invalid;
         continue;
     }
-    if (started_ && !sequenceAfter(p.sequence, last_.sequence)) {
+    const std::uint32_t sequence = is_workload ? w.sequence : p.sequence;
+    if (started_ && !sequenceAfter(sequence, last_sequence_)) {
       ++stats_.dropped_order;
       continue;
     }
     ++stats_.accepted;
-    last_ = p;
+    last_sequence_ = sequence;
     last_valid_ = std::chrono::steady_clock::now();
-    started_ = true;
     peer_ = from;
     have_peer_ = true;
+    if (is_workload) {
+      ++stats_.workload;
+      workload_ = w;
+      has_workload_ = true;
+    } else {
+      last_ = p;
+    }
+    started_ = true;
+    return true;
   }
+}
+
+bool UdpBridge::takeWorkload(std::uint32_t trial, Workload& w) {
+  if (!has_workload_ || workload_.trial != trial) return false;
+  has_workload_ = false;
+  for (int i = 0; i < kTlxScales; ++i) w.ratings[static_cast<std::size_t>(i)] = workload_.ratings[i];
+  return true;
 }
 
 void UdpBridge::exchange(double t, const Cue& cue, MasterDeviceState& master) {
@@ -105,7 +150,9 @@ void UdpBridge::exchange(double t, const Cue& cue, MasterDeviceState& master) {
     return;
   }
   master.twist = last_.twist;
-  send(t, cue.wrench, cue.wrench.isZero(0.0) ? 0u : kFlagCueActive);
+  std::uint32_t flags = cue.wrench.isZero(0.0) ? 0u : kFlagCueActive;
+  if (last_.buttons & kButtonClutch) flags |= kFlagClutched;
+  send(t, cue.wrench, flags);
 }
 
 void UdpBridge::sendIdle(double t, std::uint32_t flags) {
@@ -114,14 +161,22 @@ void UdpBridge::sendIdle(double t, std::uint32_t flags) {
 }
 
 void UdpBridge::send(double t, const Vec6& wrench, std::uint32_t flags) {
+  // Lockstep: while an answer is owed the client only waits, or says hello again after a long
+  // silence (an execution run between two packets); those hellos are not answers: drop them.
+  if (lockstep_ && owed_) {
+    unsigned char buf[512];
+    while (::recv(fd_, buf, sizeof buf, MSG_DONTWAIT) >= 0) ++stats_.dropped_stale;
+  }
+  owed_ = false;
   if (!have_peer_) return;
   WrenchPacket w;
   w.sequence = ++out_sequence_;
-  w.echo_sequence = last_.sequence;
+  w.echo_sequence = last_sequence_;
   w.timestamp = t;
   w.echo_timestamp = last_.timestamp;
   w.wrench = wrench;
   w.flags = flags;
+  w.trial = trial_;
   unsigned char buf[kWrenchPacketSize];
   encodeWrenchPacket(w, buf);
   const ssize_t n =

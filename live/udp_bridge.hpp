@@ -1,6 +1,11 @@
 // The UDP bridge to a real 6-DoF master on the loopback (docs/live_protocol.md): reads the
-// handle's state from MasterPackets, sends the cue back as WrenchPackets, one per haptic tick, and
-// runs the watchdog. Bad, short and out-of-order datagrams are dropped and counted.
+// handle's state from MasterPackets and the participant's ratings from WorkloadPackets, sends the
+// cue back as WrenchPackets, one per haptic tick, and runs the watchdog. Bad, short and
+// out-of-order datagrams are dropped and counted.
+//
+// Lockstep (a simulated or scripted device, for tests and replays): the bridge takes exactly one
+// client datagram per WrenchPacket it sends, waiting for it (at most the watchdog time), so that
+// the loop sees the same input at the same tick on every run, whatever the machine's load.
 #pragma once
 
 #include <chrono>
@@ -9,6 +14,7 @@
 
 #include <netinet/in.h>
 
+#include "core/workload.hpp"
 #include "live/live_protocol.hpp"
 #include "operators/master_source.hpp"
 
@@ -18,10 +24,12 @@ namespace tov {
 struct BridgeStats {
   long received = 0;         ///< datagrams read
   long accepted = 0;         ///< valid and in order
+  long workload = 0;         ///< of them WorkloadPackets
   long dropped_size = 0;     ///< wrong length (short, long, truncated)
   long dropped_header = 0;   ///< bad magic, version or type
   long dropped_invalid = 0;  ///< non-finite value or non-unit quaternion
   long dropped_order = 0;    ///< sequence not after the last accepted one (late or repeated)
+  long dropped_stale = 0;    ///< lockstep: datagrams that came while an answer was owed (hellos)
   long sent = 0;             ///< WrenchPackets sent
   long send_errors = 0;
   long watchdog_trips = 0;          ///< times the watchdog went off
@@ -40,18 +48,24 @@ class UdpBridge final : public MasterSource {
   /// Binds UDP 127.0.0.1:`port` (0: any free port; see port()). With no valid packet for more than
   /// `watchdog` seconds the outgoing wrench is zero and the handle is held (twist zero). Throws
   /// std::runtime_error with one line (e.g. the port in use).
-  explicit UdpBridge(int port, double watchdog = kDefaultWatchdog);
+  explicit UdpBridge(int port, double watchdog = kDefaultWatchdog, bool lockstep = false);
   ~UdpBridge() override;
   UdpBridge(const UdpBridge&) = delete;
   UdpBridge& operator=(const UdpBridge&) = delete;
 
-  /// Reads every waiting datagram; the last valid one is the device's state. Allocates nothing.
+  /// Reads every waiting datagram; the last valid MasterPacket is the device's state. In lockstep,
+  /// unless the last datagram taken is still to be answered, waits for the next one (at most the
+  /// watchdog time) and takes only it. Allocates nothing.
   void poll();
   /// MasterSource: polls, then sets `master` from the last valid packet (its pose and twist; the
   /// twist zero when the watchdog is off) and sends `cue` (zero when the watchdog is off).
   void exchange(double t, const Cue& cue, MasterDeviceState& master) override;
   /// Sends a zero wrench flagged `flags` (e.g. kFlagClosed while the gripper is closed).
   void sendIdle(double t, std::uint32_t flags);
+  /// The schedule index the WrenchPackets carry from now on (the trial running, rated or next).
+  void setTrial(std::uint32_t trial) { trial_ = trial; }
+  /// The ratings of trial `trial`, if a WorkloadPacket for it has come since the last call.
+  bool takeWorkload(std::uint32_t trial, Workload& w);
 
   /// A valid packet has arrived since construction.
   bool started() const { return started_; }
@@ -63,16 +77,25 @@ class UdpBridge final : public MasterSource {
   const BridgeStats& stats() const { return stats_; }
   int port() const { return port_; }
   double watchdog() const { return watchdog_; }
+  bool lockstep() const { return lockstep_; }
 
  private:
   void send(double t, const Vec6& wrench, std::uint32_t flags);
+  /// Reads one datagram if one is waiting (within `timeout_ms`; 0: none); true if a valid one was taken.
+  bool receive(int timeout_ms);
 
   int fd_ = -1;
   int port_ = 0;
   double watchdog_;
+  bool lockstep_ = false;
+  bool owed_ = false;  // lockstep: a datagram was taken and not yet answered
   bool started_ = false, tripped_ = false, have_peer_ = false;
+  std::uint32_t trial_ = 0;
+  bool has_workload_ = false;
+  WorkloadPacket workload_;
   sockaddr_in peer_{};
   MasterPacket last_;
+  std::uint32_t last_sequence_ = 0;  // of the last valid datagram of either kind
   std::chrono::steady_clock::time_point last_valid_{};
   std::uint32_t out_sequence_ = 0;
   BridgeStats stats_;

@@ -8,6 +8,7 @@ layers listed as below it, nothing else:
 
     core -> operators -> sim -> config, renders (siblings) -> study -> live -> app
                                                                   study -> python (the module)
+    core, live -> clients (the device client: the wire format only)
 """
 import re
 import sys
@@ -23,6 +24,7 @@ BELOW = {
     "live": {"core", "operators", "sim", "config", "renders", "study"},
     "app": {"core", "operators", "sim", "config", "renders", "study", "live"},
     "python": {"core", "operators", "sim", "config", "renders", "study"},
+    "clients": {"core", "live"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 

@@ -124,11 +124,18 @@ void HapticLoop::tick() {
     if (cue_.force_saturated || cue_.torque_saturated) ++saturated_ticks_;
   }
 
+  rendered_cue_ = cue_;
+  rendered_cue_.wrench = rendered();
+  if (cfg_.device.torque_channels == 0 && !clutched_) {
+    const double dropped = cue_.wrench.tail<3>().norm();
+    if (dropped > 0.0) ++dropped_torque_ticks_;
+    dropped_torque_peak_ = std::max(dropped_torque_peak_, dropped);
+  }
   if (source_) {
     // A real master: its handle moves under the person's hand and the cue; the loop only reads it.
     PhaseTimer timer(profile_, TrialPhase::kController);
-    source_->exchange(time(), cue_, master_);
-    controller_.accumulateTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
+    source_->exchange(time(), rendered_cue_, master_);
+    controller_.accumulateTwist(slaveTwist(), dt_);
   } else {
     simulateMaster();
   }
@@ -150,9 +157,27 @@ void HapticLoop::simulateMaster() {
   }
   {
     PhaseTimer timer(profile_, TrialPhase::kController);
-    stepMasterDevice(cfg_.device, dt_, cue_.wrench + hand, master_);
-    controller_.accumulateTwist(cfg_.coupling.slaveTwist(master_.twist), dt_);
+    stepMasterDevice(cfg_.device, dt_, rendered_cue_.wrench + hand, master_);
+    controller_.accumulateTwist(slaveTwist(), dt_);
   }
+}
+
+Vec6 HapticLoop::slaveTwist() const {
+  return clutched_ ? Vec6::Zero() : cfg_.device.coupling.slaveTwist(master_.twist);
+}
+
+Vec6 HapticLoop::rendered() const {
+  if (clutched_) return Vec6::Zero();
+  Vec6 w = cue_.wrench;
+  if (cfg_.ramp_in > 0.0 && time() < cfg_.ramp_in) w *= time() / cfg_.ramp_in;
+  if (cfg_.device.force_channels == 0) w.head<3>().setZero();
+  if (cfg_.device.torque_channels == 0) w.tail<3>().setZero();
+  return w;
+}
+
+void HapticLoop::setClutch(bool engaged) {
+  if (engaged && !clutched_ && !source_) master_ = MasterDeviceState();  // the simulated handle to its centre
+  clutched_ = engaged;
 }
 
 void HapticLoop::stepSlave() {
@@ -187,7 +212,7 @@ HapticTraceRow HapticLoop::traceRow() {
   row.tcp = poseToArray(cd_.T_w_tcp);
   row.grasp = poseToArray(T_og_);
   row.grad = tov_.grad;
-  row.cue = cue_.wrench;
+  row.cue = rendered();
   row.saturated = cue_.force_saturated || cue_.torque_saturated;
   row.feasible = tov_.feasible;
   row.H = tov_.H;

@@ -28,7 +28,6 @@ struct HapticLoopConfig {
   double rate = 1000.0;   ///< haptic ticks per second
   double duration = 6.0;  ///< s
   bool cues = true;
-  Coupling coupling;
   CueGains gains;
   MasterDeviceParams device;
   int trace_every = 20;  ///< haptic ticks between trace rows
@@ -43,6 +42,9 @@ struct HapticLoopConfig {
   /// Which costs' gradients the cue follows (sim/cue_objective.hpp; default the TOV). The loop is
   /// given the terms (HapticLoop's `objective`); the trial makes them from this.
   CueObjectiveParams cue_objective;
+  /// s: the rendered wrench fades in linearly over the approach's first ramp_in seconds (0: none).
+  /// A live session's safety setting (tovsim live --ramp-in), not a scenario key.
+  double ramp_in = 0.0;
 
   /// Keys of a scenario's `haptic` section (cues is not one: the condition sets it).
   template <typename Archive>
@@ -58,7 +60,8 @@ struct HapticLoopConfig {
              unit("Hz").min(0.0).doc("cue evaluations per second (0: at every change of the slave's state)"));
     a->Require(cue_rate <= rate, "cue_rate_hz", "must not exceed rate_hz");
     a->Visit(TOV_NVP(device), KeySpec().file().doc("the master device file (mass, damping, workspace, force limits)"));
-    a->Visit(TOV_NVP(coupling));
+    // After the device: a scenario's coupling overrides the device file's, key by key.
+    a->Visit("coupling", device.coupling);
     a->Visit("cue_gains", gains);
     cue_law.Serialize(a);        // cue_law, admissible_cue, barrier_cue
     cue_objective.Serialize(a);  // cue_objective, <cost>_cue
@@ -71,7 +74,7 @@ struct HapticTraceRow {
   Pose7 master{}, tcp{}, grasp{}, target{};  ///< handle (m), TCP (world), T_og, operator's target
   Vec6 master_twist = Vec6::Zero();          ///< m/s, rad/s (frame m)
   Vec6 grad = Vec6::Zero();                  ///< dH/dx (object frame, per m, per rad)
-  Vec6 cue = Vec6::Zero();                   ///< N, N m (frame m), after saturation
+  Vec6 cue = Vec6::Zero();                   ///< N, N m (frame m), as rendered (HapticLoop::rendered)
   bool saturated = false, feasible = false;
   double H = 0.0, joint_velocity_integral = 0.0, limit_penalty = 0.0;
   int operator_phase = -1;
@@ -109,6 +112,12 @@ class HapticLoop {
   /// outlive the loop.
   void setMasterSource(MasterSource* source) { source_ = source; }
 
+  /// The clutch (indexing): while engaged the slave's twist is zero and nothing is rendered, so the
+  /// handle can be brought back into its workspace without moving the slave. Engaging it re-centres
+  /// the simulated master device (a real one is moved back by the person).
+  void setClutch(bool engaged);
+  bool clutched() const { return clutched_; }
+
   /// Records per-phase wall times into `profile` (null: off).
   void setProfile(TrialProfile* profile) { profile_ = profile; }
 
@@ -125,6 +134,13 @@ class HapticLoop {
   /// before the term's first valid evaluation).
   const Vec6& termGradient(std::size_t i) const;
   const Cue& cue() const { return cue_; }
+  /// The wrench the device renders now (N, N m; frame m): the cue, faded in over config.ramp_in,
+  /// without the channels the device lacks, zero while the clutch is engaged.
+  Vec6 rendered() const;
+  /// Ticks at which a cue torque was dropped (a device without torque channels), and its largest
+  /// norm (N m).
+  long droppedTorqueTicks() const { return dropped_torque_ticks_; }
+  double droppedTorquePeak() const { return dropped_torque_peak_; }
   /// Cue ticks so far (those where every term's gradient exists: H's where the cue's TOV is
   /// feasible, another cost's where its last evaluation formed one), and those with the force or
   /// torque saturated.
@@ -174,14 +190,19 @@ class HapticLoop {
   Vec6 cue_grad_ = Vec6::Zero();  // the objective's gradient, held between evaluations
   TrialProfile* profile_ = nullptr;
   MasterSource* source_ = nullptr;  // a real master (null: the simulated device)
+  Cue rendered_cue_;                // the tick's cue as rendered (rendered())
+  bool clutched_ = false;
+  long dropped_torque_ticks_ = 0;
+  double dropped_torque_peak_ = 0.0;
 
   void readSlave();
   void evaluateCueTov();
   void updateCueCosts();
   void formCue();
   bool cueActive() const;
-  void simulateMaster();  // the operator's hand wrench and the master device model (eq. 17)
-  void stepSlave();       // the tick's end: MuJoCo when a step is due
+  void simulateMaster();    // the operator's hand wrench and the master device model (eq. 17)
+  Vec6 slaveTwist() const;  // the coupling's, zero while the clutch is engaged
+  void stepSlave();         // the tick's end: MuJoCo when a step is due
 };
 
 }  // namespace tov

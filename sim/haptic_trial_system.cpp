@@ -89,6 +89,7 @@ void executeHapticGrasp(const HapticTrialSetup& ex, mjData* d, HapticTrialResult
 HapticLoopConfig trialLoop(const HapticTrialSetup& setup, CueCondition condition, const HapticTrialOptions& options) {
   HapticLoopConfig loop = conditionLoop(setup.haptic.loop, condition);
   if (options.max_approach_time > 0.0) loop.duration = options.max_approach_time;
+  loop.ramp_in = options.ramp_in;
   return loop;
 }
 
@@ -125,6 +126,10 @@ void HapticTrial::start() {
                 cueTerms(setup_, loop_cfg_.cue_objective));
   loop_->setProfile(options_.profile);
   loop_->setMasterSource(options_.master);
+}
+
+void HapticTrial::setClutch(bool engaged) {
+  if (phase_ == HapticPhase::kApproach) loop_->setClutch(engaged);
 }
 
 void HapticTrial::begin() {

@@ -49,6 +49,8 @@ struct HapticTrialOptions {
   HapticObserver observer;
   /// Per-phase wall times (null: off).
   TrialProfile* profile = nullptr;
+  /// s: the rendered wrench's fade-in at the approach's start (HapticLoopConfig::ramp_in).
+  double ramp_in = 0.0;
 };
 
 class HapticTrial {
@@ -85,6 +87,8 @@ class HapticTrial {
   bool started() const { return loop_.has_value(); }
   /// The approach's loop (started() only).
   const HapticLoop& loop() const { return *loop_; }
+  /// The clutch in the approach (HapticLoop::setClutch); nothing in the other phases.
+  void setClutch(bool engaged);
   /// The result so far; complete once done.
   const HapticTrialResult& result() const { return result_; }
   /// Moves the result out (once done).

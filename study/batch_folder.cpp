@@ -136,16 +136,8 @@ void BatchFolder::create() const { fs::create_directories(fs::path(dir_) / kJobs
 void BatchFolder::claim(const nlohmann::json& batch) const {
   const fs::path out(dir_);
   const fs::path batch_file = out / kBatchFile;
-  // A temporary hard-linked into place: link() fails if the name exists.
   fs::create_directories(out);
-  const fs::path claim = out / (std::string(kBatchFile) + ".tmp." + std::to_string(::getpid()) + ".claim");
-  writeFileAtomic(claim.string(), batch.dump(2) + "\n");
-  const bool claimed = ::link(claim.c_str(), batch_file.c_str()) == 0;
-  const int link_error = errno;
-  fs::remove(claim);
-  if (claimed) return;
-  if (link_error != EEXIST)
-    throw std::runtime_error(batch_file.string() + ": cannot create (" + std::strerror(link_error) + ")");
+  if (createFileExclusive(batch_file.string(), batch.dump(2) + "\n")) return;
   nlohmann::json existing;
   try {
     existing = readJson(batch_file);

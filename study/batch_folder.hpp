@@ -1,7 +1,7 @@
 // The folder of a batch of haptic trials, written by a batch of virtual operators
-// (study/haptic_study.hpp), a live session (live/live_recorder.hpp) and a merge of shards:
-//   DIR/batch.json                  what the batch is (scenario, seed, trials, conditions, shard);
-//                                   a live session's folder has none
+// (study/haptic_study.hpp) and a merge of shards; a live session's participant folder
+// (study/participant_folder.hpp) keeps its trials' files the same way:
+//   DIR/batch.json                  what the batch is (scenario, seed, trials, conditions, shard)
 //   DIR/jobs/<k>_<condition>.json   one record per finished trial
 //   DIR/trace_<k>_<condition>.csv   its haptic trace; execution_<k>_<condition>.csv
 //   DIR/trial_<k>_<condition>.*     a rendered trial's video and still
@@ -57,7 +57,7 @@ class BatchFolder {
   void writeTables(const std::vector<TrialRecord>& records, const nlohmann::json& batch) const;
   /// timing.json.
   void writeTiming(const nlohmann::json& timing) const;
-  /// Another file of the folder (a live session's live.json), indented.
+  /// Another file of the folder, indented.
   void writeJson(const std::string& name, const nlohmann::json& j) const;
 
  private:

@@ -18,9 +18,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The file describing a batch folder `d`: batch.json, or a live session's live.json; "" for none.
+/// The file describing a batch folder `d`: batch.json, or a participant folder's study.json; ""
+/// for none.
 fs::path description(const fs::path& d) {
-  for (const char* name : {"batch.json", "live.json"})
+  for (const char* name : {"batch.json", "study.json"})
     if (fs::is_regular_file(d / name)) return d / name;
   return {};
 }
@@ -84,7 +85,7 @@ Block readBatch(const fs::path& folder, const std::string& name) {
   for (const std::string& s : sets) joined += (joined.empty() ? "" : ";") + s;
   Block b = readCsv(folder / "trials.csv");
   b.context = {{"folder", name}, {"scenario", batch.value("name", "")}, {"overrides", joined}};
-  if (batch.contains("seed")) b.context["seed"] = batch["seed"].dump();  // a live session has none
+  if (batch.contains("seed")) b.context["seed"] = batch["seed"].dump();  // a participant folder has none
   for (const std::string& s : sets) b.context[s.substr(0, s.find('='))] = s.substr(s.find('=') + 1);
   const std::string scenario = batch.value("scenario", "");
   if (fs::is_regular_file(scenario)) {

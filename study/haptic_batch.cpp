@@ -25,7 +25,7 @@ OperatorContext operatorContext(const ExecutionSetup& ex, const HapticJob& job, 
   OperatorContext c;
   c.intended = poseFromArray(h.intended_grasp ? *h.intended_grasp : sc.grasp);
   c.admissibility = makeAdmissibility(ex);
-  c.coupling = h.loop.coupling;
+  c.coupling = h.loop.device.coupling;
   c.dt = 1.0 / h.loop.rate;
   c.seed = streamSeed(seed, static_cast<std::uint64_t>(job.trial));
   c.cues_on = cuesOn(job.condition);

@@ -25,7 +25,7 @@ tov_layer_tests(tov_render_tests tov_render test_render.cpp)
 tov_layer_tests(tov_study_tests tov_study
   test_tov_feasibility.cpp test_haptic_trial.cpp test_scenarios_smoke.cpp test_mujoco_errors.cpp
   test_grasp_optimizer.cpp test_records.cpp test_effort_measured.cpp test_job_pool.cpp
-  test_batch_folder.cpp test_haptic_trial_system.cpp test_experiments.cpp test_key_sweep.cpp)
+  test_batch_folder.cpp test_haptic_trial_system.cpp test_experiments.cpp test_key_sweep.cpp test_study.cpp)
 
 tov_layer_tests(tov_live_tests tov_live test_live_protocol.cpp)
 # The Panda (a 7-joint arm) through IK, the slave and the execution.
@@ -82,10 +82,11 @@ set_tests_properties(Readme.EveryTovsimCommandShownRunsAsShown PROPERTIES LABELS
 set_tests_properties(format.clang_format PROPERTIES LABELS lint)
 
 # `tovsim live` over UDP with the reference client (scripts/live_client.py), headless.
-add_executable(tov_live_cli_tests test_cli_live.cpp)
-target_compile_definitions(tov_live_cli_tests PRIVATE ${TOV_TEST_DEFS} TOVSIM_EXE="$<TARGET_FILE:tovsim>")
+add_executable(tov_live_cli_tests test_cli_live.cpp test_cli_study.cpp)
+target_compile_definitions(tov_live_cli_tests PRIVATE ${TOV_TEST_DEFS} TOVSIM_EXE="$<TARGET_FILE:tovsim>"
+  TOVSIM_CLIENT_EXE="$<TARGET_FILE:tovsim-client>")
 target_link_libraries(tov_live_cli_tests PRIVATE GTest::gtest GTest::gtest_main)
-add_dependencies(tov_live_cli_tests tovsim)
+add_dependencies(tov_live_cli_tests tovsim tovsim-client)
 # Serial: they run the loop on the wall clock at 1 kHz against a client on its own clock, and a
 # stall from another test on the same 2 cores (a 108 ms one once tripped the watchdog mid-replay)
 # moves the replayed grasp past its tolerance.
@@ -122,3 +123,6 @@ if(TOV_PYTHON)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TOV_SOURCE_DIR=${TOV_SOURCE_DIR};TOVSIM_EXE=$<TARGET_FILE:tovsim>;MPLBACKEND=Agg")
   endforeach()
 endif()
+
+# The reference device client (clients/): its simulated device, script and lockstep loop.
+tov_layer_tests(tov_client_tests tov_client test_client.cpp)

@@ -25,7 +25,7 @@ TEST_F(HapticTrial, ScriptedReachGraspsWhereItAimsAndTheRobotExecutesIt) {
   const Scenario& sc = ex.scenario();
   const TovModel cue_model = makeTovModel(*ex.path, sc.haptic.cue_tov);
   const Pose target = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.03, 0.0, 0.01, 0.0, -0.1, 0.1).finished());
-  ScriptedOperator op(target, makeAdmissibility(ex), sc.haptic.loop.coupling, 1.0 / sc.haptic.loop.rate);
+  ScriptedOperator op(target, makeAdmissibility(ex), sc.haptic.loop.device.coupling, 1.0 / sc.haptic.loop.rate);
   const HapticTrialResult r =
       runHapticTrial(hapticTrialSetup(ex), ex.data.get(), cue_model, op, CueCondition::kUnguided);
   EXPECT_TRUE(r.operator_closed);

@@ -34,7 +34,7 @@ class SteppedTrial : public test::MujocoTest {
   std::unique_ptr<Operator> reach() const {
     const Scenario& sc = ex_.scenario();
     const Pose target = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.03, 0.0, 0.01, 0.0, -0.1, 0.1).finished());
-    return std::make_unique<ScriptedOperator>(target, makeAdmissibility(ex_), sc.haptic.loop.coupling,
+    return std::make_unique<ScriptedOperator>(target, makeAdmissibility(ex_), sc.haptic.loop.device.coupling,
                                               1.0 / sc.haptic.loop.rate);
   }
 

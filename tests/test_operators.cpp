@@ -54,7 +54,7 @@ TEST(ScriptedOperator, ReachesItsGraspThroughThePreGraspAndCloses) {
   loop.T_og = perturbGrasp(intuitive(), (Vec6() << 0.03, -0.02, 0.25, 0.05, -0.05, 0.2).finished());
   const Pose target = perturbGrasp(intuitive(), (Vec6() << 0.02, 0.0, 0.008, 0, -0.1, 0.05).finished());
   ASSERT_TRUE(checkGrasp(boxProblem(), target).admissible());
-  ScriptedOperator op(target, boxProblem(), loop.coupling, kDt);
+  ScriptedOperator op(target, boxProblem(), loop.device.coupling, kDt);
   const ReachPlan plan;
   Pose pre = target;
   pre.translation() -= plan.pre_grasp_distance * target.linear().col(2);
@@ -171,7 +171,7 @@ struct YieldingPerson {
   }
   YieldingPerson(double force_threshold, double force)
       : p(params(force_threshold)), op(p, intuitive(), boxProblem(), Coupling{}, kDt, 1) {
-    loop.coupling = Coupling{};
+    loop.device.coupling = Coupling{};
     loop.T_og = op.initialTarget();
     cue.wrench << force, 0, 0, 0, 0, 0;
   }
@@ -243,7 +243,7 @@ OperatorContext boxContext(const HumanParams& human, bool cues_on) {
 /// a constant 1 N cue along x (above the person's threshold: a yielding person follows it).
 std::vector<double> wrenches(Operator& op, const OperatorContext& c, int ticks) {
   IdealLoop loop;
-  loop.coupling = c.coupling;
+  loop.device.coupling = c.coupling;
   loop.T_og = perturbGrasp(intuitive(), (Vec6() << 0.03, -0.02, 0.25, 0.05, -0.05, 0.2).finished());
   Cue cue;
   cue.wrench << 1.0, 0, 0, 0, 0, 0;

@@ -14,3 +14,8 @@ workspace_half_extent: [0.225, 0.225, 0.225]  # m: a 45 cm cube around the centr
 workspace_angle_deg: 60   # largest handle rotation from the central pose
 max_force: 10.0           # N, continuous force: cue saturation
 max_torque: 1.0           # N m, continuous torque
+force_channels: 3         # renders force along all three axes
+torque_channels: 3        # and torque about all three
+coupling:                 # the workspace scale (eq. 18): slave twist per handle twist
+  translation: 1.0
+  rotation: 1.0
