@@ -27,7 +27,7 @@ bool LiveSessionState::timeUp() const {
 }
 
 LiveHooks::LiveHooks(LiveSessionState& session, LiveDevice& device, LiveView* view, const mjData* d,
-                     const RealTimeClock& clock, const HapticTrialSetup& setup, const LiveHud& hud)
+                     RealTimeClock& clock, const HapticTrialSetup& setup, const LiveHud& hud)
     : session_(session),
       device_(device),
       view_(view),
@@ -40,6 +40,7 @@ LiveHooks::LiveHooks(LiveSessionState& session, LiveDevice& device, LiveView* vi
       hud_(hud) {}
 
 void LiveHooks::beforeStep(HapticTrial& trial) {
+  phase_before_ = trial.phase();
   switch (trial.phase()) {
     case HapticPhase::kWaiting:
       // One press of reset abandons one approach: the next begins once the button is released.
@@ -71,6 +72,7 @@ void LiveHooks::beforeStep(HapticTrial& trial) {
 
 void LiveHooks::afterStep(HapticTrial& trial) {
   executing_ = false;
+  if (phase_before_ == HapticPhase::kExecuting) clock_.restart();  // the execution ran in this step
   if (view_ && !trial.done() && steps_++ % publish_every_ == 0) publish(trial);
   if (trial.phase() == HapticPhase::kApproach || trial.phase() == HapticPhase::kClosed) press(trial);
   // The time ends an approach as a timeout (scored, not executed); an execution asked for goes ahead.
@@ -81,7 +83,13 @@ void LiveHooks::press(HapticTrial& trial) {
   const bool approach = trial.phase() == HapticPhase::kApproach;
   const std::uint32_t held = buttons() | (session_.stopped() ? kButtonQuit : 0u);
   for (TrialButton b : approach ? kApproachButtons : kClosedButtons) {
-    if (!(held & buttonBit(b)) || !trial.press(b)) continue;
+    if (!(held & buttonBit(b))) continue;
+    const bool ends_approach = approach && (b == TrialButton::kClose || b == TrialButton::kExecute);
+    // The device renders nothing from the close on: zero it before the grasp is scored (which
+    // takes longer than a tick).
+    if (ends_approach) device_.idle(trial.loop().time(), kFlagClosed);
+    if (!trial.press(b)) continue;
+    if (ends_approach) clock_.restart();
     session_.quit = b == TrialButton::kQuit;
     releasing_ = approach && b == TrialButton::kReset;
     return;

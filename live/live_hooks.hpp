@@ -31,7 +31,9 @@ struct LiveSessionState {
 
 class LiveHooks final : public TrialHooks {
  public:
-  LiveHooks(LiveSessionState& session, LiveDevice& device, LiveView* view, const mjData* d, const RealTimeClock& clock,
+  /// `clock`: the session's wall clock, restarted after work that is not a haptic tick (scoring
+  /// the grasp at the close, the execution), so that its deadlines are the haptic loop's.
+  LiveHooks(LiveSessionState& session, LiveDevice& device, LiveView* view, const mjData* d, RealTimeClock& clock,
             const HapticTrialSetup& setup, const LiveHud& hud);
 
   void beforeStep(HapticTrial& trial) override;
@@ -48,12 +50,13 @@ class LiveHooks final : public TrialHooks {
   LiveDevice& device_;
   LiveView* view_;
   const mjData* d_;
-  const RealTimeClock& clock_;
+  RealTimeClock& clock_;
   const GraspAdmissibility& admissibility_;
   const Pose T_ro0_;
-  const long publish_every_;  // steps between views (about 60 a second)
-  const double dt_;           // s, a tick
-  long closed_ticks_ = 0;     // ticks since the approach closed
+  const long publish_every_;                          // steps between views (about 60 a second)
+  const double dt_;                                   // s, a tick
+  long closed_ticks_ = 0;                             // ticks since the approach closed
+  HapticPhase phase_before_ = HapticPhase::kWaiting;  // the trial's phase before this step
   LiveHud hud_;
   long steps_ = 0;
   int clutch_ticks_ = 0;

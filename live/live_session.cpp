@@ -148,13 +148,17 @@ std::string silentDevice(const LiveDevice& device, double duration) {
 /// before a trial and the NASA-TLX form after one.
 class BetweenTrials {
  public:
-  BetweenTrials(LiveSessionState& session, LiveDevice& device, LiveView* view, TickClock& clock, double rate)
-      : session_(session), device_(device), view_(view), clock_(clock), dt_(1.0 / rate) {}
+  /// `wall_clock`: restarted as each screen begins (after the recording, which is no tick).
+  BetweenTrials(LiveSessionState& session, LiveDevice& device, LiveView* view, TickClock& clock,
+                RealTimeClock& wall_clock, double rate)
+      : session_(session), device_(device), view_(view), clock_(clock), wall_clock_(wall_clock), dt_(1.0 / rate) {}
 
-  /// The pause before trial `k`, until the person asks for it: close pressed and released on the
-  /// device, or pressed in the view. False if the session ends instead (quit, stop, time).
-  bool pause(LiveHud hud) {
+  /// The pause before trial `k` (the arm shown at its start, `d`), until the person asks for it:
+  /// close pressed and released on the device, or pressed in the view. False if the session ends
+  /// instead (quit, stop, time).
+  bool pause(LiveHud hud, const mjData* d) {
     hud.screen = LiveScreen::kPause;
+    wall_clock_.restart();
     bool held = false;
     // The pause's time runs from the device's first word (a UDP master may come later).
     for (long i = 0, ticks = 0;; ++i) {
@@ -165,13 +169,14 @@ class BetweenTrials {
       if (((b | v) & kButtonQuit) || session_.timeUp()) return false;
       if ((held && !(b & kButtonClose)) || (v & kButtonClose)) return true;
       held = b & kButtonClose;
-      if (view_ && i % 30 == 0) view_->publish(nullptr, hud);
+      if (view_ && i % 30 == 0) view_->publish(d, hud);
     }
   }
 
   /// The ratings of trial `k` from the device or the view; nothing if the session ends instead.
   std::optional<Workload> workload(LiveHud hud) {
     hud.screen = LiveScreen::kWorkload;
+    wall_clock_.restart();
     Workload w;
     for (long i = 0, ticks = 0;; ++i) {
       clock_.wait();
@@ -189,6 +194,7 @@ class BetweenTrials {
   LiveDevice& device_;
   LiveView* view_;
   TickClock& clock_;
+  RealTimeClock& wall_clock_;
   double dt_;
 };
 
@@ -215,7 +221,7 @@ LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomi
   SimulatedClock device_paced;  // lockstep: the device's answers set the pace
   TickClock& clock = o_.lockstep ? static_cast<TickClock&>(device_paced) : wall_clock;
   LiveSessionState session{o_, stop};
-  BetweenTrials between(session, device, view, clock, rate);
+  BetweenTrials between(session, device, view, clock, wall_clock, rate);
 
   nlohmann::json sitting = {{"started_at", wallClockNow()}, {"first_trial", next},     {"scheduled", scheduled},
                             {"device", o_.device},          {"lockstep", o_.lockstep}, {"version", o_.version},
@@ -252,11 +258,8 @@ LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomi
     std::snprintf(hud.next, sizeof hud.next, "%s, %s%s", sc.name.c_str(), conditionName(planned.condition),
                   planned.practice ? ", practice" : "");
     device.setTrial(k);
-    if (o_.workload && !between.pause(hud)) break;
-    if (!o_.lockstep) wall_clock.restart();
 
     MjDataPtr data = makeData(s.ex->scene.model.get());
-    hud.screen = LiveScreen::kTrial;
     LiveHooks hooks(session, device, view, data.get(), wall_clock, *s.setup, hud);
     HapticTrialOptions options;
     options.master = device.masterSource();
@@ -264,7 +267,9 @@ LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomi
     options.await_execute = true;
     options.ramp_in = o_.ramp_in;
     if (view) options.observer = [&hooks](const mjData* d, double t, const Cue&) { hooks.observe(d, t); };
-    HapticTrial trial(*s.setup, data.get(), *s.cue_model, device, planned.condition, options);
+    HapticTrial trial(*s.setup, data.get(), *s.cue_model, device, planned.condition, options);  // at its start
+    if (o_.workload && !between.pause(hud, data.get())) break;
+    if (!o_.lockstep) wall_clock.restart();
     if (!o_.quiet && !trial.done() && !device.ready())
       std::cerr << "live: waiting for the device (" << device.name() << ")\n";
     const std::string started_at = wallClockNow();

@@ -56,21 +56,19 @@ void drawHud(const LiveHud& hud, const Workload& form, int form_scale, const mjr
                   nullptr, con);
       return;
     case LiveScreen::kPause:
-      std::snprintf(text, sizeof text, "Trial %d of %d", hud.trial + 1, hud.trials);
-      std::snprintf(values, sizeof values, "%s\n\nPress Enter (or close on the handle) to begin", hud.next);
-      mjr_overlay(mjFONT_BIG, mjGRID_TOPRIGHT, viewport, text, nullptr, con);
-      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "Next\n\n", values, con);
+      std::snprintf(values, sizeof values, "%d of %d\n%s\n\nPress Enter (or close on the handle) to begin",
+                    hud.trial + 1, hud.trials, hud.next);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "Trial\nNext\n\n", values, con);
       mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, "Enter / C: begin   Q: end the session", nullptr, con);
       return;
     case LiveScreen::kWorkload: {
-      std::string names, marks;
+      std::snprintf(text, sizeof text, "Workload of trial %d of %d (NASA-TLX)\n\n", hud.trial + 1, hud.trials);
+      std::string names = text, marks = "\n\n";
       for (int i = 0; i < kTlxScales; ++i) {
         names += std::string(i == form_scale ? "> " : "  ") + kTlxScaleNames[i] + "\n";
         marks += ratingBar(form.ratings[static_cast<std::size_t>(i)]) + " " +
                  std::to_string(static_cast<int>(std::lround(form.ratings[static_cast<std::size_t>(i)]))) + "\n";
       }
-      std::snprintf(text, sizeof text, "Workload of trial %d of %d (NASA-TLX)", hud.trial + 1, hud.trials);
-      mjr_overlay(mjFONT_BIG, mjGRID_TOPRIGHT, viewport, text, nullptr, con);
       mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, names.c_str(), marks.c_str(), con);
       mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
                   "Up/Down: scale   Left/Right: -5/+5 (0 very low, 100 very high; performance: 0 perfect, 100 "
@@ -79,8 +77,7 @@ void drawHud(const LiveHud& hud, const Workload& form, int form_scale, const mjr
       return;
     }
     case LiveScreen::kDone:
-      std::snprintf(text, sizeof text, "Session over: %d trials", hud.trials);
-      mjr_overlay(mjFONT_BIG, mjGRID_TOPRIGHT, viewport, text, nullptr, con);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "The session is over", nullptr, con);
       return;
   }
 }

@@ -180,6 +180,45 @@ TEST(StudyCli, TheClutchMakesA25cmReachOnA16cmDeviceThatRendersNoTorque) {
   EXPECT_NE(live.find("the device renders no torque: the cue's torque was dropped at"), std::string::npos) << live;
 }
 
+// The window under Xvfb (where xvfb-run, xdotool and ImageMagick's import are installed), driven
+// by its keys as a participant would: the pause screen, Enter begins the trial, C closes, R ends
+// it scored, the NASA-TLX form (Right x2: mental 60; Down, Left x4: physical 30; Down x2, Right:
+// performance 55), Enter records it, the next pause, Q ends the session. Screenshots of the pause
+// and of the form are left in the test folder (docs/study_pause.png and docs/study_tlx.png are
+// these).
+TEST(StudyCli, TheWindowsPauseAndWorkloadScreensTakeTheKeyboard) {
+  if (shell("command -v xvfb-run && command -v xdotool && command -v import").exit_code != 0)
+    GTEST_SKIP() << "xvfb-run, xdotool or import not installed";
+  const fs::path out = testDir() / "window", shots = testDir() / "shots";
+  fs::remove_all(out);
+  fs::create_directories(shots);
+  const fs::path script = testDir() / "window.sh";
+  {
+    std::ofstream f(script);
+    f << kExe << " live --schedule " << src("tests/data/study/two_trials.yaml")
+      << " --participant W1 --device keyboard --duration 60 --record " << out.string() << " & pid=$!\n"
+      << "for i in $(seq 100); do w=$(xdotool search --name 'tovsim live' | head -1); [ -n \"$w\" ] && break; "
+         "sleep 0.1; done\n"
+      << "k() { xdotool key --window $w \"$@\"; sleep 0.15; }\n"
+      << "sleep 1.5; import -window root " << (shots / "pause.png").string() << "\n"
+      << "k Return; sleep 1.0; k c; sleep 0.5; k r; sleep 1.0\n"
+      << "k Right; k Right; k Down; k Left; k Left; k Left; k Left; k Down; k Down; k Right; sleep 0.5\n"
+      << "import -window root " << (shots / "tlx.png").string() << "\n"
+      << "k Return; sleep 1.0; k q; wait $pid\n";
+  }
+  const Proc r = shell("xvfb-run -a -s \"-screen 0 1280x800x24\" bash " + script.string());
+  std::printf("%s%s", r.out.c_str(), r.err.c_str());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 of 2 scheduled trials done"), std::string::npos) << r.out;
+  const std::string w = tov::test::fileText(out / "W1/workload/0.json");
+  for (const char* kv : {"\"mental\": 60.0", "\"physical\": 30.0", "\"temporal\": 50.0", "\"performance\": 55.0",
+                         "\"effort\": 50.0", "\"frustration\": 50.0"})
+    EXPECT_NE(w.find(kv), std::string::npos) << kv << " in " << w;
+  EXPECT_GT(fs::file_size(shots / "pause.png"), 10000u);
+  EXPECT_GT(fs::file_size(shots / "tlx.png"), 10000u);
+  std::printf("screenshots: %s, %s\n", (shots / "pause.png").c_str(), (shots / "tlx.png").c_str());
+}
+
 // Bad schedules and folders: one line and exit 2, never a crash.
 TEST(StudyCli, BadSchedulesAndFoldersGiveOneLine) {
   const fs::path bad = testDir() / "bad.yaml";
