@@ -28,7 +28,8 @@ if(TOV_CHAI3D)
   endif()
 endif()
 
-install(TARGETS tovsim-client RUNTIME DESTINATION bin)
+include(GNUInstallDirs)
+install(TARGETS tovsim-client RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The bare 1 kHz loop: the standard library and threads only.
 find_package(Threads REQUIRED)

@@ -42,7 +42,7 @@ phase release-tests-other ctest --preset release -j "$jobs" -LE '^(unit|cli)$'  
 # The unit tests are all that runs under ASan, with the fuzzers (scripts/fuzz.sh builds those
 # in the same tree, on the libraries built here): their binaries only.
 unit_binaries=(tov_core_tests tov_operators_tests tov_sim_tests tov_config_tests tov_render_tests tov_study_tests
-  tov_live_tests tov_panda_tests tov_alloc_tests)
+  tov_live_tests tov_panda_tests tov_alloc_tests tov_client_tests)
 phase asan-build bash scripts/build.sh asan "${unit_binaries[@]}"
 phase asan-tests env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --preset asan -j "$jobs"

@@ -10,7 +10,9 @@ cmake --install "$build" --prefix "$tmp/prefix" > /dev/null
 exe="$tmp/prefix/bin/tovsim" data="$tmp/prefix/share/tovsim"
 mkdir "$tmp/elsewhere" && cd "$tmp/elsewhere"
 "$exe" --version | grep -qF "data folder $data" || { echo "the installed program's data folder: $("$exe" --version)"; exit 1; }
-for f in scenarios/exp2_T1.yaml models/viper_s850.xml renders/plot_figures.py scripts/live_client.py; do
+[ -x "$tmp/prefix/bin/tovsim-client" ] || { echo "not installed: bin/tovsim-client"; exit 1; }
+for f in scenarios/exp2_T1.yaml scenarios/schedules/exp2_within.yaml scenarios/devices/touch.yaml models/viper_s850.xml \
+  renders/plot_figures.py scripts/live_client.py; do
   [ -f "$data/$f" ] || { echo "not installed: $f"; exit 1; }
 done
 "$exe" eval "$data/scenarios/exp2_T1.yaml" --json > installed.json

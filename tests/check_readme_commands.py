@@ -15,7 +15,7 @@ import sys
 import tempfile
 
 SKIPPED = {"reproduce": "Cli.ReproduceWritesEveryResultAndAKilledRunResumesToTheSameBytes",
-           "live": "the LiveCli tests", "SLURM": "CliBatch.ShardedAndMergedEqualsUnsharded"}
+           "live": "the LiveCli and StudyCli tests", "SLURM": "CliBatch.ShardedAndMergedEqualsUnsharded"}
 
 
 def commands(readme):

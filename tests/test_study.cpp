@@ -17,7 +17,7 @@
 #include "study/latin_square.hpp"
 #include "study/participant_folder.hpp"
 #include "study/study_schedule.hpp"
-#include "test_files.hpp"
+#include "test_support.hpp"
 
 namespace tov {
 namespace {
@@ -136,6 +136,26 @@ TEST_F(ScheduleFile, BadFilesNameTheirPlace) {
   fails("balanced:\n  scenarios: [a.yaml]\n  conditions: [guided]\n  repetitions: 1.5\n", "expected an integer");
   fails("trials:\n  - {scenario: a.yaml, condition: guided}\nbalanced: {}\n", "either 'trials' or 'balanced'");
   fails("order: []\n", "unknown key 'order'");
+}
+
+// Every schedule shipped in scenarios/schedules/ loads, names existing scenarios, and a balanced
+// one gives each participant every cell `repetitions` times.
+TEST(ShippedSchedules, LoadAndAreBalanced) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(test::sourcePath("scenarios/schedules"))) {
+    const StudySchedule s = loadSchedule(e.path().string(), "P01");
+    ASSERT_FALSE(s.trials.empty()) << e.path();
+    std::map<std::pair<std::string, CueCondition>, int> cells;
+    for (const ScheduledTrial& t : s.trials) {
+      EXPECT_TRUE(fs::is_regular_file(t.scenario)) << t.scenario;
+      if (!t.practice) ++cells[{t.scenario, t.condition}];
+    }
+    if (s.latin_rows > 0) {
+      for (const auto& [cell, count] : cells) EXPECT_EQ(count, cells.begin()->second) << cell.first;
+    }
+    ++n;
+  }
+  EXPECT_GE(n, 1);
 }
 
 class Participant : public ::testing::Test {
