@@ -6,6 +6,7 @@
 #include <ctime>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "config/yaml_strict.hpp"
@@ -171,6 +172,11 @@ std::string wallClockNow() {
 
 void ParticipantFolder::claim(const nlohmann::json& study) const {
   const fs::path dir(dir_);
+  // A folder of something else (a batch, an older session) is not taken over: its files would be
+  // overwritten by trials of the same names.
+  std::error_code ec;
+  if (!fs::exists(dir / kStudyFile) && fs::is_directory(dir) && !fs::is_empty(dir, ec))
+    throw ConfigError(dir_ + ": holds files but no study.json: record a study into a new folder");
   for (const char* sub : {"jobs", kStudyTrialsFolder, kWorkloadFolder, kSessionsFolder})
     fs::create_directories(dir / sub);
   const fs::path file = dir / kStudyFile;
@@ -292,10 +298,14 @@ nlohmann::json studySummaryJson(const std::vector<DoneTrial>& done) {
 }
 
 std::string studyReportMarkdown(const std::vector<DoneTrial>& done) {
+  std::set<std::string> participants;
+  for (const DoneTrial& d : done) participants.insert(d.study.participant);
   std::ostringstream out;
-  out << "# Participant " << (done.empty() ? std::string("-") : done.front().study.participant)
-      << ": measured trials (practice left out)\n\n"
-      << "Means with 95 % confidence half-widths (Student t). H: of the admissible and feasible grasps. Raw TLX: "
+  if (participants.size() == 1)
+    out << "# Participant " << *participants.begin() << ": measured trials (practice left out)\n\n";
+  else
+    out << "# " << participants.size() << " participants: measured trials (practice left out)\n\n";
+  out << "Means with 95 % confidence half-widths (Student t). H: of the admissible and feasible grasps. Raw TLX: "
          "the mean of the six NASA-TLX ratings (0..100).\n\n"
       << "| scenario | condition | trials | admissible | executed | H | raw TLX |";
   for (int i = 0; i < kTlxScales; ++i) out << ' ' << kTlxScaleNames[i] << " |";
@@ -342,10 +352,15 @@ void mergeStudies(const std::string& out_dir, const std::vector<std::string>& di
     if (fs::exists(fs::path(out_dir) / participant))
       throw ConfigError(out_dir + ": holds participant " + participant + " already");
   }
+  std::vector<DoneTrial> all;
   for (const auto& [participant, d] : seen) {
     fs::create_directories(out_dir);
     fs::copy(d, fs::path(out_dir) / participant, fs::copy_options::recursive);
+    for (DoneTrial& t : ParticipantFolder(d).done()) all.push_back(std::move(t));
   }
+  // The study's report over every participant (each keeps their own).
+  writeFileAtomic((fs::path(out_dir) / "report.md").string(), studyReportMarkdown(all));
+  writeJsonFile(fs::path(out_dir) / "summary.json", studySummaryJson(all));
 }
 
 }  // namespace tov

@@ -59,7 +59,7 @@ class ParticipantFolder {
 
   /// Creates the folder for `study` (study.json, created exclusively), or checks that it holds that
   /// study already (a later sitting). Throws ConfigError if it holds another one (another
-  /// participant or schedule), or its study.json is unreadable. Removes the temporaries a killed
+  /// participant or schedule), files but no study.json, or an unreadable study.json. Removes the temporaries a killed
   /// sitting left.
   void claim(const nlohmann::json& study) const;
 
@@ -87,14 +87,16 @@ class ParticipantFolder {
 /// cells where not given), then the wall-clock columns.
 std::string studyTrialsCsv(const std::vector<DoneTrial>& done);
 
-/// Per scenario, per condition, of the measured (not practice) trials: the batch summary
-/// (hapticSummaryJson) and the workload: each subscale's and the raw TLX's Stats.
+/// The participants, the trials done and practice, and per scenario, per condition, of the
+/// measured (not practice) trials: the batch summary (hapticSummaryJson) and the workload: each
+/// subscale's and the raw TLX's Stats.
 nlohmann::json studySummaryJson(const std::vector<DoneTrial>& done);
 
 /// The summary as a Markdown table, one row per scenario and condition.
 std::string studyReportMarkdown(const std::vector<DoneTrial>& done);
 
-/// Joins participant folders (each holding study.json) into `out_dir`, each as out_dir/<participant>.
+/// Joins participant folders (each holding study.json) into `out_dir`, each as out_dir/<participant>,
+/// with the study's summary.json and report.md over all of them.
 /// Throws ConfigError for a folder that is not a participant's, a participant twice, or one
 /// out_dir holds already.
 void mergeStudies(const std::string& out_dir, const std::vector<std::string>& dirs);

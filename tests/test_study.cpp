@@ -17,6 +17,7 @@
 #include "study/latin_square.hpp"
 #include "study/participant_folder.hpp"
 #include "study/study_schedule.hpp"
+#include "test_files.hpp"
 #include "test_support.hpp"
 
 namespace tov {
@@ -210,6 +211,25 @@ TEST_F(Participant, AFolderHoldsOneStudyAndItsDoneTrials) {
   // Sittings never share a log.
   EXPECT_EQ(folder.newSession({{"n", 0}}), 0);
   EXPECT_EQ(folder.newSession({{"n", 1}}), 1);
+
+  // A folder of something else is not taken over.
+  fs::create_directories(dir_ / "batch");
+  std::ofstream(dir_ / "batch/trials.csv") << "trial\n";
+  EXPECT_THROW(ParticipantFolder((dir_ / "batch").string()).claim(study), ConfigError);
+
+  // Merged: each participant's folder and the study's report over all of them.
+  const ParticipantFolder second((dir_ / "P02").string());
+  second.claim({{"participant", "P02"}, {"schedule", {1, 2}}});
+  DoneTrial t2 = trial(0, CueCondition::kUnguided, false, 7.0);
+  t2.study.participant = "P02";
+  second.writeTrial(t2.study, t2.record, result, 6);
+  mergeStudies((dir_ / "all").string(), {folder.dir(), second.dir()});
+  EXPECT_TRUE(fs::exists(dir_ / "all/P01/trials/1.json"));
+  EXPECT_TRUE(fs::exists(dir_ / "all/P02/trials/0.json"));
+  const std::string report = test::fileText(dir_ / "all/report.md");
+  EXPECT_NE(report.find("# 2 participants"), std::string::npos) << report;
+  EXPECT_NE(report.find("| exp2_T1 | unguided | 2 |"), std::string::npos) << report;
+  EXPECT_THROW(mergeStudies((dir_ / "all").string(), {folder.dir()}), ConfigError) << "P01 is there already";
 }
 
 TEST_F(Participant, TheTablesPutTheStudysColumnsAroundTheRecordsAndLeaveThePracticeOut) {
