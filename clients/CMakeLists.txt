@@ -31,7 +31,8 @@ endif()
 include(GNUInstallDirs)
 install(TARGETS tovsim-client RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# The bare 1 kHz loop: the standard library and threads only.
+# The bare 1 kHz loop on the session's clock (header-only): the standard library and threads only.
 find_package(Threads REQUIRED)
 add_executable(tovsim-deadline-floor deadline_floor.cpp)
+target_include_directories(tovsim-deadline-floor PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(tovsim-deadline-floor PRIVATE Threads::Threads)

@@ -51,11 +51,7 @@ std::unique_ptr<LiveDevice> makeLiveDevice(const LiveOptions& o, const InputStat
 }
 
 std::string deadlineLine(const LiveReport& r) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "ticks %ld, missed %ld (%.3f %%) in %ld stalls, worst late %.3f ms, scheduling %s",
-                r.ticks, r.missed, r.missed_percent, r.stalls, r.worst_late_ms,
-                r.realtime ? "SCHED_FIFO" : "normal (SCHED_FIFO refused)");
-  return buf;
+  return deadlineLine(r.ticks, r.missed, r.missed_percent, r.stalls, r.worst_late_ms, r.realtime);
 }
 
 /// A scenario of the schedule with what its trials need (the setup refers into `ex`).

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <string>
 #include <thread>
 
 #include <sched.h>
 
-#include "sim/trial_loop.hpp"
+#include "sim/tick_clock.hpp"
 
 namespace tov {
 
@@ -71,5 +73,22 @@ class RealTimeClock final : public TickClock {
   bool running_ = false, previous_missed_ = false;
   long ticks_ = 0, missed_ = 0, stalls_ = 0;
 };
+
+/// "ticks N, missed M (P %) in S stalls, worst late L ms, scheduling ...": the line `tovsim live`
+/// and the bare loop of scripts/deadline-floor.sh print.
+inline std::string deadlineLine(long ticks, long missed, double missed_percent, long stalls, double worst_late_ms,
+                                bool realtime) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "ticks %ld, missed %ld (%.3f %%) in %ld stalls, worst late %.3f ms, scheduling %s",
+                ticks, missed, missed_percent, stalls, worst_late_ms,
+                realtime ? "SCHED_FIFO" : "normal (SCHED_FIFO refused)");
+  return buf;
+}
+
+/// The line of `clock` so far.
+inline std::string deadlineLine(const RealTimeClock& clock, bool realtime) {
+  return deadlineLine(clock.ticks(), clock.missed(), clock.missedPercent(), clock.stalls(), clock.worstLate() * 1e3,
+                      realtime);
+}
 
 }  // namespace tov

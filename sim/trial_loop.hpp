@@ -7,16 +7,9 @@
 
 #include "operators/operator.hpp"
 #include "sim/haptic_trial_system.hpp"
+#include "sim/tick_clock.hpp"
 
 namespace tov {
-
-/// The loop's clock.
-class TickClock {
- public:
-  virtual ~TickClock() = default;
-  /// Returns at the next tick's deadline.
-  virtual void wait() = 0;
-};
 
 /// The batch's clock: simulated time is the loop's own ticks, so it never waits.
 class SimulatedClock final : public TickClock {

@@ -60,23 +60,12 @@ const Columns<StudyTrial> kStudyTail = {
 nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(readFileBytes(p.string())); }
 void writeJsonFile(const fs::path& p, const nlohmann::json& j) { writeFileAtomic(p.string(), j.dump(2) + "\n"); }
 
-nlohmann::json studyTrialJson(const StudyTrial& s) {
-  nlohmann::json j = toJson(kStudyHead, s);
-  j.update(toJson(kStudyTail, s));
-  return j;
-}
-
-StudyTrial studyTrialFromJson(const nlohmann::json& j) {
-  StudyTrial s = fromJson(kStudyHead, j);
-  const StudyTrial tail = fromJson(kStudyTail, j);
-  s.clutch_ticks = tail.clutch_ticks;
-  s.dropped_torque_ticks = tail.dropped_torque_ticks;
-  s.dropped_torque_peak = tail.dropped_torque_peak;
-  s.started_at = tail.started_at;
-  s.ended_at = tail.ended_at;
-  s.version = tail.version;
-  return s;
-}
+/// trials/<k>.json: every column of the study's record, head and tail.
+const Columns<StudyTrial> kStudyRecord = [] {
+  Columns<StudyTrial> c = kStudyHead;
+  c.insert(c.end(), kStudyTail.begin(), kStudyTail.end());
+  return c;
+}();
 
 /// The lines of a CSV table without their newlines.
 std::vector<std::string> csvLines(const std::string& text) {
@@ -206,7 +195,7 @@ std::vector<DoneTrial> ParticipantFolder::done() const {
     if (e.path().extension() != ".json") continue;
     try {
       DoneTrial d;
-      d.study = studyTrialFromJson(readJson(e.path()));
+      d.study = fromJson(kStudyRecord, readJson(e.path()));
       const std::optional<TrialRecord> record = batch.finished({d.study.trial, d.study.condition});
       if (!record) continue;
       d.record = *record;
@@ -231,7 +220,8 @@ std::vector<DoneTrial> ParticipantFolder::done() const {
 void ParticipantFolder::writeTrial(const StudyTrial& study, const TrialRecord& record, const HapticTrialResult& result,
                                    int joints) const {
   BatchFolder(dir_).writeTrial(record, result, joints, true);
-  writeJsonFile(fs::path(dir_) / kStudyTrialsFolder / (std::to_string(study.trial) + ".json"), studyTrialJson(study));
+  writeJsonFile(fs::path(dir_) / kStudyTrialsFolder / (std::to_string(study.trial) + ".json"),
+                toJson(kStudyRecord, study));
 }
 
 void ParticipantFolder::writeWorkload(int trial, const Workload& w) const {

@@ -1,5 +1,6 @@
 // Paper experiment 1 in the closed loop: a passive follower lets the TOV cue move the master;
 // the slave follows in MuJoCo; H falls monotonically and the joint-velocity integral with it.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -165,6 +166,81 @@ TEST_F(CueSchedule, WithoutCuesOnlyTraceRowsEvaluateTheTov) {
     EXPECT_GT(row.H, 0.0);
     EXPECT_TRUE(row.cue.isZero());
   }
+}
+
+// What the device renders (HapticLoop::rendered), checked against the cue of the same loop: the
+// same bits by default; a linear fade over ramp_in; no torque on a device without torque channels
+// (each such tick counted, the largest torque kept); nothing, and a slave that holds still, while
+// the clutch is engaged, which re-centres the simulated handle.
+class RenderedCue : public test::MujocoTest {};
+
+TEST_F(RenderedCue, RampChannelsAndClutchShapeTheCueAsTheDeviceRendersIt) {
+  Scenario sc = loadScenario(test::sourcePath("scenarios/execute_T1.yaml"));
+  sc.tov.samples = 20;
+  sc.tov.report_min_singular_value = false;
+  const ExecutionSetup ex = makeExecutionSetup(sc);
+  const Scene& scene = ex.scene;
+  mjData* d = ex.data.get();
+  const Pose T_ro0 = ex.path->sample(0.0).T_ro;
+  const Pose start = perturbGrasp(poseFromArray(sc.grasp), (Vec6() << 0.06, 0.0, 0.06, 0.1, 0.0, 0.3).finished());
+  const auto run = [&](HapticLoopConfig cfg, long ticks, auto&& each) {
+    mj_resetDataKeyframe(scene.model.get(), d, scene.home_key);
+    ASSERT_TRUE(placeArm(scene, d, T_ro0 * start, ex.tov.seed_q));
+    PassiveFollower follower;
+    HapticLoop loop(scene, d, *ex.path, ex.tov.model, follower, cfg, sc.execution.controller);
+    for (long k = 0; k < ticks; ++k) {
+      loop.tick();
+      each(loop, k);
+    }
+  };
+  HapticLoopConfig plain;
+  plain.duration = 1.0;
+  run(plain, 300, [](HapticLoop& loop, long) {
+    ASSERT_EQ(loop.rendered(), loop.cue().wrench) << "by default the cue as it is";
+    EXPECT_EQ(loop.droppedTorqueTicks(), 0);
+  });
+
+  HapticLoopConfig ramp = plain;
+  ramp.ramp_in = 0.2;  // s
+  run(ramp, 300, [](HapticLoop& loop, long) {
+    const double t = loop.time(), scale = std::min(1.0, t / 0.2);
+    ASSERT_LT((loop.rendered() - scale * loop.cue().wrench).norm(), 1e-12 * (1.0 + loop.cue().wrench.norm())) << t;
+  });
+
+  HapticLoopConfig force_only = plain;
+  force_only.device.torque_channels = 0;
+  double peak = 0.0;
+  long with_torque = 0;
+  run(force_only, 300, [&](HapticLoop& loop, long) {
+    const Vec6 w = loop.rendered();
+    ASSERT_TRUE(w.tail<3>().isZero(0.0));
+    ASSERT_EQ(w.head<3>(), loop.cue().wrench.head<3>());
+    const double tau = loop.cue().wrench.tail<3>().norm();
+    with_torque += tau > 0.0;
+    peak = std::max(peak, tau);
+    EXPECT_EQ(loop.droppedTorqueTicks(), with_torque);
+    EXPECT_EQ(loop.droppedTorquePeak(), peak);
+  });
+  EXPECT_GT(with_torque, 100) << "the cue has a torque to drop";
+
+  Vec3 tcp_at_clutch = Vec3::Zero();
+  run(plain, 600, [&](HapticLoop& loop, long k) {
+    if (k == 199) {
+      EXPECT_GT(loop.master().T_mh.translation().norm(), 1e-4) << "the cue has moved the handle";
+      loop.setClutch(true);
+      EXPECT_TRUE(loop.master().T_mh.isApprox(Pose::Identity())) << "engaging re-centres the simulated handle";
+      tcp_at_clutch = (T_ro0 * loop.grasp()).translation();
+    }
+    if (k >= 200 && k < 400) {
+      ASSERT_TRUE(loop.rendered().isZero(0.0));
+      EXPECT_LT(((T_ro0 * loop.grasp()).translation() - tcp_at_clutch).norm(), 1e-3) << "the slave holds";
+    }
+    if (k == 399) loop.setClutch(false);
+    if (k >= 400) {
+      ASSERT_EQ(loop.rendered(), loop.cue().wrench);
+    }
+  });
+  expectNoDataWarnings(d);
 }
 
 }  // namespace
