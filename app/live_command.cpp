@@ -28,13 +28,10 @@ struct LiveArgs {
 int runLiveCommand(LiveArgs& a) {
   return guardedCommand([&] {
     LiveOptions& o = a.options;
-    bool known = false;
-    for (const auto& n : kCueConditionNames)
-      if (a.condition == n.name) {
-        o.condition = n.value;
-        known = true;
-      }
-    if (!known) throw std::invalid_argument("--condition " + a.condition + ": expected guided or unguided");
+    const CueCondition* condition = valueIn(kCueConditionNames, a.condition);
+    if (!condition)
+      throw std::invalid_argument("--condition " + a.condition + ": expected one of " + namesIn(kCueConditionNames));
+    o.condition = *condition;
     if (o.scenario.empty() == o.schedule.empty())
       throw std::invalid_argument("give a scenario, or a --schedule with --participant (not both)");
     o.workload = !o.participant.empty() && !a.no_workload;
@@ -42,6 +39,9 @@ int runLiveCommand(LiveArgs& a) {
     if (!(a.watchdog_ms > 0.0)) throw std::invalid_argument("--watchdog-ms must be positive");
     o.watchdog = a.watchdog_ms * 1e-3;
     o.realtime = !a.no_realtime;
+    if (a.headless && o.workload && o.device == "spacemouse")
+      throw std::invalid_argument("--participant --headless with --device spacemouse: nothing can give the NASA-TLX "
+                                  "(drop --headless, or --no-workload)");
     if (a.headless && (o.device == "keyboard" || o.device == "mouse"))
       throw std::invalid_argument("--device " + o.device + " needs the window (drop --headless, or use udp:PORT)");
     LiveSession session(o);
@@ -101,6 +101,8 @@ Command addLiveCommand(CLI::App& app) {
   cmd->add_option("--trials", args->options.trials, "without a schedule: the trials of the scenario")
       ->capture_default_str();
   cmd->add_option("--watchdog-ms", args->watchdog_ms, "udp: hold the slave and zero the force after this silence (ms)")
+      ->capture_default_str();
+  cmd->add_option("--max-approach", args->options.max_approach, "an approach still going after S seconds ends")
       ->capture_default_str();
   cmd->add_option("--ramp-in", args->options.ramp_in, "fade the wrench in over each approach's first S seconds")
       ->capture_default_str();

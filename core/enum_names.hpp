@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace tov {
@@ -29,6 +30,14 @@ constexpr const T* valueIn(const Named<T> (&table)[N], std::string_view name) {
   for (const Named<T>& entry : table)
     if (name == entry.name) return &entry.value;
   return nullptr;
+}
+
+/// The names of `table`, joined by ", " (for a message listing what is allowed).
+template <typename T, std::size_t N>
+std::string namesIn(const Named<T> (&table)[N]) {
+  std::string out;
+  for (const Named<T>& entry : table) out += (out.empty() ? "" : ", ") + std::string(entry.name);
+  return out;
 }
 
 /// The {kind, name} table of a registry (a table of entries with members `kind` and `name`).

@@ -90,6 +90,9 @@ struct MasterDeviceParams {
 struct MasterDeviceState {
   Pose T_mh = Pose::Identity();  ///< handle pose in the master frame
   Vec6 twist = Vec6::Zero();     ///< (v m/s, w rad/s), master frame
+  /// A real master has fallen silent (its watchdog): the slave is held, nothing is rendered, and
+  /// the cue fades in again once it speaks.
+  bool silent = false;
 };
 
 /// Energy bookkeeping of the device, for passivity checks.

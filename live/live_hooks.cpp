@@ -42,13 +42,24 @@ LiveHooks::LiveHooks(LiveSessionState& session, LiveDevice& device, LiveView* vi
 void LiveHooks::beforeStep(HapticTrial& trial) {
   phase_before_ = trial.phase();
   switch (trial.phase()) {
-    case HapticPhase::kWaiting:
+    case HapticPhase::kWaiting: {
+      // Quit ends the session before the device has spoken too; the other presses mean nothing
+      // before an approach and are dropped, not kept for its first tick.
+      const std::uint32_t b = buttons() | (session_.stopped() ? kButtonQuit : 0u);
+      if (b & kButtonQuit) {
+        session_.quit = trial.press(TrialButton::kQuit);
+        return;
+      }
       // One press of reset abandons one approach: the next begins once the button is released.
-      releasing_ = releasing_ && (buttons() & kButtonReset);
+      releasing_ = releasing_ && (b & kButtonReset);
       if (releasing_) return device_.idle(trial.loop().time(), kFlagClosed);
       device_.poll();
-      if (device_.ready()) trial.begin();  // the trial's clock starts at the device's first word
+      if (device_.ready()) {
+        trial.begin();  // the trial's clock starts at the device's first word
+        zeroed_ = false;
+      }
       return;
+    }
     case HapticPhase::kApproach: {
       device_.poll();
       const bool clutch = device_.buttons() & kButtonClutch;
@@ -76,7 +87,18 @@ void LiveHooks::afterStep(HapticTrial& trial) {
   if (view_ && !trial.done() && steps_++ % publish_every_ == 0) publish(trial);
   if (trial.phase() == HapticPhase::kApproach || trial.phase() == HapticPhase::kClosed) press(trial);
   // The time ends an approach as a timeout (scored, not executed); an execution asked for goes ahead.
-  if (session_.timeUp()) trial.expire();
+  if (session_.timeUp()) {
+    if (trial.phase() == HapticPhase::kApproach) zero(trial);
+    trial.expire();
+  }
+  // However the approach ended (its time limit, quit), the device renders nothing from now on.
+  if (phase_before_ == HapticPhase::kApproach && trial.phase() != HapticPhase::kApproach) zero(trial);
+}
+
+void LiveHooks::zero(const HapticTrial& trial) {
+  if (zeroed_) return;
+  device_.idle(trial.loop().time(), kFlagClosed);
+  zeroed_ = true;
 }
 
 void LiveHooks::press(HapticTrial& trial) {
@@ -87,7 +109,7 @@ void LiveHooks::press(HapticTrial& trial) {
     const bool ends_approach = approach && (b == TrialButton::kClose || b == TrialButton::kExecute);
     // The device renders nothing from the close on: zero it before the grasp is scored (which
     // takes longer than a tick).
-    if (ends_approach) device_.idle(trial.loop().time(), kFlagClosed);
+    if (ends_approach) zero(trial);
     if (!trial.press(b)) continue;
     if (ends_approach) clock_.restart();
     session_.quit = b == TrialButton::kQuit;

@@ -57,6 +57,7 @@ class LiveHooks final : public TrialHooks {
   const double dt_;                                   // s, a tick
   long closed_ticks_ = 0;                             // ticks since the approach closed
   HapticPhase phase_before_ = HapticPhase::kWaiting;  // the trial's phase before this step
+  bool zeroed_ = false;                               // the approach's end was sent
   LiveHud hud_;
   long steps_ = 0;
   int clutch_ticks_ = 0;
@@ -68,6 +69,8 @@ class LiveHooks final : public TrialHooks {
   /// The device's buttons held now and the view's pressed since the last call (LiveButton bits).
   std::uint32_t buttons() { return device_.buttons() | (view_ ? view_->takeButtons() : 0u); }
   void press(HapticTrial& trial);
+  /// Sends the device a zero wrench flagged closed, once per approach (its end).
+  void zero(const HapticTrial& trial);
   void publish(const HapticTrial& trial);
 };
 

@@ -39,7 +39,8 @@ struct LiveOptions {
   std::string device = "keyboard";  ///< mouse | keyboard | spacemouse | udp:PORT
   CueCondition condition = CueCondition::kGuided;  ///< without a schedule
   std::string record_dir;   ///< empty: record nothing; else the participant's folder is record_dir/participant
-  double duration = 120.0;  ///< s of wall time; an approach still going then ends (not executed)
+  double duration = 120.0;      ///< s of wall time; an approach still going then ends (not executed)
+  double max_approach = 120.0;  ///< s: an approach still going then ends (not closed)
   double watchdog = UdpBridge::kDefaultWatchdog;  ///< s (udp)
   int trials = 1;                                 ///< without a schedule: its length
   /// Ask for the NASA-TLX ratings after each trial and pause before the next (a participant's

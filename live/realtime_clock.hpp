@@ -10,7 +10,7 @@
 
 #include <sched.h>
 
-#include "sim/tick_clock.hpp"
+#include "core/tick_clock.hpp"
 
 namespace tov {
 

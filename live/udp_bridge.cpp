@@ -35,6 +35,8 @@ UdpBridge::UdpBridge(int port, double watchdog, bool lockstep) : watchdog_(watch
 }
 
 UdpBridge::~UdpBridge() {
+  // However the session ends (done, quit, an error), the device is told to render nothing.
+  if (have_peer_) send(0.0, Vec6::Zero(), kFlagClosed);
   if (fd_ >= 0) ::close(fd_);
 }
 
@@ -63,11 +65,12 @@ void UdpBridge::poll() {
 }
 
 bool UdpBridge::receive(int timeout_ms) {
+  // Waits once at most: invalid datagrams that follow do not wait again (the caller's deadline holds).
+  if (timeout_ms > 0) {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, timeout_ms) <= 0) return false;
+  }
   for (;;) {
-    if (timeout_ms > 0) {
-      pollfd p{fd_, POLLIN, 0};
-      if (::poll(&p, 1, timeout_ms) <= 0) return false;
-    }
     unsigned char buf[512];
     sockaddr_in from{};
     socklen_t len = sizeof from;
@@ -140,6 +143,7 @@ void UdpBridge::exchange(double t, const Cue& cue, MasterDeviceState& master) {
     }
   }
   tripped_ = silent_now;
+  master.silent = silent_now;
   master.T_mh = Pose::Identity();
   master.T_mh.linear() = last_.orientation.toRotationMatrix();
   master.T_mh.translation() = last_.position;

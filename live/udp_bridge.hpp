@@ -81,7 +81,8 @@ class UdpBridge final : public MasterSource {
 
  private:
   void send(double t, const Vec6& wrench, std::uint32_t flags);
-  /// Reads one datagram if one is waiting (within `timeout_ms`; 0: none); true if a valid one was taken.
+  /// Reads waiting datagrams until a valid one (waiting up to `timeout_ms` for the first; 0: not at
+  /// all); true if a valid one was taken.
   bool receive(int timeout_ms);
 
   int fd_ = -1;

@@ -125,7 +125,7 @@ void HapticLoop::tick() {
   }
 
   rendered_cue_ = cue_;
-  rendered_cue_.wrench = rendered();
+  rendered_cue_.wrench = shaped(time());
   if (cfg_.device.torque_channels == 0 && !clutched_) {
     const double dropped = cue_.wrench.tail<3>().norm();
     if (dropped > 0.0) ++dropped_torque_ticks_;
@@ -135,6 +135,7 @@ void HapticLoop::tick() {
     // A real master: its handle moves under the person's hand and the cue; the loop only reads it.
     PhaseTimer timer(profile_, TrialPhase::kController);
     source_->exchange(time(), rendered_cue_, master_);
+    if (master_.silent) ramp_start_ = time();
     controller_.accumulateTwist(slaveTwist(), dt_);
   } else {
     simulateMaster();
@@ -147,7 +148,7 @@ void HapticLoop::simulateMaster() {
   in.t = time();
   in.dt = dt_;
   in.master = &master_;
-  in.cue = &cue_;
+  in.cue = &rendered_cue_;  // what the handle renders, as a person feels it
   in.T_og = T_og_;
   in.R_mo = T_ro0_.linear();
   Vec6 hand;
@@ -166,10 +167,10 @@ Vec6 HapticLoop::slaveTwist() const {
   return clutched_ ? Vec6::Zero() : cfg_.device.coupling.slaveTwist(master_.twist);
 }
 
-Vec6 HapticLoop::rendered() const {
+Vec6 HapticLoop::shaped(double t) const {
   if (clutched_) return Vec6::Zero();
   Vec6 w = cue_.wrench;
-  if (cfg_.ramp_in > 0.0 && time() < cfg_.ramp_in) w *= time() / cfg_.ramp_in;
+  if (cfg_.ramp_in > 0.0 && t - ramp_start_ < cfg_.ramp_in) w *= std::max(0.0, t - ramp_start_) / cfg_.ramp_in;
   if (cfg_.device.force_channels == 0) w.head<3>().setZero();
   if (cfg_.device.torque_channels == 0) w.tail<3>().setZero();
   return w;
@@ -177,6 +178,7 @@ Vec6 HapticLoop::rendered() const {
 
 void HapticLoop::setClutch(bool engaged) {
   if (engaged && !clutched_ && !source_) master_ = MasterDeviceState();  // the simulated handle to its centre
+  if (!engaged && clutched_) ramp_start_ = time();  // the cue comes back gently
   clutched_ = engaged;
 }
 
@@ -212,7 +214,7 @@ HapticTraceRow HapticLoop::traceRow() {
   row.tcp = poseToArray(cd_.T_w_tcp);
   row.grasp = poseToArray(T_og_);
   row.grad = tov_.grad;
-  row.cue = rendered();
+  row.cue = shaped(time() - dt_);  // the last tick's, of the cue at the traced state
   row.saturated = cue_.force_saturated || cue_.torque_saturated;
   row.feasible = tov_.feasible;
   row.H = tov_.H;

@@ -42,8 +42,9 @@ struct HapticLoopConfig {
   /// Which costs' gradients the cue follows (sim/cue_objective.hpp; default the TOV). The loop is
   /// given the terms (HapticLoop's `objective`); the trial makes them from this.
   CueObjectiveParams cue_objective;
-  /// s: the rendered wrench fades in linearly over the approach's first ramp_in seconds (0: none).
-  /// A live session's safety setting (tovsim live --ramp-in), not a scenario key.
+  /// s: the rendered wrench fades in linearly over the approach's first ramp_in seconds, and again
+  /// after the clutch is released or a silent real master speaks again (0: no fade). A live
+  /// session's safety setting (tovsim live --ramp-in), not a scenario key.
   double ramp_in = 0.0;
 
   /// Keys of a scenario's `haptic` section (cues is not one: the condition sets it).
@@ -134,9 +135,10 @@ class HapticLoop {
   /// before the term's first valid evaluation).
   const Vec6& termGradient(std::size_t i) const;
   const Cue& cue() const { return cue_; }
-  /// The wrench the device renders now (N, N m; frame m): the cue, faded in over config.ramp_in,
-  /// without the channels the device lacks, zero while the clutch is engaged.
-  Vec6 rendered() const;
+  /// The wrench rendered at the last tick (N, N m; frame m): the cue, faded in over config.ramp_in,
+  /// without the channels the device lacks, zero while the clutch is engaged. The simulated
+  /// operator feels this, and a real master is sent it.
+  const Vec6& rendered() const { return rendered_cue_.wrench; }
   /// Ticks at which a cue torque was dropped (a device without torque channels), and its largest
   /// norm (N m).
   long droppedTorqueTicks() const { return dropped_torque_ticks_; }
@@ -192,6 +194,7 @@ class HapticLoop {
   MasterSource* source_ = nullptr;  // a real master (null: the simulated device)
   Cue rendered_cue_;                // the tick's cue as rendered (rendered())
   bool clutched_ = false;
+  double ramp_start_ = 0.0;  // s: the fade-in runs from here (the approach's start, the clutch's release)
   long dropped_torque_ticks_ = 0;
   double dropped_torque_peak_ = 0.0;
 
@@ -202,6 +205,7 @@ class HapticLoop {
   bool cueActive() const;
   void simulateMaster();    // the operator's hand wrench and the master device model (eq. 17)
   Vec6 slaveTwist() const;  // the coupling's, zero while the clutch is engaged
+  Vec6 shaped(double t) const;  // the cue as rendered at time t (rendered())
   void stepSlave();         // the tick's end: MuJoCo when a step is due
 };
 

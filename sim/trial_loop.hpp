@@ -7,7 +7,7 @@
 
 #include "operators/operator.hpp"
 #include "sim/haptic_trial_system.hpp"
-#include "sim/tick_clock.hpp"
+#include "core/tick_clock.hpp"
 
 namespace tov {
 

@@ -29,9 +29,6 @@ constexpr const char* kTracePrefix = "trace_";
 constexpr const char* kExecutionPrefix = "execution_";
 constexpr const char* kVideoPrefix = "trial_";
 
-nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(readFileBytes(p.string())); }
-
-void writeJsonFile(const fs::path& p, const nlohmann::json& j) { writeFileAtomic(p.string(), j.dump(2) + "\n"); }
 
 /// The batch description without the shard (what all shards of one batch share).
 nlohmann::json withoutShard(nlohmann::json j) {
@@ -64,7 +61,7 @@ Shard readShard(const std::string& dir, const fs::path& out) {
   if (fs::exists(out) && fs::equivalent(out, dir)) throw ConfigError(dir + ": merge into a new folder, not a shard's");
   Shard s;
   try {
-    s.batch = readJson(batch_file);
+    s.batch = readJsonFile(batch_file.string());
     s.index = jsonValue<int>(s.batch.at("shard").at(0));
     s.count = jsonValue<int>(s.batch.at("shard").at(1));
     jsonValue<int>(s.batch.at("trials"));
@@ -84,7 +81,7 @@ void mergeShard(const std::string& dir, const Shard& s, const fs::path& out, std
       if (entry.path().extension() != ".json") continue;
       TrialRecord rec;
       try {
-        rec = recordFromJson(readJson(entry.path()));
+        rec = recordFromJson(readJsonFile(entry.path().string()));
       } catch (const std::exception& e) {
         throw ConfigError(entry.path().string() + ": " + e.what());
       }
@@ -140,7 +137,7 @@ void BatchFolder::claim(const nlohmann::json& batch) const {
   if (createFileExclusive(batch_file.string(), batch.dump(2) + "\n")) return;
   nlohmann::json existing;
   try {
-    existing = readJson(batch_file);
+    existing = readJsonFile(batch_file.string());
   } catch (const std::exception&) {
     throw ConfigError(batch_file.string() + ": unreadable; remove it or choose another --out");
   }
@@ -157,7 +154,7 @@ std::optional<TrialRecord> BatchFolder::finished(const HapticJob& job) const {
   const fs::path f = fs::path(dir_) / kJobsFolder / (stem(job) + ".json");
   if (!fs::exists(f)) return std::nullopt;
   try {
-    return recordFromJson(readJson(f));
+    return recordFromJson(readJsonFile(f.string()));
   } catch (const std::exception&) {
     return std::nullopt;  // cannot happen with atomic writes, but a disk can fill
   }
@@ -170,7 +167,7 @@ std::vector<TrialRecord> BatchFolder::records() const {
   for (const auto& e : fs::directory_iterator(jobs)) {
     if (e.path().extension() != ".json") continue;
     try {
-      out.push_back(recordFromJson(readJson(e.path())));
+      out.push_back(recordFromJson(readJsonFile(e.path().string())));
     } catch (const std::exception&) {
       // a damaged record (a full disk) is no trial, as in finished()
     }
@@ -186,8 +183,11 @@ void BatchFolder::writeTrial(const TrialRecord& record, const HapticTrialResult&
   const fs::path out(dir_);
   const std::string s = stem({record.trial, record.condition});
   if (traces) writeFileAtomic((out / (kTracePrefix + s + ".csv")).string(), hapticTraceCsv(result.trace));
+  const fs::path execution = out / (kExecutionPrefix + s + ".csv");
   if (traces && !result.execution_trace.empty())
-    writeFileAtomic((out / (kExecutionPrefix + s + ".csv")).string(), traceCsv(result.execution_trace, joints));
+    writeFileAtomic(execution.string(), traceCsv(result.execution_trace, joints));
+  else
+    fs::remove(execution);  // an earlier, killed attempt's (this one did not execute)
   writeFileAtomic((out / kJobsFolder / (s + ".json")).string(), recordJson(record).dump() + "\n");
 }
 
@@ -200,14 +200,16 @@ void BatchFolder::writeTables(const std::vector<TrialRecord>& records, const nlo
     summary["seed"] = batch["seed"];
     summary["trials"] = batch["trials"];
   }
-  writeJsonFile(out / "summary.json", summary);
+  writeJsonFile((out / "summary.json").string(), summary);
 }
 
-void BatchFolder::writeTiming(const nlohmann::json& timing) const { writeJson("timing.json", timing); }
-
-void BatchFolder::writeJson(const std::string& name, const nlohmann::json& j) const {
-  writeJsonFile(fs::path(dir_) / name, j);
+void BatchFolder::writeTiming(const nlohmann::json& timing) const {
+  writeJsonFile((fs::path(dir_) / "timing.json").string(), timing);
 }
+
+nlohmann::json readJsonFile(const std::string& path) { return nlohmann::json::parse(readFileBytes(path)); }
+
+void writeJsonFile(const std::string& path, const nlohmann::json& j) { writeFileAtomic(path, j.dump(2) + "\n"); }
 
 void mergeShards(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
   if (shard_dirs.empty()) throw ConfigError("merge: no shard folders given");
@@ -236,7 +238,7 @@ void mergeShards(const std::string& out_dir, const std::vector<std::string>& sha
   checkAndSortMerged(records, common);
   nlohmann::json batch = common;
   batch["shard"] = {0, 1};
-  writeJsonFile(out / kBatchFile, batch);
+  writeJsonFile((out / kBatchFile).string(), batch);
   BatchFolder(out_dir).writeTables(records, batch);
 }
 

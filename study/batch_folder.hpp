@@ -57,8 +57,6 @@ class BatchFolder {
   void writeTables(const std::vector<TrialRecord>& records, const nlohmann::json& batch) const;
   /// timing.json.
   void writeTiming(const nlohmann::json& timing) const;
-  /// Another file of the folder, indented.
-  void writeJson(const std::string& name, const nlohmann::json& j) const;
 
  private:
   std::string dir_;
@@ -72,5 +70,9 @@ void mergeShards(const std::string& out_dir, const std::vector<std::string>& sha
 
 /// The bytes of file `path` ("" if it cannot be read).
 std::string readFileBytes(const std::string& path);
+/// The JSON file `path`; throws nlohmann::json::exception if it is not JSON.
+nlohmann::json readJsonFile(const std::string& path);
+/// Writes `j` to `path`, indented, atomically.
+void writeJsonFile(const std::string& path, const nlohmann::json& j);
 
 }  // namespace tov

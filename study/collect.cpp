@@ -37,15 +37,6 @@ std::vector<fs::path> batchFolders(const fs::path& dir) {
   return found;
 }
 
-/// The lines of `text` without their newlines.
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) out.push_back(line);
-  return out;
-}
-
 /// A table's rows under one context: the cells every row shares (by column), then its own columns.
 struct Block {
   std::map<std::string, std::string> context;
@@ -56,7 +47,7 @@ struct Block {
 /// A CSV file as a block (no context); errors name the file and line.
 Block readCsv(const fs::path& file) {
   Block b;
-  const std::vector<std::string> rows = lines(readFileBytes(file.string()));
+  const std::vector<std::string> rows = csvLines(readFileBytes(file.string()));
   if (rows.empty()) throw ConfigError(file.string() + ": no header");
   b.columns = csvSplit(rows.front());
   for (std::size_t i = 1; i < rows.size(); ++i) {
@@ -74,7 +65,7 @@ Block readBatch(const fs::path& folder, const std::string& name) {
   const fs::path file = description(folder);
   nlohmann::json batch;
   try {
-    batch = nlohmann::json::parse(readFileBytes(file.string()));
+    batch = readJsonFile(file.string());
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(file.string() + ": not a batch description (" + e.what() + ")");
   }

@@ -1,6 +1,7 @@
 // Small CSV helpers shared by the result writers.
 #pragma once
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,15 @@ inline std::string csvUnquote(const std::string& field) {
     out += field[i];
     if (field[i] == '"') ++i;  // a doubled quote stands for one
   }
+  return out;
+}
+
+/// The non-empty lines of `text`, without their newlines.
+inline std::vector<std::string> csvLines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(line);
   return out;
 }
 

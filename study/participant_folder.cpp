@@ -1,6 +1,8 @@
 #include "study/participant_folder.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -8,6 +10,10 @@
 #include <map>
 #include <set>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include "config/yaml_strict.hpp"
 #include "core/atomic_file.hpp"
@@ -29,12 +35,9 @@ constexpr const char* kSessionsFolder = "sessions";
 Cell conditionCell(const StudyTrial& s) { return std::string(conditionName(s.condition)); }
 void readCondition(StudyTrial& s, const nlohmann::json& j) {
   const std::string name = j.get<std::string>();
-  for (const auto& n : kCueConditionNames)
-    if (name == n.name) {
-      s.condition = n.value;
-      return;
-    }
-  throw std::runtime_error("unknown condition '" + name + "'");
+  const CueCondition* c = valueIn(kCueConditionNames, name);
+  if (!c) throw std::runtime_error("unknown condition '" + name + "'");
+  s.condition = *c;
 }
 
 /// The study's columns before the record's, and after the ratings.
@@ -57,8 +60,6 @@ const Columns<StudyTrial> kStudyTail = {
     field<&StudyTrial::version>("version", "version"),
 };
 
-nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(readFileBytes(p.string())); }
-void writeJsonFile(const fs::path& p, const nlohmann::json& j) { writeFileAtomic(p.string(), j.dump(2) + "\n"); }
 
 /// trials/<k>.json: every column of the study's record, head and tail.
 const Columns<StudyTrial> kStudyRecord = [] {
@@ -66,14 +67,6 @@ const Columns<StudyTrial> kStudyRecord = [] {
   c.insert(c.end(), kStudyTail.begin(), kStudyTail.end());
   return c;
 }();
-
-/// The lines of a CSV table without their newlines.
-std::vector<std::string> csvLines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 /// `line`'s cells without those at `drop`, joined again.
 std::string withoutCells(const std::string& line, const std::vector<std::size_t>& drop) {
@@ -166,24 +159,36 @@ void ParticipantFolder::claim(const nlohmann::json& study) const {
   std::error_code ec;
   if (!fs::exists(dir / kStudyFile) && fs::is_directory(dir) && !fs::is_empty(dir, ec))
     throw ConfigError(dir_ + ": holds files but no study.json: record a study into a new folder");
-  for (const char* sub : {"jobs", kStudyTrialsFolder, kWorkloadFolder, kSessionsFolder})
-    fs::create_directories(dir / sub);
+  // study.json first, so that a folder is either empty or a study's.
   const fs::path file = dir / kStudyFile;
-  const std::string text = study.dump(2) + "\n";
-  if (!fs::exists(file)) {
-    if (createFileExclusive(file.string(), text)) return;  // else another sitting took it just now
-  }
+  if (!fs::exists(file)) createFileExclusive(file.string(), study.dump(2) + "\n");  // false: another took it
   nlohmann::json held;
   try {
-    held = readJson(file);
+    held = readJsonFile(file.string());
   } catch (const std::exception&) {
     throw ConfigError(file.string() + ": unreadable; not a participant folder");
   }
   if (held != study)
     throw ConfigError(dir_ + ": holds another study (" + held.value("participant", std::string("?")) +
-                      ", another schedule, scenario or device): record into another folder");
+                      ", another schedule, overrides or scenario files): record into another folder");
+  for (const char* sub : {"jobs", kStudyTrialsFolder, kWorkloadFolder, kSessionsFolder}) fs::create_directories(dir / sub);
   for (const char* sub : {"", "jobs", kStudyTrialsFolder, kWorkloadFolder, kSessionsFolder})
     removeStaleTemporaries((dir / sub).string());
+}
+
+ParticipantFolder::Lock::~Lock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the flock
+}
+
+ParticipantFolder::Lock ParticipantFolder::lock() const {
+  const std::string file = (fs::path(dir_) / kStudyFile).string();
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw ConfigError(file + ": cannot open (" + std::strerror(errno) + ")");
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    throw ConfigError(dir_ + ": another session is recording into it");
+  }
+  return Lock(fd);
 }
 
 std::vector<DoneTrial> ParticipantFolder::done() const {
@@ -193,24 +198,17 @@ std::vector<DoneTrial> ParticipantFolder::done() const {
   const BatchFolder batch(dir_);
   for (const auto& e : fs::directory_iterator(trials)) {
     if (e.path().extension() != ".json") continue;
+    DoneTrial d;
     try {
-      DoneTrial d;
-      d.study = fromJson(kStudyRecord, readJson(e.path()));
-      const std::optional<TrialRecord> record = batch.finished({d.study.trial, d.study.condition});
-      if (!record) continue;
-      d.record = *record;
-      const fs::path w = fs::path(dir_) / kWorkloadFolder / (std::to_string(d.study.trial) + ".json");
-      if (fs::exists(w)) {
-        const nlohmann::json j = readJson(w);
-        Workload wl;
-        for (int i = 0; i < kTlxScales; ++i)
-          wl.ratings[static_cast<std::size_t>(i)] = jsonValue<double>(j.at(kTlxScaleNames[i]));
-        d.workload = wl;
-      }
-      out.push_back(std::move(d));
+      d.study = fromJson(kStudyRecord, readJsonFile(e.path().string()));
     } catch (const std::exception&) {
-      // a damaged file (a full disk) is no done trial: it is run again
+      continue;  // a damaged file (a full disk) is no done trial: it is run again
     }
+    const std::optional<TrialRecord> record = batch.finished({d.study.trial, d.study.condition});
+    if (!record) continue;
+    d.record = *record;
+    d.workload = readWorkload(d.study.trial);  // damaged: unrated, the trial itself is done
+    out.push_back(std::move(d));
   }
   std::sort(out.begin(), out.end(),
             [](const DoneTrial& a, const DoneTrial& b) { return a.study.trial < b.study.trial; });
@@ -220,20 +218,37 @@ std::vector<DoneTrial> ParticipantFolder::done() const {
 void ParticipantFolder::writeTrial(const StudyTrial& study, const TrialRecord& record, const HapticTrialResult& result,
                                    int joints) const {
   BatchFolder(dir_).writeTrial(record, result, joints, true);
-  writeJsonFile(fs::path(dir_) / kStudyTrialsFolder / (std::to_string(study.trial) + ".json"),
+  writeJsonFile((fs::path(dir_) / kStudyTrialsFolder / (std::to_string(study.trial) + ".json")).string(),
                 toJson(kStudyRecord, study));
 }
 
 void ParticipantFolder::writeWorkload(int trial, const Workload& w) const {
   nlohmann::json j = nlohmann::json::object();
   for (int i = 0; i < kTlxScales; ++i) j[kTlxScaleNames[i]] = w.ratings[static_cast<std::size_t>(i)];
-  writeJsonFile(fs::path(dir_) / kWorkloadFolder / (std::to_string(trial) + ".json"), j);
+  writeJsonFile(workloadFile(trial), j);
+}
+
+std::string ParticipantFolder::workloadFile(int trial) const {
+  return (fs::path(dir_) / kWorkloadFolder / (std::to_string(trial) + ".json")).string();
+}
+
+std::optional<Workload> ParticipantFolder::readWorkload(int trial) const {
+  const std::string file = workloadFile(trial);
+  if (!fs::exists(file)) return std::nullopt;
+  try {
+    const nlohmann::json j = readJsonFile(file);
+    Workload w;
+    for (int i = 0; i < kTlxScales; ++i) w.ratings[static_cast<std::size_t>(i)] = jsonValue<double>(j.at(kTlxScaleNames[i]));
+    return w;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 void ParticipantFolder::writeTables(const std::vector<DoneTrial>& done) const {
   const fs::path dir(dir_);
   writeFileAtomic((dir / "trials.csv").string(), studyTrialsCsv(done));
-  writeJsonFile(dir / "summary.json", studySummaryJson(done));
+  writeJsonFile((dir / "summary.json").string(), studySummaryJson(done));
   writeFileAtomic((dir / "report.md").string(), studyReportMarkdown(done));
 }
 
@@ -245,7 +260,7 @@ int ParticipantFolder::newSession(const nlohmann::json& session) const {
 }
 
 void ParticipantFolder::writeSession(int n, const nlohmann::json& session) const {
-  writeJsonFile(fs::path(dir_) / kSessionsFolder / (std::to_string(n) + ".json"), session);
+  writeJsonFile((fs::path(dir_) / kSessionsFolder / (std::to_string(n) + ".json")).string(), session);
 }
 
 std::string studyTrialsCsv(const std::vector<DoneTrial>& done) {
@@ -333,24 +348,28 @@ void mergeStudies(const std::string& out_dir, const std::vector<std::string>& di
     if (!isParticipantFolder(d)) throw ConfigError(d + ": no study.json: not a participant folder");
     std::string participant;
     try {
-      participant = readJson(fs::path(d) / kStudyFile).at("participant").get<std::string>();
+      participant = readJsonFile((fs::path(d) / kStudyFile).string()).at("participant").get<std::string>();
     } catch (const std::exception&) {
       throw ConfigError((fs::path(d) / kStudyFile).string() + ": unreadable or not a study description");
     }
+    if (participant.empty())
+      throw ConfigError(d + ": recorded without --participant: no participant to merge it as");
     if (!seen.emplace(participant, d).second)
       throw ConfigError(d + ": participant " + participant + " is in " + seen[participant] + " too");
     if (fs::exists(fs::path(out_dir) / participant))
       throw ConfigError(out_dir + ": holds participant " + participant + " already");
   }
-  std::vector<DoneTrial> all;
   for (const auto& [participant, d] : seen) {
     fs::create_directories(out_dir);
     fs::copy(d, fs::path(out_dir) / participant, fs::copy_options::recursive);
-    for (DoneTrial& t : ParticipantFolder(d).done()) all.push_back(std::move(t));
   }
-  // The study's report over every participant (each keeps their own).
+  // The study's report over every participant it holds now (each keeps their own).
+  std::vector<DoneTrial> all;
+  for (const auto& e : fs::directory_iterator(out_dir))
+    if (e.is_directory() && isParticipantFolder(e.path().string()))
+      for (DoneTrial& t : ParticipantFolder(e.path().string()).done()) all.push_back(std::move(t));
   writeFileAtomic((fs::path(out_dir) / "report.md").string(), studyReportMarkdown(all));
-  writeJsonFile(fs::path(out_dir) / "summary.json", studySummaryJson(all));
+  writeJsonFile((fs::path(out_dir) / "summary.json").string(), studySummaryJson(all));
 }
 
 }  // namespace tov

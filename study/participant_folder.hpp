@@ -63,7 +63,23 @@ class ParticipantFolder {
   /// sitting left.
   void claim(const nlohmann::json& study) const;
 
-  /// The done trials (trials/<k>.json and jobs/<k>_<condition>.json both readable), by index.
+  /// An exclusive hold on the folder for one session (flock on study.json), released when it goes.
+  class Lock {
+   public:
+    explicit Lock(int fd) : fd_(fd) {}
+    Lock(Lock&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+    Lock(const Lock&) = delete;
+    Lock& operator=(const Lock&) = delete;
+    ~Lock();
+
+   private:
+    int fd_;
+  };
+  /// Takes the folder for this session (after claim). Throws ConfigError if another session holds it.
+  Lock lock() const;
+
+  /// The done trials (trials/<k>.json and jobs/<k>_<condition>.json both readable), by index; a
+  /// trial whose ratings cannot be read is done, unrated.
   std::vector<DoneTrial> done() const;
 
   /// Writes a finished trial: its traces and record (as a batch does), then trials/<k>.json.
@@ -73,12 +89,16 @@ class ParticipantFolder {
   void writeWorkload(int trial, const Workload& w) const;
   /// trials.csv, summary.json and report.md from `done` (in its order).
   void writeTables(const std::vector<DoneTrial>& done) const;
+  /// Trial k's ratings, if given and readable.
+  std::optional<Workload> readWorkload(int trial) const;
   /// sessions/<n>.json, n the first free number (created exclusively); returns n.
   int newSession(const nlohmann::json& session) const;
   /// Rewrites sitting n's file (its end).
   void writeSession(int n, const nlohmann::json& session) const;
 
  private:
+  std::string workloadFile(int trial) const;
+
   std::string dir_;
 };
 

@@ -16,11 +16,9 @@ namespace {
 /// `name` as a condition; throws ConfigError at `node` for an unknown one.
 CueCondition conditionAt(const std::string& file, const YAML::Node& node) {
   const std::string name = node.as<std::string>();
-  for (const auto& n : kCueConditionNames)
-    if (name == n.name) return n.value;
-  std::string known;
-  for (const auto& n : kCueConditionNames) known += std::string(known.empty() ? "" : ", ") + n.name;
-  throw ConfigError(positioned(file, node, "unknown condition '" + name + "' (expected one of: " + known + ")"));
+  if (const CueCondition* c = valueIn(kCueConditionNames, name)) return *c;
+  throw ConfigError(positioned(file, node,
+                               "unknown condition '" + name + "' (expected one of: " + namesIn(kCueConditionNames) + ")"));
 }
 
 /// The scenario file `node` names, resolved against `file` and checked to exist.

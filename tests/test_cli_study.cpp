@@ -183,7 +183,8 @@ TEST(StudyCli, TheClutchMakesA25cmReachOnA16cmDeviceThatRendersNoTorque) {
 // The window under Xvfb (where xvfb-run, xdotool and ImageMagick's import are installed), driven
 // by its keys as a participant would: the pause screen, Enter begins the trial, C closes, R ends
 // it scored, the NASA-TLX form (Right x2: mental 60; Down, Left x4: physical 30; Down x2, Right:
-// performance 55), Enter records it, the next pause, Q ends the session. Screenshots of the pause
+// performance 55), Enter records it; the next pause, Enter, C closes trial 1 and Q there ends the
+// session: trial 1 is recorded, without a form (its ratings are asked first next time). Screenshots of the pause
 // and of the form are left in the test folder (docs/study_pause.png and docs/study_tlx.png are
 // these).
 TEST(StudyCli, TheWindowsPauseAndWorkloadScreensTakeTheKeyboard) {
@@ -204,12 +205,14 @@ TEST(StudyCli, TheWindowsPauseAndWorkloadScreensTakeTheKeyboard) {
       << "k Return; sleep 1.0; k c; sleep 0.5; k r; sleep 1.0\n"
       << "k Right; k Right; k Down; k Left; k Left; k Left; k Left; k Down; k Down; k Right; sleep 0.5\n"
       << "import -window root " << (shots / "tlx.png").string() << "\n"
-      << "k Return; sleep 1.0; k q; wait $pid\n";
+      << "k Return; sleep 1.0; k Return; sleep 1.0; k c; sleep 0.5; k q; wait $pid\n";
   }
   const Proc r = shell("xvfb-run -a -s \"-screen 0 1280x800x24\" bash " + script.string());
   std::printf("%s%s", r.out.c_str(), r.err.c_str());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("1 of 2 scheduled trials done"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 of 2 scheduled trials done"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "W1/trials/1.json"));
+  EXPECT_FALSE(fs::exists(out / "W1/workload/1.json")) << "quit in the closed phase skips the form";
   const std::string w = tov::test::fileText(out / "W1/workload/0.json");
   for (const char* kv : {"\"mental\": 60.0", "\"physical\": 30.0", "\"temporal\": 50.0", "\"performance\": 55.0",
                          "\"effort\": 50.0", "\"frustration\": 50.0"})
@@ -242,6 +245,15 @@ TEST(StudyCli, BadSchedulesAndFoldersGiveOneLine) {
   one(shell(kExe + " live --headless --device udp:0 --participant '../x' --schedule " + kSchedule), "--participant");
   one(shell(kExe + " live " + src("scenarios/exp2_T1.yaml") + " --headless --device spacemouse --lockstep"),
       "--lockstep needs --device udp:PORT");
+
+  // A participant's device that never speaks: one line and exit 1, not a session that ends quietly.
+  const Proc silent = shell(kExe + " live --headless --device udp:" + std::to_string(port(6)) +
+                            " --participant P04 --duration 0.3 --schedule " + kSchedule);
+  EXPECT_EQ(silent.exit_code, 1) << silent.err;
+  EXPECT_NE(silent.err.find("no valid packet"), std::string::npos) << silent.err;
+  EXPECT_EQ(std::count(silent.err.begin(), silent.err.end(), '\n'), 1) << silent.err;
+  one(shell(kExe + " live --headless --device spacemouse --participant P05 --schedule " + kSchedule),
+      "nothing can give the NASA-TLX");
 
   // A folder that holds another study (another schedule) is refused, not overwritten.
   const fs::path out = testDir() / "other";

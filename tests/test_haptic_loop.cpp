@@ -203,7 +203,7 @@ TEST_F(RenderedCue, RampChannelsAndClutchShapeTheCueAsTheDeviceRendersIt) {
   HapticLoopConfig ramp = plain;
   ramp.ramp_in = 0.2;  // s
   run(ramp, 300, [](HapticLoop& loop, long) {
-    const double t = loop.time(), scale = std::min(1.0, t / 0.2);
+    const double t = loop.time() - 1e-3, scale = std::min(1.0, t / 0.2);  // the tick's time
     ASSERT_LT((loop.rendered() - scale * loop.cue().wrench).norm(), 1e-12 * (1.0 + loop.cue().wrench.norm())) << t;
   });
 
@@ -238,6 +238,15 @@ TEST_F(RenderedCue, RampChannelsAndClutchShapeTheCueAsTheDeviceRendersIt) {
     if (k == 399) loop.setClutch(false);
     if (k >= 400) {
       ASSERT_EQ(loop.rendered(), loop.cue().wrench);
+    }
+  });
+  // With a ramp, the cue fades in again after the clutch is released.
+  run(ramp, 600, [&](HapticLoop& loop, long k) {
+    if (k == 299) loop.setClutch(true);
+    if (k == 399) loop.setClutch(false);
+    if (k >= 400 && k < 600) {
+      const double since = (k - 400) * 1e-3, scale = std::min(1.0, since / 0.2);
+      ASSERT_LT((loop.rendered() - scale * loop.cue().wrench).norm(), 1e-12 * (1.0 + loop.cue().wrench.norm())) << k;
     }
   });
   expectNoDataWarnings(d);

@@ -204,9 +204,26 @@ TEST_F(Participant, AFolderHoldsOneStudyAndItsDoneTrials) {
   EXPECT_EQ(done[1].study.started_at, t1.study.started_at);
   EXPECT_EQ(done[1].record.tov.H, 6.0);
 
+  // Damaged ratings leave the trial done, unrated (it is not run again).
+  std::ofstream(dir_ / "P01/workload/1.json") << "{\"mental\": ";
+  ASSERT_EQ(folder.done().size(), 2u);
+  EXPECT_FALSE(folder.done()[1].workload.has_value());
+
   // A study record without its trial record (a sitting killed between the two) is no done trial.
   fs::remove(dir_ / "P01/jobs/0_guided.json");
   EXPECT_EQ(folder.done().size(), 1u);
+
+  // A trial run again after a killed attempt that executed leaves no execution trace of that attempt.
+  std::ofstream(dir_ / "P01/execution_0_guided.csv") << "t_s\n0\n";
+  folder.writeTrial(t0.study, t0.record, result, 6);
+  EXPECT_FALSE(fs::exists(dir_ / "P01/execution_0_guided.csv"));
+
+  // One session at a time: a second hold on the folder is refused while the first lasts.
+  {
+    const ParticipantFolder::Lock held = folder.lock();
+    EXPECT_THROW(folder.lock(), ConfigError);
+  }
+  EXPECT_NO_THROW(folder.lock());
 
   // Sittings never share a log.
   EXPECT_EQ(folder.newSession({{"n", 0}}), 0);
