@@ -40,8 +40,9 @@ int runLiveCommand(LiveArgs& a) {
     o.watchdog = a.watchdog_ms * 1e-3;
     o.realtime = !a.no_realtime;
     if (a.headless && o.workload && o.device == "spacemouse")
-      throw std::invalid_argument("--participant --headless with --device spacemouse: nothing can give the NASA-TLX "
-                                  "(drop --headless, or --no-workload)");
+      throw std::invalid_argument(
+          "--participant --headless with --device spacemouse: nothing can give the NASA-TLX "
+          "(drop --headless, or --no-workload)");
     if (a.headless && (o.device == "keyboard" || o.device == "mouse"))
       throw std::invalid_argument("--device " + o.device + " needs the window (drop --headless, or use udp:PORT)");
     LiveSession session(o);

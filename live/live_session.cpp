@@ -13,13 +13,13 @@
 
 #include "config/execution_setup.hpp"
 #include "config/scenario.hpp"
+#include "core/one_line.hpp"
 #include "live/input_devices.hpp"
 #include "live/live_hooks.hpp"
 #include "live/realtime_clock.hpp"
 #include "sim/haptic_trial_system.hpp"
 #include "sim/trial_loop.hpp"
 #include "study/grasp_search.hpp"
-#include "core/one_line.hpp"
 #include "study/participant_folder.hpp"
 
 namespace tov {
@@ -269,7 +269,8 @@ LiveReport LiveSession::run(LiveDevice& device, LiveView* view, const std::atomi
   auto rate_trial = [&](int k) {
     hud.trial = k;
     device.setTrial(k);
-    if (!view && !o_.quiet) std::cerr << "live: waiting for the NASA-TLX ratings of trial " << k << " from the device\n";
+    if (!view && !o_.quiet)
+      std::cerr << "live: waiting for the NASA-TLX ratings of trial " << k << " from the device\n";
     const std::optional<Workload> w = between.workload(hud);
     if (!w) return false;
     if (folder) {

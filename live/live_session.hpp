@@ -38,7 +38,7 @@ struct LiveOptions {
   std::vector<std::string> sets;    ///< --set key=value overrides of every scenario's keys
   std::string device = "keyboard";  ///< mouse | keyboard | spacemouse | udp:PORT
   CueCondition condition = CueCondition::kGuided;  ///< without a schedule
-  std::string record_dir;   ///< empty: record nothing; else the participant's folder is record_dir/participant
+  std::string record_dir;       ///< empty: record nothing; else the participant's folder is record_dir/participant
   double duration = 120.0;      ///< s of wall time; an approach still going then ends (not executed)
   double max_approach = 120.0;  ///< s: an approach still going then ends (not closed)
   double watchdog = UdpBridge::kDefaultWatchdog;  ///< s (udp)

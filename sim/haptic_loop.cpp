@@ -178,7 +178,7 @@ Vec6 HapticLoop::shaped(double t) const {
 
 void HapticLoop::setClutch(bool engaged) {
   if (engaged && !clutched_ && !source_) master_ = MasterDeviceState();  // the simulated handle to its centre
-  if (!engaged && clutched_) ramp_start_ = time();  // the cue comes back gently
+  if (!engaged && clutched_) ramp_start_ = time();                       // the cue comes back gently
   clutched_ = engaged;
 }
 

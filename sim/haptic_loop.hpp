@@ -203,10 +203,10 @@ class HapticLoop {
   void updateCueCosts();
   void formCue();
   bool cueActive() const;
-  void simulateMaster();    // the operator's hand wrench and the master device model (eq. 17)
-  Vec6 slaveTwist() const;  // the coupling's, zero while the clutch is engaged
+  void simulateMaster();        // the operator's hand wrench and the master device model (eq. 17)
+  Vec6 slaveTwist() const;      // the coupling's, zero while the clutch is engaged
   Vec6 shaped(double t) const;  // the cue as rendered at time t (rendered())
-  void stepSlave();         // the tick's end: MuJoCo when a step is due
+  void stepSlave();             // the tick's end: MuJoCo when a step is due
 };
 
 }  // namespace tov

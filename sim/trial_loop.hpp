@@ -5,9 +5,9 @@
 // buttons and the view as its hooks (live/live_session.cpp).
 #pragma once
 
+#include "core/tick_clock.hpp"
 #include "operators/operator.hpp"
 #include "sim/haptic_trial_system.hpp"
-#include "core/tick_clock.hpp"
 
 namespace tov {
 

@@ -29,7 +29,6 @@ constexpr const char* kTracePrefix = "trace_";
 constexpr const char* kExecutionPrefix = "execution_";
 constexpr const char* kVideoPrefix = "trial_";
 
-
 /// The batch description without the shard (what all shards of one batch share).
 nlohmann::json withoutShard(nlohmann::json j) {
   j.erase("shard");

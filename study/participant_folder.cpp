@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <map>
@@ -59,7 +59,6 @@ const Columns<StudyTrial> kStudyTail = {
     field<&StudyTrial::ended_at>("ended_at", "ended_at"),
     field<&StudyTrial::version>("version", "version"),
 };
-
 
 /// trials/<k>.json: every column of the study's record, head and tail.
 const Columns<StudyTrial> kStudyRecord = [] {
@@ -171,7 +170,8 @@ void ParticipantFolder::claim(const nlohmann::json& study) const {
   if (held != study)
     throw ConfigError(dir_ + ": holds another study (" + held.value("participant", std::string("?")) +
                       ", another schedule, overrides or scenario files): record into another folder");
-  for (const char* sub : {"jobs", kStudyTrialsFolder, kWorkloadFolder, kSessionsFolder}) fs::create_directories(dir / sub);
+  for (const char* sub : {"jobs", kStudyTrialsFolder, kWorkloadFolder, kSessionsFolder})
+    fs::create_directories(dir / sub);
   for (const char* sub : {"", "jobs", kStudyTrialsFolder, kWorkloadFolder, kSessionsFolder})
     removeStaleTemporaries((dir / sub).string());
 }
@@ -238,7 +238,8 @@ std::optional<Workload> ParticipantFolder::readWorkload(int trial) const {
   try {
     const nlohmann::json j = readJsonFile(file);
     Workload w;
-    for (int i = 0; i < kTlxScales; ++i) w.ratings[static_cast<std::size_t>(i)] = jsonValue<double>(j.at(kTlxScaleNames[i]));
+    for (int i = 0; i < kTlxScales; ++i)
+      w.ratings[static_cast<std::size_t>(i)] = jsonValue<double>(j.at(kTlxScaleNames[i]));
     return w;
   } catch (const std::exception&) {
     return std::nullopt;
@@ -352,8 +353,7 @@ void mergeStudies(const std::string& out_dir, const std::vector<std::string>& di
     } catch (const std::exception&) {
       throw ConfigError((fs::path(d) / kStudyFile).string() + ": unreadable or not a study description");
     }
-    if (participant.empty())
-      throw ConfigError(d + ": recorded without --participant: no participant to merge it as");
+    if (participant.empty()) throw ConfigError(d + ": recorded without --participant: no participant to merge it as");
     if (!seen.emplace(participant, d).second)
       throw ConfigError(d + ": participant " + participant + " is in " + seen[participant] + " too");
     if (fs::exists(fs::path(out_dir) / participant))

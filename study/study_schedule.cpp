@@ -17,8 +17,8 @@ namespace {
 CueCondition conditionAt(const std::string& file, const YAML::Node& node) {
   const std::string name = node.as<std::string>();
   if (const CueCondition* c = valueIn(kCueConditionNames, name)) return *c;
-  throw ConfigError(positioned(file, node,
-                               "unknown condition '" + name + "' (expected one of: " + namesIn(kCueConditionNames) + ")"));
+  throw ConfigError(positioned(
+      file, node, "unknown condition '" + name + "' (expected one of: " + namesIn(kCueConditionNames) + ")"));
 }
 
 /// The scenario file `node` names, resolved against `file` and checked to exist.
