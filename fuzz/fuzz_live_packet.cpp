@@ -1,6 +1,7 @@
-// libFuzzer harness of the live bridge's decoder (live/live_protocol.hpp): any datagram is either
-// refused with a PacketError or decoded into finite values and a unit quaternion, and a decoded
-// packet encodes back to the same bytes but for the quaternion's normalisation.
+// libFuzzer harness of the live bridge's decoders (live/live_protocol.hpp): any datagram is either
+// refused with a PacketError or decoded into finite values and a unit quaternion (ratings within
+// 0..100), and a decoded packet encodes back to the same bytes but for the quaternion's
+// normalisation.
 #include <cmath>
 #include <cstring>
 
@@ -22,5 +23,15 @@ extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   }
   tov::WrenchPacket w;
   tov::decodeWrenchPacket(data, size, w);
+  tov::WorkloadPacket r;
+  if (tov::decodeWorkloadPacket(data, size, r) == tov::PacketError::kNone) {
+    if (size != tov::kWorkloadPacketSize) tov::fuzz::finding("decoded a workload packet of the wrong size");
+    for (double x : r.ratings)
+      if (!(x >= 0.0 && x <= 100.0)) tov::fuzz::finding("a rating outside 0..100 decoded");
+    unsigned char again[tov::kWorkloadPacketSize];
+    tov::encodeWorkloadPacket(r, again);
+    if (std::memcmp(again, data, tov::kWorkloadPacketSize) != 0)
+      tov::fuzz::finding("re-encoding changed a workload packet");
+  }
   return 0;
 }

@@ -59,7 +59,7 @@ void drawHud(const LiveHud& hud, const Workload& form, int form_scale, const mjr
       std::snprintf(values, sizeof values, "%d of %d\n%s\n\nPress Enter (or close on the handle) to begin",
                     hud.trial + 1, hud.trials, hud.next);
       mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "Trial\nNext\n\n", values, con);
-      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, "Enter / C: begin   Q: end the session", nullptr, con);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, "Enter: begin   Q: end the session", nullptr, con);
       return;
     case LiveScreen::kWorkload: {
       std::snprintf(text, sizeof text, "Workload of trial %d of %d (NASA-TLX)\n\n", hud.trial + 1, hud.trials);
