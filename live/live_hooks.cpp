@@ -61,6 +61,8 @@ void LiveHooks::beforeStep(HapticTrial& trial) {
       return;
     }
     case HapticPhase::kApproach: {
+      // The approach's time limit ends it in this step, and the grasp is scored there: zero first.
+      if (trial.loop().time() + 1.5 * dt_ >= session_.options.max_approach) zero(trial);
       device_.poll();
       const bool clutch = device_.buttons() & kButtonClutch;
       trial.setClutch(clutch);
