@@ -165,7 +165,8 @@ class BetweenTrials {
       device_.idle(ticks * dt_, kFlagPaused);
       ticks += device_.ready();
       const std::uint32_t b = device_.buttons(), v = view_ ? view_->takeButtons() : 0u;
-      if (((b | v) & kButtonQuit) || session_.timeUp()) return false;
+      if ((b | v) & kButtonQuit) session_.quit = true;
+      if (session_.quit || session_.timeUp()) return false;
       if ((held && !(b & kButtonClose)) || (v & kButtonClose)) return true;
       held = b & kButtonClose;
       if (view_ && i % 30 == 0) view_->publish(d, hud);
@@ -183,7 +184,8 @@ class BetweenTrials {
       ticks += device_.ready();
       if (device_.takeWorkload(hud.trial, w) || (view_ && view_->takeWorkload(w))) return w;
       const std::uint32_t b = device_.buttons() | (view_ ? view_->takeButtons() : 0u);
-      if ((b & kButtonQuit) || session_.timeUp()) return std::nullopt;
+      if (b & kButtonQuit) session_.quit = true;
+      if (session_.quit || session_.timeUp()) return std::nullopt;
       if (view_ && i % 30 == 0) view_->publish(nullptr, hud);
     }
   }

@@ -222,6 +222,26 @@ TEST(StudyCli, TheWindowsPauseAndWorkloadScreensTakeTheKeyboard) {
   std::printf("screenshots: %s, %s\n", (shots / "pause.png").c_str(), (shots / "tlx.png").c_str());
 }
 
+// Q in the pause ends the session at once, also before a UDP device has said a word (not the
+// silent-device error a device that never speaks gets).
+TEST(StudyCli, QuitInThePauseEndsTheSessionBeforeTheDeviceSpeaks) {
+  if (shell("command -v xvfb-run && command -v xdotool").exit_code != 0)
+    GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  const fs::path script = testDir() / "pause_quit.sh";
+  {
+    std::ofstream f(script);
+    f << kExe << " live --schedule " << src("tests/data/study/two_trials.yaml")
+      << " --participant W2 --device udp:" << port(5) << " --duration 30 --record "
+      << (testDir() / "pause_quit").string() << " & pid=$!\n"
+      << "for i in $(seq 100); do w=$(xdotool search --name 'tovsim live' | head -1); [ -n \"$w\" ] && break; "
+         "sleep 0.1; done\n"
+      << "sleep 1.0; xdotool key --window $w q; wait $pid\n";
+  }
+  const Proc r = shell("xvfb-run -a -s \"-screen 0 1280x800x24\" bash " + script.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("0 trials recorded"), std::string::npos) << r.out << r.err;
+}
+
 // Bad schedules and folders: one line and exit 2, never a crash.
 TEST(StudyCli, BadSchedulesAndFoldersGiveOneLine) {
   const fs::path bad = testDir() / "bad.yaml";
