@@ -159,14 +159,10 @@ class BetweenTrials {
     hud.screen = LiveScreen::kPause;
     wall_.restart();
     bool held = false;
-    // The pause's time runs from the device's first word (a UDP master may come later).
     for (long i = 0, ticks = 0;; ++i) {
-      clock().wait();
-      device_.idle(ticks * dt_, kFlagPaused);
-      ticks += device_.ready();
+      tick(kFlagPaused, ticks);
       const std::uint32_t b = device_.buttons(), v = view_ ? view_->takeButtons() : 0u;
-      if ((b | v) & kButtonQuit) session_.quit = true;
-      if (session_.quit || session_.timeUp()) return false;
+      if (ended(b | v)) return false;
       if ((held && !(b & kButtonClose)) || (v & kButtonClose)) return true;
       held = b & kButtonClose;
       if (view_ && i % 30 == 0) view_->publish(d, hud);
@@ -179,19 +175,27 @@ class BetweenTrials {
     wall_.restart();
     Workload w;
     for (long i = 0, ticks = 0;; ++i) {
-      clock().wait();
-      device_.idle(ticks * dt_, kFlagWorkload);
-      ticks += device_.ready();
+      tick(kFlagWorkload, ticks);
       if (device_.takeWorkload(hud.trial, w) || (view_ && view_->takeWorkload(w))) return w;
-      const std::uint32_t b = device_.buttons() | (view_ ? view_->takeButtons() : 0u);
-      if (b & kButtonQuit) session_.quit = true;
-      if (session_.quit || session_.timeUp()) return std::nullopt;
+      if (ended(device_.buttons() | (view_ ? view_->takeButtons() : 0u))) return std::nullopt;
       if (view_ && i % 30 == 0) view_->publish(nullptr, hud);
     }
   }
 
  private:
   TickClock& clock() { return lockstep_ ? static_cast<TickClock&>(paced_) : wall_; }
+  /// One tick of a screen: the device told idle with `flags` at the screen's time, which runs from
+  /// the device's first word (a UDP master may come later).
+  void tick(std::uint32_t flags, long& ticks) {
+    clock().wait();
+    device_.idle(ticks * dt_, flags);
+    ticks += device_.ready();
+  }
+  /// Whether the session ends here: quit among `buttons`, or taken before, a stop or the time.
+  bool ended(std::uint32_t buttons) {
+    if (buttons & kButtonQuit) session_.quit = true;
+    return session_.quit || session_.timeUp();
+  }
 
   LiveSessionState& session_;
   LiveDevice& device_;

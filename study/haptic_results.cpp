@@ -29,15 +29,6 @@ double t975(int dof) {
   return z + (z * z * z + z) / (4.0 * dof);
 }
 
-Cell conditionCell(const TrialRecord& r) { return std::string(conditionName(r.condition)); }
-
-void readCondition(TrialRecord& r, const nlohmann::json& j) {
-  const std::string c = j.get<std::string>();
-  const CueCondition* value = valueIn(kCueConditionNames, c);
-  if (!value) throw std::runtime_error("bad condition '" + c + "'");
-  r.condition = *value;
-}
-
 bool feasible(const TrialRecord& r) { return r.feasible; }
 bool executed(const TrialRecord& r) { return r.executed; }
 /// trials.csv's names of the score; sigma_min has no key, the record's csv_row keeps it.
@@ -47,7 +38,7 @@ constexpr TovScoreNames kRecordTovNames = {
 /// trials.csv's columns before the costs', and the record file's keys but csv_row.
 const Columns<TrialRecord> kRecordHead = {
     field<&TrialRecord::trial>("trial", "trial"),
-    {"condition", "condition", conditionCell, readCondition},
+    {"condition", "condition", conditionCell<TrialRecord>, readCondition<TrialRecord>},
     field<&TrialRecord::status>("status", "status"),
     field<&TrialRecord::operator_closed>("operator_closed", "operator_closed"),
     field<&TrialRecord::approach_time>("approach_time_s", "approach_time"),

@@ -8,11 +8,13 @@
 // empty cell / null, never NaN.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "study/columns.hpp"
 #include "study/haptic_batch.hpp"
 
 namespace tov {
@@ -78,5 +80,19 @@ struct Stats {
   int n = 0;
 };
 Stats stats(const std::vector<double>& v);
+
+/// The condition column of a record with a `condition` member (its name table's spelling): its
+/// cell, and its read-back, which throws std::runtime_error for a name the table does not have.
+template <class R>
+Cell conditionCell(const R& r) {
+  return std::string(conditionName(r.condition));
+}
+template <class R>
+void readCondition(R& r, const nlohmann::json& j) {
+  const std::string c = j.get<std::string>();
+  const CueCondition* value = valueIn(kCueConditionNames, c);
+  if (!value) throw std::runtime_error("bad condition '" + c + "'");
+  r.condition = *value;
+}
 
 }  // namespace tov

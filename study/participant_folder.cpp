@@ -32,14 +32,6 @@ constexpr const char* kStudyTrialsFolder = "trials";
 constexpr const char* kWorkloadFolder = "workload";
 constexpr const char* kSessionsFolder = "sessions";
 
-Cell conditionCell(const StudyTrial& s) { return std::string(conditionName(s.condition)); }
-void readCondition(StudyTrial& s, const nlohmann::json& j) {
-  const std::string name = j.get<std::string>();
-  const CueCondition* c = valueIn(kCueConditionNames, name);
-  if (!c) throw std::runtime_error("unknown condition '" + name + "'");
-  s.condition = *c;
-}
-
 /// The study's columns before the record's, and after the ratings.
 const Columns<StudyTrial> kStudyHead = {
     field<&StudyTrial::participant>("participant", "participant"),
@@ -47,7 +39,7 @@ const Columns<StudyTrial> kStudyHead = {
     field<&StudyTrial::scenario>("scenario", "scenario"),
     field<&StudyTrial::robot>("robot", "robot"),
     field<&StudyTrial::path>("path", "path"),
-    {"condition", "condition", conditionCell, readCondition},
+    {"condition", "condition", conditionCell<StudyTrial>, readCondition<StudyTrial>},
     field<&StudyTrial::practice>("practice", "practice"),
     field<&StudyTrial::repetition>("repetition", "repetition"),
 };

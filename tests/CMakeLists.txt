@@ -32,7 +32,7 @@ tov_layer_tests(tov_live_tests tov_live test_live_protocol.cpp)
 tov_layer_tests(tov_panda_tests tov_config test_panda_execution.cpp)
 
 # Allocation test in its own binary: it replaces the global operator new.
-tov_layer_tests(tov_alloc_tests tov_live test_no_allocation.cpp)
+tov_layer_tests(tov_alloc_tests tov_live test_no_allocation.cpp allocation_counter.cpp)
 
 # The command line, run as a user would.
 add_executable(tov_cli_tests test_cli.cpp test_cli_signals.cpp test_cli_disk_full.cpp)
@@ -125,4 +125,4 @@ if(TOV_PYTHON)
 endif()
 
 # The reference device client (clients/): its simulated device, script and lockstep loop.
-tov_layer_tests(tov_client_tests tov_client test_client.cpp)
+tov_layer_tests(tov_client_tests tov_client test_client.cpp allocation_counter.cpp)

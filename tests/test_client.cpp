@@ -17,28 +17,10 @@
 
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
 #include "clients/scripted_participant.hpp"
 #include "clients/simulated_device.hpp"
 #include "clients/udp_client.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Every heap allocation of the process is counted, for the per-packet path's test.
-// GCC pairs the inlined replacement new with free() and warns; they are a matched pair here.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace tov::client {
 namespace {
@@ -311,7 +293,7 @@ TEST(UdpClient, LockstepHelloThenOneReplyPerPacketAWorkloadReplyAndNoAllocation)
   std::uint32_t got_seq[kPackets];
   double got_t[kPackets];
   std::size_t got_size[kPackets];
-  const long allocations = g_allocations.load();
+  const long allocations = tov::test::heapAllocations();
   for (int k = 0; k < kPackets; ++k) {
     server.send(wrench(k + 2, (k + 1) * kDt, 0, 0));
     got_size[k] = server.receive(buf, sizeof buf, 1.0);
@@ -322,7 +304,7 @@ TEST(UdpClient, LockstepHelloThenOneReplyPerPacketAWorkloadReplyAndNoAllocation)
       got_t[k] = m.timestamp;
     }
   }
-  EXPECT_EQ(g_allocations.load() - allocations, 0) << "the per-packet path allocated";
+  EXPECT_EQ(tov::test::heapAllocations() - allocations, 0) << "the per-packet path allocated";
   for (int k = 0; k < kPackets; ++k) {
     ASSERT_EQ(got_size[k], kMasterPacketSize) << k;
     EXPECT_EQ(got_seq[k], seq + 1 + k);

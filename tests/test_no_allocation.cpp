@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
 #include "config/execution_setup.hpp"
 #include "config/scenario.hpp"
 #include "config/tov_setup.hpp"
@@ -22,24 +23,6 @@
 #include "sim/trial_loop.hpp"
 #include "study/grasp_search.hpp"
 #include "study/haptic_batch.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// GCC pairs the inlined replacement new with free() and warns; they are a matched pair here.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace tov {
 namespace {
@@ -54,10 +37,10 @@ TEST_P(NoAllocation, EvaluateTovAllocatesNothing) {
   const Pose T_og = poseFromArray(setup.scenario.grasp);
   const Pose T_og_moved = perturbGrasp(T_og, (Vec6() << 1e-4, 0, 0, 0, 0, 1e-2).finished());
 
-  const long before = g_allocations.load();
+  const long before = test::heapAllocations();
   evaluateTov(setup.chain, setup.model, data, T_og, setup.seed_q, Seeding::kContinuation);
   evaluateTov(setup.chain, setup.model, data, T_og_moved, setup.seed_q, Seeding::kWarm);
-  const long after = g_allocations.load();
+  const long after = test::heapAllocations();
   ASSERT_TRUE(data.feasible);
   EXPECT_EQ(after - before, 0) << "heap allocations during two evaluations";
 }
@@ -70,10 +53,10 @@ TEST(NoAllocationJointPath, FollowingTheJointPathAllocatesNothing) {
     JointPathData data(setup.chain, setup.model);
     const Pose T_og = poseFromArray(setup.scenario.grasp);
     const Pose T_og_moved = perturbGrasp(T_og, (Vec6() << 1e-4, 0, 0, 0, 0, 1e-2).finished());
-    const long before = g_allocations.load();
+    const long before = test::heapAllocations();
     const bool cold = followJointPath(setup.chain, setup.model, data, T_og, setup.seed_q);
     const bool warm = followJointPath(setup.chain, setup.model, data, T_og_moved, setup.seed_q, Seeding::kWarm);
-    const long after = g_allocations.load();
+    const long after = test::heapAllocations();
     EXPECT_TRUE(cold && warm) << name;
     EXPECT_EQ(after - before, 0) << name << ": heap allocations while following the joint path";
   }
@@ -88,11 +71,11 @@ TEST(NoAllocationOptimizer, LocalDescentAllocatesNothing) {
   // A start a little off the intuitive grasp (feasible wherever the scene identification puts the box).
   const Pose start = perturbGrasp(p.T_og_intuitive, (Vec6() << 0.005, 0, 0.002, 0, 0.05, 0).finished());
   VecQ q = p.q_seed;
-  const long before = g_allocations.load();
+  const long before = test::heapAllocations();
   ASSERT_TRUE(
       seedTowardGrasp(setup.chain, data.chain, p.model.options, p.model.path.front().T_ro, p.T_og_intuitive, start, q));
   const GraspOptimum r = optimizeGraspLocal(setup.chain, p.model, p.admissibility, data, start, q);
-  const long after = g_allocations.load();
+  const long after = test::heapAllocations();
   ASSERT_TRUE(r.found);
   EXPECT_GT(r.iterations, 0);
   EXPECT_EQ(after - before, 0) << "heap allocations during a local descent";
@@ -104,9 +87,9 @@ TEST(NoAllocationEffort, TorqueEffortAndItsGradientAllocateNothing) {
   EffortData data(setup.chain, model);
   const Pose T_og = poseFromArray(setup.scenario.grasp);
   ASSERT_TRUE(evaluateEffort(setup.chain, model, data, T_og, setup.seed_q));
-  const long before = g_allocations.load();
+  const long before = test::heapAllocations();
   const bool ok = evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q, 1e-4);
-  const long after = g_allocations.load();
+  const long after = test::heapAllocations();
   ASSERT_TRUE(ok);
   EXPECT_EQ(after - before, 0) << "heap allocations during E and its gradient";
 }
@@ -123,10 +106,10 @@ TEST(NoAllocationGraspCosts, EveryRegisteredCostEvaluatesWithoutAllocating) {
     const std::unique_ptr<GraspCostData> data = cost->makeData();
     cost->evaluate(*data, T_og, ex.tov.seed_q, CostOrder::kGradient);
     ASSERT_TRUE(data->feasible && data->grad_valid) << entry.name;
-    const long before = g_allocations.load();
+    const long before = test::heapAllocations();
     cost->evaluate(*data, T_og, ex.tov.seed_q, CostOrder::kGradient, Seeding::kWarm);
     cost->evaluate(*data, T_og, ex.tov.seed_q, CostOrder::kValue);
-    EXPECT_EQ(g_allocations.load() - before, 0) << entry.name << ": heap allocations during its evaluation";
+    EXPECT_EQ(test::heapAllocations() - before, 0) << entry.name << ": heap allocations during its evaluation";
   }
 }
 
@@ -145,12 +128,12 @@ TEST(NoAllocationPanda, RedundantIkResolutionSlaveAndEffortAllocateNothing) {
   mj_resetDataKeyframe(ex.scene.model.get(), ex.data.get(), ex.scene.home_key);
   slave.reset(ex.data.get());
   VecQ q = setup.seed_q, dq(7);
-  const long before = g_allocations.load();
+  const long before = test::heapAllocations();
   const IkResult ik = solveIk(setup.chain, cd, TaskSpace::spatial(), IkOptions{}, T_w_tcp, q);
   const bool resolved = redundantJointVelocity(setup.chain, cd, 5.0, q, Vec6::UnitY(), dq);
   slave.commandTwist(Vec6::UnitX() * 0.01, 0.004);
   const bool ok = evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q, 1e-4);
-  const long after = g_allocations.load();
+  const long after = test::heapAllocations();
   EXPECT_EQ(ik.status, IkStatus::kConverged);
   EXPECT_TRUE(resolved);
   ASSERT_TRUE(ok);
@@ -172,9 +155,9 @@ TEST_F(NoAllocationHaptic, HapticTickAllocatesNothing) {
   HapticLoop loop(ex.scene, ex.data.get(), *ex.path, ex.tov.model, follower, HapticLoopConfig{},
                   sc.execution.controller);
   loop.tick();  // first tick: cold IK
-  const long before = g_allocations.load();
+  const long before = test::heapAllocations();
   for (int k = 0; k < 500; ++k) loop.tick();
-  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations during 500 haptic ticks";
+  EXPECT_EQ(test::heapAllocations() - before, 0) << "heap allocations during 500 haptic ticks";
   EXPECT_TRUE(loop.tov().feasible);
 }
 
@@ -206,12 +189,12 @@ TEST_F(NoAllocationHaptic, RealMasterOverUdpAllocatesNothing) {
   loop.setMasterSource(&bridge);
   send(1);
   loop.tick();
-  const long before = g_allocations.load();
+  const long before = test::heapAllocations();
   for (std::uint32_t k = 2; k < 502; ++k) {
     send(k);
     loop.tick();
   }
-  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations during 500 ticks with a UDP master";
+  EXPECT_EQ(test::heapAllocations() - before, 0) << "heap allocations during 500 ticks with a UDP master";
   EXPECT_GT(bridge.stats().accepted, 400);
   EXPECT_EQ(loop.master().twist, p.twist);
   ::close(fd);
@@ -233,9 +216,9 @@ TEST_F(NoAllocationHaptic, AdmissibleAndBarrierCueLawsAllocateNothing) {
     cfg.cue_law.law = law;
     HapticLoop loop(ex.scene, ex.data.get(), *ex.path, cue_model, follower, cfg, sc.execution.controller, &problem);
     loop.tick();
-    const long before = g_allocations.load();
+    const long before = test::heapAllocations();
     for (int k = 0; k < 2000; ++k) loop.tick();
-    EXPECT_EQ(g_allocations.load() - before, 0) << cueLawName(law) << ": heap allocations during 2000 haptic ticks";
+    EXPECT_EQ(test::heapAllocations() - before, 0) << cueLawName(law) << ": heap allocations during 2000 haptic ticks";
     EXPECT_TRUE(loop.tov().feasible) << cueLawName(law);
   }
 }
@@ -254,9 +237,9 @@ TEST_F(NoAllocationHaptic, EffortObjectiveAllocatesNothing) {
   HapticLoop loop(ex.scene, ex.data.get(), *ex.path, cue_model, follower, cfg, sc.execution.controller,
                   &setup.admissibility, cueTerms(setup, cfg.cue_objective));
   loop.tick();
-  const long before = g_allocations.load();
+  const long before = test::heapAllocations();
   for (int k = 0; k < 500; ++k) loop.tick();  // 0.5 s: five effort gradients at 10 Hz
-  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations during 500 haptic ticks";
+  EXPECT_EQ(test::heapAllocations() - before, 0) << "heap allocations during 500 haptic ticks";
   EXPECT_GT(loop.termGradient(0).norm(), 0.0);  // the effort, the objective's one term
 }
 
@@ -273,13 +256,13 @@ TEST_F(NoAllocationHaptic, GuidedHumanTickAllocatesNothing) {
     HapticLoopConfig cfg = sc.haptic.loop;
     HapticLoop loop(ex.scene, ex.data.get(), *ex.path, cue_model, *op, cfg, sc.execution.controller);
     loop.tick();
-    const long before = g_allocations.load();
+    const long before = test::heapAllocations();
     int cue_ticks = 0;
     for (int k = 0; k < 5000; ++k) {
       loop.tick();
       cue_ticks += loop.cue().wrench.norm() > 0.0;
     }
-    EXPECT_EQ(g_allocations.load() - before, 0) << name << ": heap allocations during 5000 haptic ticks";
+    EXPECT_EQ(test::heapAllocations() - before, 0) << name << ": heap allocations during 5000 haptic ticks";
     EXPECT_GT(cue_ticks, 1000) << name << ": the cue was on for too few ticks to test its path";
     EXPECT_GE(op->state().phase, kSettle) << name;
   }
@@ -290,9 +273,9 @@ class CountApproachAllocations final : public TrialHooks {
  public:
   explicit CountApproachAllocations(long steps) : steps_(steps) {}
   void afterStep(HapticTrial& trial) override {
-    if (++k_ == 1) before_ = g_allocations.load();
+    if (++k_ == 1) before_ = test::heapAllocations();
     if (k_ < steps_) return;
-    allocations = g_allocations.load() - before_;
+    allocations = test::heapAllocations() - before_;
     trace_rows = static_cast<long>(trial.result().trace.size());
     trial.press(TrialButton::kQuit);
   }
@@ -322,9 +305,9 @@ TEST_F(NoAllocationHaptic, TheTrialLoopsApproachAllocatesNothing) {
 TEST(NoAllocationCounter, CountsAllocations) {
   // The counter works: a vector allocates.
   static int* volatile sink = nullptr;
-  const long before = g_allocations.load();
+  const long before = test::heapAllocations();
   sink = new int[100];
-  EXPECT_GT(g_allocations.load() - before, 0);
+  EXPECT_GT(test::heapAllocations() - before, 0);
   delete[] sink;
 }
 
