@@ -47,12 +47,14 @@ set(TOV_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 #
 #   app -> live -> study -> config, renders -> sim -> operators -> core
 
-# ---- core: SE(3), chain kinematics, IK, paths, TOV + gradient, atomic files. Eigen only. ----
+# ---- core: SE(3), chain kinematics and dynamics, IK, paths, TOV + gradient, atomic files. Eigen only. ----
 add_library(tov_core STATIC
   core/se3.cpp
   core/chain.cpp
   core/ik.cpp
   core/joint_path.cpp
+  core/joint_path_sensitivity.cpp
+  core/inverse_dynamics.cpp
   core/object_path.cpp
   core/tov.cpp
   core/tov_cost.cpp

@@ -7,6 +7,7 @@
 
 #include <Eigen/LU>
 
+#include "core/joint_path_sensitivity.hpp"
 #include "core/small_lu.hpp"
 
 namespace tov {
@@ -287,7 +288,7 @@ bool trackJointPathSample(const Chain& chain, const JointPathModel& model, Joint
 }
 
 bool followJointPath(const Chain& chain, const JointPathModel& model, JointPathData& data, const Pose& T_og,
-                     const VecQ& q_seed, Seeding seeding) {
+                     const VecQ& q_seed, Seeding seeding, JointPathSensitivity* sensitivity) {
   beginJointPath(model, data, q_seed, seeding);
   for (int i = 0; i < static_cast<int>(model.s.size()); ++i) {
     if (!trackJointPathSample(chain, model, data, T_og, i)) break;
@@ -295,6 +296,7 @@ bool followJointPath(const Chain& chain, const JointPathModel& model, JointPathD
       failJointPath(model, data, i, Infeasibility::kSingular);
       break;
     }
+    if (sensitivity) updateJointPathSensitivity(chain, model, data, T_og, i, *sensitivity);
   }
   finishJointPath(data);
   return data.feasible;

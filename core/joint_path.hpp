@@ -188,10 +188,14 @@ void failJointPath(const JointPathModel& model, JointPathData& data, int i, Infe
 /// The last stage: this path becomes the next warm start's previous one.
 void finishJointPath(JointPathData& data);
 
-/// The whole continuation: begin, then per sample track and dq/ds = jointVelocity(u), then finish.
-/// Returns data.feasible (a singular resolution fails with kSingular). Allocates nothing.
+struct JointPathSensitivity;
+
+/// The whole continuation: begin, then per sample track and dq/ds = jointVelocity(u) (and, given a
+/// `sensitivity`, its update: core/joint_path_sensitivity.hpp), then finish. Returns data.feasible (a
+/// singular resolution fails with kSingular). Allocates nothing.
 bool followJointPath(const Chain& chain, const JointPathModel& model, JointPathData& data, const Pose& T_og,
-                     const VecQ& q_seed, Seeding seeding = Seeding::kContinuation);
+                     const VecQ& q_seed, Seeding seeding = Seeding::kContinuation,
+                     JointPathSensitivity* sensitivity = nullptr);
 
 /// R_og at a path sample for a TCP at cd's configuration: the grasp's for a task that controls the
 /// TCP orientation, the actual R_ro^T R_w_tcp for a position-only task (its orientation is free).

@@ -96,6 +96,41 @@ Chain chainFromMjcf(const mjModel* m, const std::string& tcp_site, const std::st
   return chain;
 }
 
+ChainDynamics chainDynamicsFromMjcf(const mjModel* m, const Chain& chain) {
+  const int n = chain.dof();
+  std::vector<int> joint_body(n);
+  ChainDynamics dyn;
+  for (int i = 0; i < n; ++i) {
+    const int j = requireId(m, mjOBJ_JOINT, chain.joints[i].name);
+    joint_body[i] = m->jnt_bodyid[j];
+    dyn.armature.push_back(m->dof_armature[m->jnt_dofadr[j]]);
+    dyn.damping.push_back(m->dof_damping[m->jnt_dofadr[j]]);
+    dyn.stiffness.push_back(m->jnt_stiffness[j]);
+    dyn.spring_ref.push_back(m->qpos_spring[m->jnt_qposadr[j]]);
+  }
+  // World poses at qpos0, where the chain's body frames are MuJoCo's.
+  MjDataPtr d = makeData(m);
+  mj_kinematics(m, d.get());
+  auto worldPose = [](const mjtNum* pos, const mjtNum* mat) {
+    return makePose(Vec3(pos[0], pos[1], pos[2]), Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(mat));
+  };
+  dyn.link.assign(n, RigidInertia{});
+  for (int b = 1; b < m->nbody; ++b) {
+    int a = b;  // the nearest chain joint body at or above b
+    while (a != 0 && std::find(joint_body.begin(), joint_body.end(), a) == joint_body.end()) a = m->body_parentid[a];
+    if (a == 0) continue;  // fixed to the world: no joint force
+    const int i = static_cast<int>(std::find(joint_body.begin(), joint_body.end(), a) - joint_body.begin());
+    const Pose T_w_inertial = worldPose(d->xipos + 3 * b, d->ximat + 9 * b);
+    const Vec3 moments(m->body_inertia[3 * b], m->body_inertia[3 * b + 1], m->body_inertia[3 * b + 2]);
+    const RigidInertia body{m->body_mass[b], Vec3::Zero(), Mat3(moments.asDiagonal())};
+    const Pose T_body_w = worldPose(d->xpos + 3 * a, d->xmat + 9 * a).inverse();
+    dyn.link[i] = dyn.link[i] + body.expressedIn(T_body_w * T_w_inertial);
+  }
+  if (!(m->opt.disableflags & mjDSBL_GRAVITY))
+    dyn.gravity = Vec3(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
+  return dyn;
+}
+
 std::vector<int> chainQposAddresses(const mjModel* m, const Chain& chain) {
   std::vector<int> adr;
   for (const ChainJoint& joint : chain.joints) adr.push_back(m->jnt_qposadr[requireId(m, mjOBJ_JOINT, joint.name)]);

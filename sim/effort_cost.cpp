@@ -8,7 +8,7 @@ void EffortCost::evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_s
                           Seeding /*seeding*/) const {
   EffortData& e = static_cast<EffortCostData&>(data).effort;
   if (order == CostOrder::kGradient) {
-    evaluateEffortGradient(chain_, model_, e, T_og, q_start, model_.options.gradient_step);
+    evaluateEffortGradient(chain_, model_, e, T_og, q_start);
   } else {
     evaluateEffort(chain_, model_, e, T_og, q_start);
   }

@@ -1,5 +1,5 @@
 // The torque effort E (sim/torque_effort.hpp) as a GraspCost: value E (s, with W in 1/(N m)^2),
-// gradient dE/dx by central differences of the model's gradient_step.
+// its exact gradient dE/dx.
 #pragma once
 
 #include "core/grasp_cost.hpp"
@@ -18,7 +18,7 @@ struct EffortCostData : GraspCostData {
 class EffortCost final : public ChainModelCost<EffortModel, EffortCostData> {
  public:
   using ChainModelCost::ChainModelCost;
-  /// The gradient costs 12 evaluations of E more; `seeding` is not used (E's IK always continues
+  /// The gradient costs about two evaluations of E; `seeding` is not used (E's IK always continues
   /// from q_start).
   void evaluate(GraspCostData& data, const Pose& T_og, const VecQ& q_start, CostOrder order,
                 Seeding seeding = Seeding::kContinuation) const override;

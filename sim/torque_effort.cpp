@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/tov.hpp"
+#include "sim/chain_from_mjcf.hpp"
 
 namespace tov {
 
@@ -29,9 +30,9 @@ Mat3 inertiaMatrix(const Mat3& R_principal, const Vec3& moments) {
   return R_principal * moments.asDiagonal() * R_principal.transpose();
 }
 
-/// Parallel-axis term of mass m displaced by d from the reference point.
-Mat3 parallelAxis(double mass, const Vec3& d) {
-  return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+/// W's diagonal entry of joint i.
+double jointWeight(const EffortModel& model, int i) {
+  return model.options.weights.empty() ? 1.0 : model.options.weights[i];
 }
 
 }  // namespace
@@ -46,19 +47,23 @@ CarriedObject carriedObjectOfBody(const mjModel* m, int body) {
   return o;
 }
 
+RigidInertia carriedInertia(const CarriedObject& object, const Pose& T_body_obj) {
+  return {object.mass, T_body_obj * object.com,
+          inertiaMatrix(T_body_obj.linear() * object.R_principal, object.inertia)};
+}
+
 void attachCarriedObject(const mjModel* base, mjModel* m, int body, const Pose& T_body_obj,
                          const CarriedObject& object) {
   const double m_b = base->body_mass[body];
-  const Vec3 c_b(base->body_ipos[3 * body], base->body_ipos[3 * body + 1], base->body_ipos[3 * body + 2]);
-  const Mat3 I_b = inertiaMatrix(
-      quatToMat(base->body_iquat + 4 * body),
-      Vec3(base->body_inertia[3 * body], base->body_inertia[3 * body + 1], base->body_inertia[3 * body + 2]));
-  const double m_o = object.mass;
-  const Vec3 c_o = T_body_obj * object.com;
-  const Mat3 I_o = inertiaMatrix(T_body_obj.linear() * object.R_principal, object.inertia);
-  const double mass = m_b + m_o;
-  const Vec3 c = mass > 0.0 ? Vec3((m_b * c_b + m_o * c_o) / mass) : c_b;
-  const Mat3 I = I_b + parallelAxis(m_b, c_b - c) + I_o + parallelAxis(m_o, c_o - c);
+  const RigidInertia own{
+      m_b, Vec3(base->body_ipos[3 * body], base->body_ipos[3 * body + 1], base->body_ipos[3 * body + 2]),
+      inertiaMatrix(
+          quatToMat(base->body_iquat + 4 * body),
+          Vec3(base->body_inertia[3 * body], base->body_inertia[3 * body + 1], base->body_inertia[3 * body + 2]))};
+  const RigidInertia both = own + carriedInertia(object, T_body_obj);
+  const double mass = both.mass;
+  const Vec3& c = both.com;
+  const Mat3& I = both.I_com;
   // Principal axes: eigenvectors (ascending moments), made a right-handed rotation.
   Eigen::SelfAdjointEigenSolver<Mat3> eig(I);
   Mat3 R = eig.eigenvectors();
@@ -118,11 +123,23 @@ EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::s
     model.s.push_back(model.timing.back().s);
     model.path.push_back(path.sample(model.s.back()));
   }
+  model.stencil.assign(n + 1, EffortModel::Stencil{});
+  for (int k = 1; k < n; ++k) {
+    const TimingSample& ts = model.timing[k];
+    const double h1 = ts.s - model.timing[k - 1].s, h2 = model.timing[k + 1].s - ts.s;
+    if (ts.s_dot != 0.0 && h1 > 0.0 && h2 > 0.0)
+      model.stencil[k] = {true, ts.s_dot * ts.s_dot / (h1 * h2 * (h1 + h2)), h1, h2};
+  }
+  model.dynamics = chainDynamicsFromMjcf(arm, chain);
+  if (!options.gravity) model.dynamics.gravity.setZero();
   return model;
 }
 
 EffortData::EffortData(const Chain& chain_, const EffortModel& model)
-    : JointPathData(chain_, model), m(mj_copyModel(nullptr, model.arm.get())) {
+    : JointPathData(chain_, model),
+      m(mj_copyModel(nullptr, model.arm.get())),
+      sensitivity(chain_, model),
+      dynamics(chain_) {
   if (!m) throw MujocoError("MuJoCo error: cannot copy the arm model");
   // Inverse dynamics of the free motion: no contacts, joint limits or equalities (the fingers
   // are held at rest); gravity as the options say.
@@ -136,8 +153,11 @@ EffortData::EffortData(const Chain& chain_, const EffortModel& model)
   tau.assign(N, zero);
 }
 
-bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
-                    const VecQ& q_start) {
+namespace {
+
+/// E at T_og; with a `sensitivity`, the joint path's too.
+bool effortAt(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og, const VecQ& q_start,
+              JointPathSensitivity* sensitivity) {
   const int N = static_cast<int>(model.t.size());
   const int n = chain.dof();
   data.failed_step = -1;
@@ -148,24 +168,20 @@ bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& da
   // The object in the TCP body: T_body_obj = T_body_tcp T_tcp_obj, T_tcp_obj = T_og^-1.
   attachCarriedObject(model.arm.get(), data.m.get(), model.tcp_body, model.T_body_tcp * T_og.inverse(), model.object);
   // The joint path from q_start and its dq/ds.
-  if (!followJointPath(chain, model, data, T_og, q_start)) {
+  if (!followJointPath(chain, model, data, T_og, q_start, Seeding::kContinuation, sensitivity)) {
     data.failed_step = data.failed_sample;
     return false;
   }
-  // qd = dq/ds s_dot; qdd = dq/ds s_ddot + d(dq/ds)/ds s_dot^2 (three-point differences on the
-  // non-uniform s grid; s_dot = 0 at both ends, where the term vanishes).
+  // qd = dq/ds s_dot; qdd = dq/ds s_ddot + d(dq/ds)/ds s_dot^2 (the model's stencil; s_dot = 0 at
+  // both ends, where the term vanishes).
   for (int k = 0; k < N; ++k) {
     const TimingSample& ts = model.timing[k];
     data.qd[k] = data.dq_ds[k] * ts.s_dot;
     data.qdd[k] = data.dq_ds[k] * ts.s_ddot;
-    if (k > 0 && k < N - 1 && ts.s_dot != 0.0) {
-      const double h1 = ts.s - model.timing[k - 1].s, h2 = model.timing[k + 1].s - ts.s;
-      if (h1 > 0.0 && h2 > 0.0) {
-        const double c = ts.s_dot * ts.s_dot / (h1 * h2 * (h1 + h2));
-        data.qdd[k] +=
-            c * (h1 * h1 * data.dq_ds[k + 1] - h2 * h2 * data.dq_ds[k - 1] + (h2 * h2 - h1 * h1) * data.dq_ds[k]);
-      }
-    }
+    const EffortModel::Stencil& st = model.stencil[k];
+    if (st.used)
+      data.qdd[k] += st.c * (st.h1 * st.h1 * data.dq_ds[k + 1] - st.h2 * st.h2 * data.dq_ds[k - 1] +
+                             (st.h2 * st.h2 - st.h1 * st.h1) * data.dq_ds[k]);
   }
   // tau = mj_inverse at each grid point (fingers open and at rest), E by the trapezoid rule.
   mjModel* m = data.m.get();
@@ -184,7 +200,7 @@ bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& da
     for (int i = 0; i < n; ++i) {
       const double t = d->qfrc_inverse[model.arm_dof[i]];
       data.tau[k][i] = t;
-      e += (model.options.weights.empty() ? 1.0 : model.options.weights[i]) * t * t;
+      e += jointWeight(model, i) * t * t;
       peak = std::max(peak, std::abs(t));
     }
     E += model.weight[k] * e;
@@ -199,22 +215,63 @@ bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& da
   return true;
 }
 
+}  // namespace
+
+bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
+                    const VecQ& q_start) {
+  return effortAt(chain, model, data, T_og, q_start, nullptr);
+}
+
 bool evaluateEffortGradient(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
-                            const VecQ& q_start, double step) {
-  Vec6 grad = Vec6::Zero();
+                            const VecQ& q_start) {
+  JointPathSensitivity& sens = data.sensitivity;
+  if (!effortAt(chain, model, data, T_og, q_start, &sens)) return false;
+  const int N = static_cast<int>(model.t.size());
+  const int n = chain.dof();
+  // dE/dx = sum_k lambda_k^T d tau_k/dx, lambda_k = 2 w_k W tau_k, with d tau_k/dx through q_k,
+  // qd_k = s_dot D_k, qdd_k = s_ddot D_k + the stencil on D_{k-1..k+1}, and the payload.
+  DynamicsData& dyn = data.dynamics;
+  const Pose T_last_obj = chain.T_last_tcp * T_og.inverse();
+  dyn.payload = carriedInertia(model.object, T_last_obj);
+  Vec6 grad = Vec6::Zero(), payload_force = Vec6::Zero();
+  VecQ lambda(n);
+  for (int k = 0; k < N; ++k) {
+    for (int i = 0; i < n; ++i) lambda[i] = 2.0 * model.weight[k] * jointWeight(model, i) * data.tau[k][i];
+    rnea(chain, model.dynamics, dyn, data.q[k], data.qd[k], data.qdd[k]);
+    rneaVectorJacobianProduct(chain, model.dynamics, dyn, lambda);
+    const TimingSample& ts = model.timing[k];
+    grad.noalias() += sens.Q[k].transpose() * dyn.vjp_q;
+    grad.noalias() += sens.D[k].transpose() * (ts.s_dot * dyn.vjp_qd + ts.s_ddot * dyn.vjp_qdd);
+    const EffortModel::Stencil& st = model.stencil[k];
+    if (st.used) {
+      const VecQ g = st.c * dyn.vjp_qdd;
+      grad.noalias() += sens.D[k + 1].transpose() * (st.h1 * st.h1 * g);
+      grad.noalias() -= sens.D[k - 1].transpose() * (st.h2 * st.h2 * g);
+      grad.noalias() += sens.D[k].transpose() * ((st.h2 * st.h2 - st.h1 * st.h1) * g);
+    }
+    payload_force += dyn.vjp_payload;
+  }
+  // The grasp change x moves the TCP by the body twist G x, so the object, whose frame is T_og^-1
+  // from the TCP, by -Ad(T_last_tcp) G x in the last body frame.
+  const Mat6 G = graspPerturbationTwist(T_og);
+  for (int j = 0; j < 6; ++j) grad[j] -= payload_force.dot(motionToParent(chain.T_last_tcp, G.col(j)));
+  data.grad_valid = grad.allFinite();
+  data.grad = data.grad_valid ? grad : Vec6::Zero();
+  return data.grad_valid;
+}
+
+bool effortFiniteDifferenceGradient(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
+                                    const VecQ& q_start, double step, Vec6& grad) {
   bool valid = step > 0.0 && std::isfinite(step);
   for (int i = 0; i < 6 && valid; ++i) {
     Vec6 x = Vec6::Zero();
     x[i] = step;
-    if (!evaluateEffort(chain, model, data, perturbGrasp(T_og, x), q_start)) valid = false;
+    valid = evaluateEffort(chain, model, data, perturbGrasp(T_og, x), q_start);
     const double plus = data.E;
-    if (valid && !evaluateEffort(chain, model, data, perturbGrasp(T_og, -x), q_start)) valid = false;
+    valid = valid && evaluateEffort(chain, model, data, perturbGrasp(T_og, -x), q_start);
     grad[i] = (plus - data.E) / (2.0 * step);
   }
-  const bool feasible = evaluateEffort(chain, model, data, T_og, q_start);
-  data.grad_valid = valid && feasible;
-  data.grad = data.grad_valid ? grad : Vec6::Zero();
-  return data.grad_valid;
+  return evaluateEffort(chain, model, data, T_og, q_start) && valid;
 }
 
 }  // namespace tov

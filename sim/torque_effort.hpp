@@ -8,17 +8,25 @@
 // model whose TCP body carries the object's mass and inertia at the grasp (composite inertial,
 // parallel-axis theorem).
 //
+// Its exact gradient dE/dx chains lambda_k = 2 w_k W tau_k through the inverse dynamics'
+// vector-Jacobian product (core/inverse_dynamics.hpp: the same torques as mj_inverse, with the
+// object as the last link's payload) and the joint path's sensitivity dq/dx, d(dq/ds)/dx
+// (core/joint_path_sensitivity.hpp); the object's own displacement with the grasp enters through
+// the payload's.
+//
 // Model/Data split in the manner of Pinocchio: EffortModel is const (the arm model, the time grid,
 // the joint path's samples, the carried object), EffortData the preallocated workspace (its own
 // mjModel copy, whose TCP body's inertial the evaluation rewrites for the grasp, and an mjData)
-// and the outputs; they extend JointPathModel and JointPathData. evaluateEffort allocates nothing.
+// and the outputs; they extend JointPathModel and JointPathData. Nothing here allocates.
 #pragma once
 
 #include <array>
 #include <vector>
 
 #include "core/chain.hpp"
+#include "core/inverse_dynamics.hpp"
 #include "core/joint_path.hpp"
+#include "core/joint_path_sensitivity.hpp"
 #include "core/object_path.hpp"
 #include "core/schema.hpp"
 #include "core/timing_law.hpp"
@@ -39,8 +47,6 @@ struct EffortOptions {
   std::vector<double> weights;
   /// Gravity on (the model's) or off (a gravity-free effort: inertial and damping torques only).
   bool gravity = true;
-  /// Central finite-difference step of dE/dx (m for dt, rad for dtheta).
-  double gradient_step = 1e-4;
   /// 7-joint arms: kappa (rad^2 per unit s) of the joint path's null-space term. Not a scenario
   /// key: loadScenario copies tov.null_space_gain here (the TOV's resolution).
   double null_space_gain = 0.0;
@@ -56,8 +62,6 @@ struct EffortOptions {
     a->Visit(TOV_NVP(weights),
              unit("1/(N m)^2").range(0.0, 1e6).doc("the diagonal of W, one per joint (default: all 1)"));
     a->Visit(TOV_NVP(gravity), KeySpec().doc("whether the effort includes gravity"));
-    a->Visit(TOV_NVP(gradient_step),
-             unit("m or rad").range(1e-7, 1e-2).doc("the central-difference step of the effort's gradient"));
   }
 };
 
@@ -72,6 +76,9 @@ struct CarriedObject {
 
 /// The inertial of body `body` of a MuJoCo model (e.g. the scene's object body).
 CarriedObject carriedObjectOfBody(const mjModel* m, int body);
+
+/// The object's inertia in a body frame where the object frame sits at T_body_obj.
+RigidInertia carriedInertia(const CarriedObject& object, const Pose& T_body_obj);
 
 /// Writes into `m` (a copy of `base`) the inertial of body `body` of `base` combined with `object`
 /// placed at T_body_obj (the object frame in the body frame): mass, centre of mass, principal axes
@@ -95,6 +102,15 @@ struct EffortModel : JointPathModel {
   std::vector<double> t;             ///< time grid, t[0] = 0, t[steps] = T
   std::vector<double> weight;        ///< trapezoid weights in time (s), summing to T
   std::vector<TimingSample> timing;  ///< minimum-jerk s(t) at the grid
+  /// The three-point s-derivative of dq/ds at grid point k: d(dq/ds)/ds s_dot^2 =
+  /// c (h1^2 dq/ds_{k+1} - h2^2 dq/ds_{k-1} + (h2^2 - h1^2) dq/ds_k), h1 and h2 the s steps before
+  /// and after; `used` false at the ends and where s does not advance.
+  struct Stencil {
+    bool used = false;
+    double c = 0.0, h1 = 0.0, h2 = 0.0;
+  };
+  std::vector<Stencil> stencil;
+  ChainDynamics dynamics;  ///< the arm's links, joints and (options.gravity) gravity, for dE/dx
 };
 
 /// Builds the model: copies `arm`, resolves the chain's joints and `tcp_site` in it, samples the
@@ -114,7 +130,7 @@ struct EffortData : JointPathData {
   int failed_step = -1;
   double E = 0.0;            ///< integral of tau^T W tau dt (s, with W in 1/(N m)^2)
   Vec6 grad = Vec6::Zero();  ///< dE/dx, x = (dt, dtheta) object frame (s per m, s per rad)
-  bool grad_valid = false;   ///< every perturbed grasp feasible
+  bool grad_valid = false;   ///< the gradient of this grasp was computed
   double peak_torque = 0.0;  ///< N m, largest |tau_i| over the grid
 
   // ---- per grid point (size steps + 1) ----
@@ -123,6 +139,8 @@ struct EffortData : JointPathData {
   // ---- workspace ----
   MjModelPtr m;  ///< private copy of the arm model: the TCP body's inertial carries the object
   MjDataPtr d;
+  JointPathSensitivity sensitivity;  ///< dq/dx and d(dq/ds)/dx per grid point, for dE/dx
+  DynamicsData dynamics;             ///< the inverse dynamics' derivatives at one grid point
 };
 
 /// E for grasp T_og (gripper pose in the object frame); q_start seeds the IK at s = 0 (as for
@@ -130,10 +148,16 @@ struct EffortData : JointPathData {
 bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
                     const VecQ& q_start);
 
-/// E and dE/dx by central differences of step `step` (m, rad) through evaluateEffort on the grasps
-/// perturbGrasp(T_og, +-step e_i); `data` ends with the evaluation at T_og itself. Returns
-/// `data.feasible && data.grad_valid`. Allocates nothing.
+/// E and its exact gradient dE/dx into data.E and data.grad (see the top of this file); `data`
+/// ends with the evaluation at T_og. Returns `data.feasible && data.grad_valid`. Allocates nothing.
 bool evaluateEffortGradient(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
-                            const VecQ& q_start, double step);
+                            const VecQ& q_start);
+
+/// dE/dx by central differences of step `step` (m, rad) through evaluateEffort on the grasps
+/// perturbGrasp(T_og, +-step e_i), into `grad` (the check of the exact gradient). `data` ends with
+/// the evaluation at T_og. Returns false if a perturbed grasp or T_og is infeasible. Allocates
+/// nothing.
+bool effortFiniteDifferenceGradient(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
+                                    const VecQ& q_start, double step, Vec6& grad);
 
 }  // namespace tov

@@ -158,23 +158,30 @@ void BM_EffortOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_EffortOnly)->Unit(benchmark::kMicrosecond);
 
-/// E and its central-difference gradient (13 evaluations) per iteration, the grasp alternating by
-/// the haptic tick's motion as in BM_TovExactGradientWarm.
-void BM_EffortAndGradient(benchmark::State& state) {
+/// E and dE/dx per iteration, the grasp alternating by the haptic tick's motion as in
+/// BM_TovExactGradientWarm: the exact gradient (`exact` true) or central differences of step 1e-4
+/// (12 evaluations of E more).
+void effortGradientBench(benchmark::State& state, bool exact) {
   const TovSetup& s = viperT1();
   const EffortModel& m = effortT1();
   EffortData data(s.chain, m);
   const Pose T_og = poseFromArray(s.scenario.grasp);
   const Pose grasps[2] = {T_og, perturbGrasp(T_og, kTickMotion)};
   int k = 0;
+  Vec6 grad;
   for (auto _ : state) {
-    if (!evaluateEffortGradient(s.chain, m, data, grasps[++k & 1], s.seed_q, m.options.gradient_step))
-      state.SkipWithError("infeasible");
-    benchmark::DoNotOptimize(data.grad);
+    const Pose& g = grasps[++k & 1];
+    const bool ok = exact ? evaluateEffortGradient(s.chain, m, data, g, s.seed_q)
+                          : effortFiniteDifferenceGradient(s.chain, m, data, g, s.seed_q, 1e-4, grad);
+    if (!ok) state.SkipWithError("infeasible");
+    benchmark::DoNotOptimize(exact ? data.grad : grad);
   }
   state.counters["steps"] = m.options.steps;
 }
+void BM_EffortAndGradient(benchmark::State& state) { effortGradientBench(state, true); }
 BENCHMARK(BM_EffortAndGradient)->Unit(benchmark::kMicrosecond);
+void BM_EffortCentralDifferences(benchmark::State& state) { effortGradientBench(state, false); }
+BENCHMARK(BM_EffortCentralDifferences)->Unit(benchmark::kMicrosecond);
 
 // ---- Orocos KDL baseline ----
 
@@ -548,6 +555,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ratio("BM_TovExactGradientCold", "BM_TovExactGradientWarm");
     ratio("BM_EffortAndGradient", "BM_TovExactGradientWarm");
     ratio("BM_EffortAndGradient", "BM_EffortOnly");
+    ratio("BM_EffortCentralDifferences", "BM_EffortAndGradient");
+    ratio("BM_PandaTovExactGradientWarm", "BM_TovExactGradientWarm");
     // A guided trial against the bare physics of the same steps (the floor): at most 2.
     ratio("BM_GuidedTrialT1", "BM_PhysicsOnlyT1");
     ratio("BM_GuidedTrialT2", "BM_PhysicsOnlyT2");

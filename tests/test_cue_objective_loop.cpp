@@ -47,13 +47,14 @@ TEST_F(CueObjectiveLoop, TheEffortCueIsTheEffortsGradient) {
   Pose T_og;
   VecQ q;
   const Cue cue = firstCue({GraspCostKind::kEffort}, &grad_E, &T_og, &q);
-  // Independently: E's central differences at the loop's grasp, seeded at the arm's joints then,
+  // Independently: E's gradient at the loop's grasp (test_effort_gradient checks it against central
+  // differences), seeded at the arm's joints then,
   // with the cue's effort model (the effort's options with cue_steps).
   EffortOptions options = ex_.scenario().effort;
   options.steps = options.cue_steps;
   const EffortModel model = makeEffortModel(ex_.tov, ex_.scene.model.get(), options);
   EffortData data(ex_.scene.chain, model);
-  ASSERT_TRUE(evaluateEffortGradient(ex_.scene.chain, model, data, T_og, q, model.options.gradient_step));
+  ASSERT_TRUE(evaluateEffortGradient(ex_.scene.chain, model, data, T_og, q));
   EXPECT_TRUE(grad_E.isApprox(data.grad, 1e-12)) << grad_E.transpose() << "\n" << data.grad.transpose();
   const HapticLoopConfig& cfg = ex_.scenario().haptic.loop;
   const Cue expected =

@@ -1,8 +1,9 @@
-// dE/dx of the torque effort (sim/torque_effort.hpp) on the exp2 paths: the central differences of
-// the default step against those of a step twice as large, at 10 grasps per path near the
-// intuitive one; and the scenario's `effort` section.
+// dE/dx of the torque effort (sim/torque_effort.hpp) on the exp2 paths and the Panda's: the exact
+// gradient against extrapolated central differences of E, at 10 grasps per path near the intuitive
+// one; and the scenario's `effort` section.
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -24,16 +25,24 @@ Pose nearIntuitive(const Pose& T_og, int j) {
 
 class EffortGradient : public test::MujocoTest {};
 
-// The step: h = 1e-4 (m, rad), the default gradient_step. Against 2h, the central differences
-// differ by 3 c h^2 (their truncation), and by the rounding of E over h; both must stay under
-// 1e-5 of the gradient's largest component.
-TEST_F(EffortGradient, CentralDifferencesAgreeAcrossStepsOnT1ToT3) {
-  constexpr double kH = 1e-4, kRelTol = 1e-5;
+/// Central differences of E extrapolated to the limit (Richardson: (4 D(h) - D(2h)) / 3), so that
+/// their truncation (h^4) and rounding (of E over h) stay well under the tolerance.
+Vec6 extrapolatedDifferences(const TovSetup& setup, const EffortModel& model, EffortData& data, const Pose& T_og) {
+  constexpr double kH = 1e-4;
+  Vec6 g1, g2;
+  EXPECT_TRUE(effortFiniteDifferenceGradient(setup.chain, model, data, T_og, setup.seed_q, kH, g1));
+  EXPECT_TRUE(effortFiniteDifferenceGradient(setup.chain, model, data, T_og, setup.seed_q, 2.0 * kH, g2));
+  return (4.0 * g1 - g2) / 3.0;
+}
+
+/// The exact gradient against the extrapolated central differences at 10 feasible grasps near the
+/// intuitive one per scenario; returns the worst difference relative to the gradient's largest
+/// component.
+double worstAgainstDifferences(const std::vector<const char*>& scenarios, double tolerance) {
   double worst = 0.0;
-  for (const char* name : {"exp2_T1.yaml", "exp2_T2.yaml", "exp2_T3.yaml"}) {
+  for (const char* name : scenarios) {
     const TovSetup setup = makeTovSetup(loadScenario(test::sourcePath(std::string("scenarios/") + name)));
     const EffortModel model = makeEffortModel(setup);
-    EXPECT_EQ(model.options.gradient_step, kH);
     EXPECT_EQ(model.duration, setup.scenario.execution.config.duration);
     EffortData data(setup.chain, model);
     TovData tov(setup.chain, setup.model);
@@ -48,24 +57,36 @@ TEST_F(EffortGradient, CentralDifferencesAgreeAcrossStepsOnT1ToT3) {
         continue;
       }
       ++tested;
-      ASSERT_TRUE(evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q, kH)) << name << " " << j;
-      const Vec6 g1 = data.grad;
+      const Vec6 fd = extrapolatedDifferences(setup, model, data, T_og);
       const double E = data.E;
-      ASSERT_TRUE(evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q, 2.0 * kH));
-      const Vec6 g2 = data.grad;
-      EXPECT_EQ(data.E, E);
-      const double rel = (g1 - g2).cwiseAbs().maxCoeff() / g1.cwiseAbs().maxCoeff();
+      EXPECT_TRUE(evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q)) << name << " " << j;
+      EXPECT_EQ(data.E, E) << "the gradient's evaluation is E's";
+      const double rel = (data.grad - fd).cwiseAbs().maxCoeff() / fd.cwiseAbs().maxCoeff();
       worst = std::max(worst, rel);
-      EXPECT_LT(rel, kRelTol) << name << " grasp " << j;
+      EXPECT_LT(rel, tolerance) << name << " grasp " << j << "\nexact " << data.grad.transpose() << "\nfd    "
+                                << fd.transpose();
       if (tested == 1)
-        std::printf("%s: E = %.6g s, dE/dx = [%.5g %.5g %.5g | %.5g %.5g %.5g], rel. diff h vs 2h %.2g\n", name, E,
-                    g1[0], g1[1], g1[2], g1[3], g1[4], g1[5], rel);
+        std::printf("%s: E = %.6g s, dE/dx = [%.5g %.5g %.5g | %.5g %.5g %.5g], rel. diff to differences %.2g\n", name,
+                    E, data.grad[0], data.grad[1], data.grad[2], data.grad[3], data.grad[4], data.grad[5], rel);
     }
     EXPECT_EQ(tested, 10) << name;
     std::printf("%s: %d grasps tested, %d infeasible perturbations skipped\n", name, tested, skipped);
   }
-  std::printf("worst relative difference of the central differences, h = 1e-4 vs 2e-4: %.3g (tolerance %.0e)\n", worst,
-              kRelTol);
+  return worst;
+}
+
+TEST_F(EffortGradient, ExactGradientMatchesCentralDifferencesOnT1ToT3) {
+  constexpr double kRelTol = 1e-6;
+  const double worst = worstAgainstDifferences({"exp2_T1.yaml", "exp2_T2.yaml", "exp2_T3.yaml"}, kRelTol);
+  std::printf("worst relative difference of the exact gradient to the central differences: %.3g (tolerance %.0e)\n",
+              worst, kRelTol);
+}
+
+TEST_F(EffortGradient, ExactGradientMatchesCentralDifferencesOnThePanda) {
+  // The redundant resolution: dq/dx through the projection's forward recursion.
+  constexpr double kRelTol = 1e-6;
+  const double worst = worstAgainstDifferences({"panda_exp2_T1.yaml"}, kRelTol);
+  std::printf("Panda: worst relative difference to the central differences: %.3g (tolerance %.0e)\n", worst, kRelTol);
 }
 
 TEST_F(EffortGradient, TheEffortSectionIsReadStrictly) {

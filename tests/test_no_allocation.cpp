@@ -88,7 +88,7 @@ TEST(NoAllocationEffort, TorqueEffortAndItsGradientAllocateNothing) {
   const Pose T_og = poseFromArray(setup.scenario.grasp);
   ASSERT_TRUE(evaluateEffort(setup.chain, model, data, T_og, setup.seed_q));
   const long before = test::heapAllocations();
-  const bool ok = evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q, 1e-4);
+  const bool ok = evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q);
   const long after = test::heapAllocations();
   ASSERT_TRUE(ok);
   EXPECT_EQ(after - before, 0) << "heap allocations during E and its gradient";
@@ -132,7 +132,7 @@ TEST(NoAllocationPanda, RedundantIkResolutionSlaveAndEffortAllocateNothing) {
   const IkResult ik = solveIk(setup.chain, cd, TaskSpace::spatial(), IkOptions{}, T_w_tcp, q);
   const bool resolved = redundantJointVelocity(setup.chain, cd, 5.0, q, Vec6::UnitY(), dq);
   slave.commandTwist(Vec6::UnitX() * 0.01, 0.004);
-  const bool ok = evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q, 1e-4);
+  const bool ok = evaluateEffortGradient(setup.chain, model, data, T_og, setup.seed_q);
   const long after = test::heapAllocations();
   EXPECT_EQ(ik.status, IkStatus::kConverged);
   EXPECT_TRUE(resolved);

@@ -180,8 +180,7 @@ TEST_F(ScenarioFile, BadEffortSectionsAreOneLineErrors) {
   EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  weights: [1, 1]\n").find("effort.weights"), std::string::npos);
   EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  gravity: sometimes\n").find("effort.gravity"), std::string::npos);
   EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  duration: -1\n").find("effort.duration"), std::string::npos);
-  EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  gradient_step: 0\n").find("effort.gradient_step"),
-            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  cue_steps: 0\n").find("effort.cue_steps"), std::string::npos);
   EXPECT_NE(errorOf(std::string(kValid) + "effort:\n  stpes: 10\n").find("effort.stpes"), std::string::npos);
   // Without an execution section, or with a scene lacking the object's body: one ConfigError line.
   const TovSetup plain = makeTovSetup(loadScenario(write(kValid)));

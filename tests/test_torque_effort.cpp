@@ -181,7 +181,7 @@ TEST_F(TorqueEffort, AnUnreachableGraspIsInfeasibleNotNaN) {
   far.translation() = Vec3(0.0, 0.0, 2.0);  // the gripper 2 m above the object
   EXPECT_FALSE(evaluateEffort(f.chain, f.model, f.data, far, f.seed));
   EXPECT_EQ(f.data.E, 0.0);
-  EXPECT_FALSE(evaluateEffortGradient(f.chain, f.model, f.data, far, f.seed, 1e-4));
+  EXPECT_FALSE(evaluateEffortGradient(f.chain, f.model, f.data, far, f.seed));
   EXPECT_TRUE(f.data.grad.isZero(0.0));
 }
 

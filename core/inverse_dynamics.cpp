@@ -1,0 +1,133 @@
+#include "core/inverse_dynamics.hpp"
+
+namespace tov {
+
+DynamicsData::DynamicsData(const Chain& chain)
+    : tau(VecQ::Zero(chain.dof())),
+      vjp_q(VecQ::Zero(chain.dof())),
+      vjp_qd(VecQ::Zero(chain.dof())),
+      vjp_qdd(VecQ::Zero(chain.dof())),
+      dtau_dq(MatQQ::Zero(chain.dof(), chain.dof())),
+      dtau_dqd(MatQQ::Zero(chain.dof(), chain.dof())),
+      M(MatQQ::Zero(chain.dof(), chain.dof())),
+      kinematics(chain),
+      R(chain.dof(), Mat3::Identity()),
+      p(chain.dof(), Vec3::Zero()),
+      S(chain.dof(), Vec6::Zero()),
+      v(chain.dof(), Vec6::Zero()),
+      a(chain.dof(), Vec6::Zero()),
+      c(chain.dof(), Vec6::Zero()),
+      h(chain.dof(), Vec6::Zero()),
+      F(chain.dof(), Vec6::Zero()),
+      qd(VecQ::Zero(chain.dof())),
+      zeta(chain.dof(), Vec6::Zero()) {}
+
+namespace {
+
+/// The momentum of body i, whose inertia is its link's plus, on the last link, the payload's.
+Vec6 bodyMomentum(const ChainDynamics& dynamics, const DynamicsData& data, int i, const Vec6& m) {
+  Vec6 h = dynamics.link[i].apply(m);
+  if (i + 1 == static_cast<int>(dynamics.link.size())) h += data.payload.apply(m);
+  return h;
+}
+
+}  // namespace
+
+void rnea(const Chain& chain, const ChainDynamics& dynamics, DynamicsData& data, const VecQ& q, const VecQ& qd,
+          const VecQ& qdd) {
+  const int n = chain.dof();
+  forwardKinematics(chain, data.kinematics, q);
+  data.qd = qd;
+  // Forward: each body's pose in its parent, joint motion, velocity and acceleration. Gravity as an
+  // upward acceleration of the base.
+  Mat3 R_prev = chain.T_w_base.linear();
+  Vec3 p_prev = chain.T_w_base.translation();
+  Vec6 v_prev = Vec6::Zero(), a_prev = Vec6::Zero();
+  a_prev.head<3>() = -(R_prev.transpose() * dynamics.gravity);
+  for (int i = 0; i < n; ++i) {
+    const ChainJoint& joint = chain.joints[i];
+    const Pose& T_wb = data.kinematics.T_w_body[i];
+    data.R[i] = R_prev.transpose() * T_wb.linear();
+    data.p[i] = R_prev.transpose() * (T_wb.translation() - p_prev);
+    R_prev = T_wb.linear();
+    p_prev = T_wb.translation();
+    Vec6& S = data.S[i];
+    if (joint.type == JointType::kRevolute) {
+      S.head<3>() = joint.anchor.cross(joint.axis);  // the origin's velocity about an axis through the anchor
+      S.tail<3>() = joint.axis;
+    } else {
+      S.head<3>() = joint.axis;
+      S.tail<3>().setZero();
+    }
+    const Vec6 s = S * qd[i];
+    data.v[i] = motionToChild(data.R[i], data.p[i], v_prev) + s;
+    data.c[i] = motionCross(data.v[i], s);
+    data.a[i] = motionToChild(data.R[i], data.p[i], a_prev) + S * qdd[i] + data.c[i];
+    data.h[i] = bodyMomentum(dynamics, data, i, data.v[i]);
+    data.F[i] = bodyMomentum(dynamics, data, i, data.a[i]) + forceCross(data.v[i], data.h[i]);
+    v_prev = data.v[i];
+    a_prev = data.a[i];
+  }
+  // Backward: each joint carries its body's force and everything beyond.
+  for (int i = n - 1; i >= 0; --i) {
+    if (i + 1 < n) data.F[i] += forceToParent(data.R[i + 1], data.p[i + 1], data.F[i + 1]);
+    data.tau[i] = data.S[i].dot(data.F[i]) + dynamics.armature[i] * qdd[i] + dynamics.damping[i] * qd[i] +
+                  dynamics.stiffness[i] * (q[i] - dynamics.spring_ref[i]);
+  }
+}
+
+void rneaVectorJacobianProduct(const Chain& chain, const ChainDynamics& dynamics, DynamicsData& data,
+                               const VecQ& lambda) {
+  const int n = chain.dof();
+  // lambda^T tau = sum_i zeta_i^T f_i, zeta the body velocities of joint velocities lambda: the
+  // adjoint of the forward sweep runs backward with the adjoints a_bar (of a_i) and v_bar (of v_i),
+  // and the force F_i is the adjoint of zeta_i. X_i's derivative in q_i is -S_i x X_i.
+  Vec6 zeta_prev = Vec6::Zero();
+  for (int i = 0; i < n; ++i) {
+    data.zeta[i] = motionToChild(data.R[i], data.p[i], zeta_prev) + data.S[i] * lambda[i];
+    zeta_prev = data.zeta[i];
+  }
+  Vec6 a_bar_next = Vec6::Zero(), v_bar_next = Vec6::Zero();
+  for (int i = n - 1; i >= 0; --i) {
+    const Vec6& S = data.S[i];
+    const Vec6& zeta = data.zeta[i];
+    const Vec6& v = data.v[i];
+    Vec6 a_bar = bodyMomentum(dynamics, data, i, zeta);
+    if (i + 1 < n) a_bar += forceToParent(data.R[i + 1], data.p[i + 1], a_bar_next);
+    // v_i enters f_i and, through v_i x S_i qd_i, a_i (whose adjoint is complete now).
+    Vec6 v_bar = forceCross(S * data.qd[i], a_bar) - forceCross(zeta, data.h[i]) -
+                 bodyMomentum(dynamics, data, i, motionCross(v, zeta));
+    if (i + 1 < n) v_bar += forceToParent(data.R[i + 1], data.p[i + 1], v_bar_next);
+    data.vjp_qdd[i] = S.dot(a_bar) + dynamics.armature[i] * lambda[i];
+    data.vjp_qd[i] = S.dot(v_bar) - S.dot(forceCross(v, a_bar)) + dynamics.damping[i] * lambda[i];
+    data.vjp_q[i] = -(v_bar.dot(motionCross(S, v)) + a_bar.dot(motionCross(S, data.a[i] - data.c[i])) +
+                      data.F[i].dot(motionCross(S, zeta))) +
+                    dynamics.stiffness[i] * lambda[i];
+    a_bar_next = a_bar;
+    v_bar_next = v_bar;
+  }
+  // The payload moved by d changes its inertia by d x* I - I d x; collected as a force dual to d.
+  const int L = n - 1;
+  const RigidInertia& I = data.payload;
+  const Vec6 &zeta = data.zeta[L], &v = data.v[L], &a = data.a[L];
+  const Vec6 y = motionCross(v, zeta);
+  data.vjp_payload = forceCross(y, I.apply(v)) + forceCross(v, I.apply(y)) - forceCross(zeta, I.apply(a)) -
+                     forceCross(a, I.apply(zeta));
+}
+
+void computeRneaDerivatives(const Chain& chain, const ChainDynamics& dynamics, DynamicsData& data, const VecQ& q,
+                            const VecQ& qd, const VecQ& qdd) {
+  rnea(chain, dynamics, data, q, qd, qdd);
+  const int n = chain.dof();
+  VecQ e = VecQ::Zero(n);
+  for (int r = 0; r < n; ++r) {
+    e.setZero();
+    e[r] = 1.0;
+    rneaVectorJacobianProduct(chain, dynamics, data, e);
+    data.dtau_dq.row(r) = data.vjp_q.transpose();
+    data.dtau_dqd.row(r) = data.vjp_qd.transpose();
+    data.M.row(r) = data.vjp_qdd.transpose();
+  }
+}
+
+}  // namespace tov
