@@ -40,8 +40,7 @@ ExecutionSetup makeExecutionSetup(const Scenario& scenario) {
 GraspCostContext graspCostContext(const TovSetup& tov, const ObjectPath& path, const TovModel& model,
                                   const mjModel* scene_model, const EffortOptions& effort) {
   const Scenario& sc = tov.scenario;
-  GraspCostContext c{tov.chain,         path,         model,  tov.mj_model.get(),
-                     sc.robot.tcp_site, std::nullopt, effort, sc.execution.config.duration};
+  GraspCostContext c{tov.chain, path, model, tov.mj_model.get(), std::nullopt, effort, sc.execution.config.duration};
   if (scene_model) c.object = carriedObjectOfBody(scene_model, objectBody(sc, scene_model));
   return c;
 }
@@ -68,7 +67,7 @@ EffortModel makeEffortModel(const TovSetup& tov, const mjModel* scene_model, con
   if (!sc.execution.present)
     throw ConfigError(sc.file + ": the torque effort needs an 'execution' section (the scene and the object's mass)");
   try {
-    return makeEffortModel(tov.mj_model.get(), tov.chain, sc.robot.tcp_site, *makeObjectPath(sc),
+    return makeEffortModel(tov.mj_model.get(), tov.chain, *makeObjectPath(sc),
                            carriedObjectOfBody(scene_model, objectBody(sc, scene_model)), options,
                            sc.execution.config.duration);
   } catch (const std::invalid_argument& e) {

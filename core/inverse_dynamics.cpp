@@ -1,8 +1,10 @@
 #include "core/inverse_dynamics.hpp"
 
+#include <cmath>
+
 namespace tov {
 
-DynamicsData::DynamicsData(const Chain& chain)
+DynamicsData::DynamicsData(const Chain& chain, const ChainDynamics& dynamics)
     : tau(VecQ::Zero(chain.dof())),
       vjp_q(VecQ::Zero(chain.dof())),
       vjp_qd(VecQ::Zero(chain.dof())),
@@ -10,7 +12,6 @@ DynamicsData::DynamicsData(const Chain& chain)
       dtau_dq(MatQQ::Zero(chain.dof(), chain.dof())),
       dtau_dqd(MatQQ::Zero(chain.dof(), chain.dof())),
       M(MatQQ::Zero(chain.dof(), chain.dof())),
-      kinematics(chain),
       R(chain.dof(), Mat3::Identity()),
       p(chain.dof(), Vec3::Zero()),
       S(chain.dof(), Vec6::Zero()),
@@ -20,37 +21,49 @@ DynamicsData::DynamicsData(const Chain& chain)
       h(chain.dof(), Vec6::Zero()),
       F(chain.dof(), Vec6::Zero()),
       qd(VecQ::Zero(chain.dof())),
-      zeta(chain.dof(), Vec6::Zero()) {}
+      zeta(chain.dof(), Vec6::Zero()) {
+  setPayload(dynamics, *this, RigidInertia{});
+}
 
 namespace {
 
-/// The momentum of body i, whose inertia is its link's plus, on the last link, the payload's.
+/// The momentum of body i: its link's, the last link with the payload.
 Vec6 bodyMomentum(const ChainDynamics& dynamics, const DynamicsData& data, int i, const Vec6& m) {
-  Vec6 h = dynamics.link[i].apply(m);
-  if (i + 1 == static_cast<int>(dynamics.link.size())) h += data.payload.apply(m);
-  return h;
+  return i + 1 == static_cast<int>(dynamics.link.size()) ? data.last_link.apply(m) : dynamics.link[i].apply(m);
+}
+
+/// Body i's pose (R, p) in body i-1 (the chain base for i = 0) at joint value q: the fixed placement,
+/// then the joint's rotation about its axis through the anchor, or its translation along the axis.
+void jointPlacement(const ChainJoint& joint, double q, Mat3& R, Vec3& p) {
+  const double dq = q - joint.q_ref;
+  if (joint.type == JointType::kPrismatic) {
+    R = joint.R_prev_body;
+    p = joint.p_prev_body + joint.R_prev_body * (dq * joint.axis);
+    return;
+  }
+  const double c = std::cos(dq), s = std::sin(dq);
+  const Mat3 Rj = c * Mat3::Identity() + s * skew(joint.axis) + (1.0 - c) * joint.axis * joint.axis.transpose();
+  R = joint.R_prev_body * Rj;
+  p = joint.p_prev_body + joint.R_prev_body * (joint.anchor - Rj * joint.anchor);
 }
 
 }  // namespace
 
+void setPayload(const ChainDynamics& dynamics, DynamicsData& data, const RigidInertia& payload) {
+  data.payload = payload;
+  data.last_link = dynamics.link.back() + payload;
+}
+
 void rnea(const Chain& chain, const ChainDynamics& dynamics, DynamicsData& data, const VecQ& q, const VecQ& qd,
           const VecQ& qdd) {
   const int n = chain.dof();
-  forwardKinematics(chain, data.kinematics, q);
   data.qd = qd;
-  // Forward: each body's pose in its parent, joint motion, velocity and acceleration. Gravity as an
-  // upward acceleration of the base.
-  Mat3 R_prev = chain.T_w_base.linear();
-  Vec3 p_prev = chain.T_w_base.translation();
+  // Forward: each body's velocity and acceleration, gravity as an upward acceleration of the base.
   Vec6 v_prev = Vec6::Zero(), a_prev = Vec6::Zero();
-  a_prev.head<3>() = -(R_prev.transpose() * dynamics.gravity);
+  a_prev.head<3>() = -(chain.T_w_base.linear().transpose() * dynamics.gravity);
   for (int i = 0; i < n; ++i) {
     const ChainJoint& joint = chain.joints[i];
-    const Pose& T_wb = data.kinematics.T_w_body[i];
-    data.R[i] = R_prev.transpose() * T_wb.linear();
-    data.p[i] = R_prev.transpose() * (T_wb.translation() - p_prev);
-    R_prev = T_wb.linear();
-    p_prev = T_wb.translation();
+    jointPlacement(joint, q[i], data.R[i], data.p[i]);
     Vec6& S = data.S[i];
     if (joint.type == JointType::kRevolute) {
       S.head<3>() = joint.anchor.cross(joint.axis);  // the origin's velocity about an axis through the anchor

@@ -36,11 +36,12 @@ struct ChainDynamics {
 
 /// Workspace and results of the RNEA and its derivatives, sized for one chain.
 struct DynamicsData {
-  explicit DynamicsData(const Chain& chain);
+  /// Sized for `chain`, with no payload on the last link of `dynamics`.
+  DynamicsData(const Chain& chain, const ChainDynamics& dynamics);
 
-  /// Input: the payload rigidly held by the last link (its inertia in the last body frame); zero
-  /// mass for none.
-  RigidInertia payload;
+  /// The payload rigidly held by the last link (its inertia in the last body frame; zero mass for
+  /// none), and the last link's inertia with it: set by setPayload.
+  RigidInertia payload, last_link;
 
   // ---- results ----
   VecQ tau;  ///< joint forces (N m or N), size dof
@@ -56,7 +57,6 @@ struct DynamicsData {
   MatQQ dtau_dq, dtau_dqd, M;
 
   // ---- per body, of the last rnea (size dof) ----
-  ChainData kinematics;    ///< FK at q
   std::vector<Mat3> R;     ///< rotation of body i in body i-1 (the chain base for i = 0)
   std::vector<Vec3> p;     ///< origin of body i in body i-1 (m)
   std::vector<Vec6> S;     ///< joint i's motion per unit qd_i, body frame i
@@ -68,8 +68,11 @@ struct DynamicsData {
   std::vector<Vec6> zeta;  ///< velocity of body i if the joint velocities were lambda
 };
 
-/// tau at (q, qd, qdd) (rad, rad/s, rad/s^2; m for prismatic joints) with data.payload on the last
-/// link. Keeps the per-body quantities for rneaVectorJacobianProduct. Allocates nothing.
+/// Places `payload` (its inertia in the last body frame) on the last link for the next rnea calls.
+void setPayload(const ChainDynamics& dynamics, DynamicsData& data, const RigidInertia& payload);
+
+/// tau at (q, qd, qdd) (rad, rad/s, rad/s^2; m for prismatic joints) with the payload of the last
+/// setPayload. Keeps the per-body quantities for rneaVectorJacobianProduct. Allocates nothing.
 void rnea(const Chain& chain, const ChainDynamics& dynamics, DynamicsData& data, const VecQ& q, const VecQ& qd,
           const VecQ& qdd);
 

@@ -22,7 +22,7 @@ std::unique_ptr<GraspCost> makeEffortCost(const GraspCostContext& c) {
   if (!c.object)
     throw std::invalid_argument("the torque effort needs an 'execution' section (the scene and the object's mass)");
   return std::make_unique<EffortCost>(
-      c.chain, makeEffortModel(c.arm, c.chain, c.tcp_site, c.path, *c.object, c.effort, c.execution_duration));
+      c.chain, makeEffortModel(c.arm, c.chain, c.path, *c.object, c.effort, c.execution_duration));
 }
 
 }  // namespace tov

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <optional>
-#include <string>
 
 #include "core/chain.hpp"
 #include "core/object_path.hpp"
@@ -17,8 +16,7 @@ struct GraspCostContext {
   const ObjectPath& path;
   /// The TOV's model on `path`: the scenario's for a score, haptic.cue_tov's for the cue.
   const TovModel& tov;
-  const mjModel* arm;           ///< robot.model as loaded (inverse dynamics of the arm alone)
-  const std::string& tcp_site;  ///< robot.tcp_site
+  const mjModel* arm;  ///< robot.model as loaded (the arm's dynamics)
   /// The carried object's inertial, from the scene's object body; unset without an `execution`
   /// section (costs that need the object refuse to be built).
   std::optional<CarriedObject> object;

@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-
 #include "core/tov.hpp"
 #include "sim/chain_from_mjcf.hpp"
 
@@ -16,14 +14,6 @@ namespace tov {
 namespace {
 
 Mat3 quatToMat(const mjtNum* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix(); }
-
-void matToQuat(const Mat3& R, mjtNum* q) {
-  const Eigen::Quaterniond e(R);
-  q[0] = e.w();
-  q[1] = e.x();
-  q[2] = e.y();
-  q[3] = e.z();
-}
 
 /// Rotational inertia about the centre of mass, in the frame that R_principal is given in.
 Mat3 inertiaMatrix(const Mat3& R_principal, const Vec3& moments) {
@@ -52,36 +42,8 @@ RigidInertia carriedInertia(const CarriedObject& object, const Pose& T_body_obj)
           inertiaMatrix(T_body_obj.linear() * object.R_principal, object.inertia)};
 }
 
-void attachCarriedObject(const mjModel* base, mjModel* m, int body, const Pose& T_body_obj,
-                         const CarriedObject& object) {
-  const double m_b = base->body_mass[body];
-  const RigidInertia own{
-      m_b, Vec3(base->body_ipos[3 * body], base->body_ipos[3 * body + 1], base->body_ipos[3 * body + 2]),
-      inertiaMatrix(
-          quatToMat(base->body_iquat + 4 * body),
-          Vec3(base->body_inertia[3 * body], base->body_inertia[3 * body + 1], base->body_inertia[3 * body + 2]))};
-  const RigidInertia both = own + carriedInertia(object, T_body_obj);
-  const double mass = both.mass;
-  const Vec3& c = both.com;
-  const Mat3& I = both.I_com;
-  // Principal axes: eigenvectors (ascending moments), made a right-handed rotation.
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(I);
-  Mat3 R = eig.eigenvectors();
-  if (R.determinant() < 0.0) R.col(2) = -R.col(2);
-  m->body_mass[body] = mass;
-  for (int k = 0; k < 3; ++k) {
-    m->body_ipos[3 * body + k] = c[k];
-    m->body_inertia[3 * body + k] = eig.eigenvalues()[k];
-  }
-  matToQuat(R, m->body_iquat + 4 * body);
-  // Subtree masses of the body and its ancestors (mj_setConst's body_subtreemass).
-  const double delta = mass - m_b;
-  for (int b = body; b > 0; b = m->body_parentid[b]) m->body_subtreemass[b] = base->body_subtreemass[b] + delta;
-  m->body_subtreemass[0] = base->body_subtreemass[0] + delta;
-}
-
-EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::string& tcp_site, const ObjectPath& path,
-                            const CarriedObject& object, const EffortOptions& options, double execution_duration) {
+EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const ObjectPath& path, const CarriedObject& object,
+                            const EffortOptions& options, double execution_duration) {
   EffortModel model;
   model.options = options;
   model.duration = options.duration > 0.0 ? options.duration : execution_duration;
@@ -95,19 +57,8 @@ EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::s
     throw std::invalid_argument("effort: the carried object's mass must be finite and non-negative");
   for (double w : options.weights)
     if (!(w >= 0.0) || !std::isfinite(w)) throw std::invalid_argument("effort: weights must be finite, >= 0");
-  model.arm.reset(mj_copyModel(nullptr, arm));
-  if (!model.arm) throw MujocoError("MuJoCo error: cannot copy the arm model");
-  model.tcp_site = requireId(arm, mjOBJ_SITE, tcp_site);
-  model.tcp_body = arm->site_bodyid[model.tcp_site];
-  model.T_body_tcp = Pose::Identity();
-  model.T_body_tcp.linear() = quatToMat(arm->site_quat + 4 * model.tcp_site);
-  model.T_body_tcp.translation() = Vec3(arm->site_pos[3 * model.tcp_site], arm->site_pos[3 * model.tcp_site + 1],
-                                        arm->site_pos[3 * model.tcp_site + 2]);
-  for (const ChainJoint& j : chain.joints) {
-    const int id = requireId(arm, mjOBJ_JOINT, j.name);
-    model.arm_qpos.push_back(arm->jnt_qposadr[id]);
-    model.arm_dof.push_back(arm->jnt_dofadr[id]);
-  }
+  model.dynamics = chainDynamicsFromMjcf(arm, chain);
+  if (!options.gravity) model.dynamics.gravity.setZero();
   model.object = object;
   model.continuation.max_joint_step = std::numeric_limits<double>::infinity();
   model.continuation.joint_limits = false;
@@ -130,22 +81,11 @@ EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::s
     if (ts.s_dot != 0.0 && h1 > 0.0 && h2 > 0.0)
       model.stencil[k] = {true, ts.s_dot * ts.s_dot / (h1 * h2 * (h1 + h2)), h1, h2};
   }
-  model.dynamics = chainDynamicsFromMjcf(arm, chain);
-  if (!options.gravity) model.dynamics.gravity.setZero();
   return model;
 }
 
 EffortData::EffortData(const Chain& chain_, const EffortModel& model)
-    : JointPathData(chain_, model),
-      m(mj_copyModel(nullptr, model.arm.get())),
-      sensitivity(chain_, model),
-      dynamics(chain_) {
-  if (!m) throw MujocoError("MuJoCo error: cannot copy the arm model");
-  // Inverse dynamics of the free motion: no contacts, joint limits or equalities (the fingers
-  // are held at rest); gravity as the options say.
-  m->opt.disableflags |= mjDSBL_CONSTRAINT;
-  if (!model.options.gravity) m->opt.disableflags |= mjDSBL_GRAVITY;
-  d = makeData(m.get());
+    : JointPathData(chain_, model), sensitivity(chain_, model), dynamics(chain_, model.dynamics) {
   const size_t N = model.t.size();
   const VecQ zero = VecQ::Zero(chain_.dof());
   qd.assign(N, zero);
@@ -155,20 +95,19 @@ EffortData::EffortData(const Chain& chain_, const EffortModel& model)
 
 namespace {
 
-/// E at T_og; with a `sensitivity`, the joint path's too.
+/// E at T_og, and with `gradient` dE/dx: the joint path (and its sensitivity), qd and qdd, then per
+/// grid point tau by the chain's inverse dynamics, its term of E and of dE/dx.
 bool effortAt(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og, const VecQ& q_start,
-              JointPathSensitivity* sensitivity) {
+              bool gradient) {
   const int N = static_cast<int>(model.t.size());
   const int n = chain.dof();
   data.failed_step = -1;
   data.E = 0.0;
-  data.grad_valid = false;  // a gradient belongs to the grasp evaluateEffortGradient was given
+  data.grad_valid = false;
   data.grad.setZero();
   data.peak_torque = 0.0;
-  // The object in the TCP body: T_body_obj = T_body_tcp T_tcp_obj, T_tcp_obj = T_og^-1.
-  attachCarriedObject(model.arm.get(), data.m.get(), model.tcp_body, model.T_body_tcp * T_og.inverse(), model.object);
-  // The joint path from q_start and its dq/ds.
-  if (!followJointPath(chain, model, data, T_og, q_start, Seeding::kContinuation, sensitivity)) {
+  JointPathSensitivity& sens = data.sensitivity;
+  if (!followJointPath(chain, model, data, T_og, q_start, Seeding::kContinuation, gradient ? &sens : nullptr)) {
     data.failed_step = data.failed_sample;
     return false;
   }
@@ -183,61 +122,26 @@ bool effortAt(const Chain& chain, const EffortModel& model, EffortData& data, co
       data.qdd[k] += st.c * (st.h1 * st.h1 * data.dq_ds[k + 1] - st.h2 * st.h2 * data.dq_ds[k - 1] +
                              (st.h2 * st.h2 - st.h1 * st.h1) * data.dq_ds[k]);
   }
-  // tau = mj_inverse at each grid point (fingers open and at rest), E by the trapezoid rule.
-  mjModel* m = data.m.get();
-  mjData* d = data.d.get();
+  // The object in the last body: T_last_obj = T_last_tcp T_tcp_obj, T_tcp_obj = T_og^-1.
+  DynamicsData& dyn = data.dynamics;
+  setPayload(model.dynamics, dyn, carriedInertia(model.object, chain.T_last_tcp * T_og.inverse()));
+  // E by the trapezoid rule; dE/dx = sum_k lambda_k^T d tau_k/dx, lambda_k = 2 w_k W tau_k, through
+  // q_k, qd_k = s_dot D_k, qdd_k = s_ddot D_k + the stencil on D_{k-1..k+1}, and the payload.
   double E = 0.0, peak = 0.0;
+  Vec6 grad = Vec6::Zero(), payload_force = Vec6::Zero();
+  VecQ lambda(n);
   for (int k = 0; k < N; ++k) {
-    for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i];
-    for (int i = 0; i < m->nv; ++i) d->qvel[i] = d->qacc[i] = 0.0;
-    for (int i = 0; i < n; ++i) {
-      d->qpos[model.arm_qpos[i]] = data.q[k][i];
-      d->qvel[model.arm_dof[i]] = data.qd[k][i];
-      d->qacc[model.arm_dof[i]] = data.qdd[k][i];
-    }
-    mj_inverse(m, d);
+    rnea(chain, model.dynamics, dyn, data.q[k], data.qd[k], data.qdd[k]);
+    data.tau[k] = dyn.tau;
     double e = 0.0;
     for (int i = 0; i < n; ++i) {
-      const double t = d->qfrc_inverse[model.arm_dof[i]];
-      data.tau[k][i] = t;
+      const double t = dyn.tau[i];
       e += jointWeight(model, i) * t * t;
       peak = std::max(peak, std::abs(t));
     }
     E += model.weight[k] * e;
-  }
-  if (!std::isfinite(E)) {
-    data.feasible = false;
-    data.failed_step = N - 1;
-    return false;
-  }
-  data.E = E;
-  data.peak_torque = peak;
-  return true;
-}
-
-}  // namespace
-
-bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
-                    const VecQ& q_start) {
-  return effortAt(chain, model, data, T_og, q_start, nullptr);
-}
-
-bool evaluateEffortGradient(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
-                            const VecQ& q_start) {
-  JointPathSensitivity& sens = data.sensitivity;
-  if (!effortAt(chain, model, data, T_og, q_start, &sens)) return false;
-  const int N = static_cast<int>(model.t.size());
-  const int n = chain.dof();
-  // dE/dx = sum_k lambda_k^T d tau_k/dx, lambda_k = 2 w_k W tau_k, with d tau_k/dx through q_k,
-  // qd_k = s_dot D_k, qdd_k = s_ddot D_k + the stencil on D_{k-1..k+1}, and the payload.
-  DynamicsData& dyn = data.dynamics;
-  const Pose T_last_obj = chain.T_last_tcp * T_og.inverse();
-  dyn.payload = carriedInertia(model.object, T_last_obj);
-  Vec6 grad = Vec6::Zero(), payload_force = Vec6::Zero();
-  VecQ lambda(n);
-  for (int k = 0; k < N; ++k) {
-    for (int i = 0; i < n; ++i) lambda[i] = 2.0 * model.weight[k] * jointWeight(model, i) * data.tau[k][i];
-    rnea(chain, model.dynamics, dyn, data.q[k], data.qd[k], data.qdd[k]);
+    if (!gradient) continue;
+    for (int i = 0; i < n; ++i) lambda[i] = 2.0 * model.weight[k] * jointWeight(model, i) * dyn.tau[i];
     rneaVectorJacobianProduct(chain, model.dynamics, dyn, lambda);
     const TimingSample& ts = model.timing[k];
     grad.noalias() += sens.Q[k].transpose() * dyn.vjp_q;
@@ -251,13 +155,33 @@ bool evaluateEffortGradient(const Chain& chain, const EffortModel& model, Effort
     }
     payload_force += dyn.vjp_payload;
   }
+  if (!std::isfinite(E)) {
+    data.feasible = false;
+    data.failed_step = N - 1;
+    return false;
+  }
+  data.E = E;
+  data.peak_torque = peak;
+  if (!gradient) return true;
   // The grasp change x moves the TCP by the body twist G x, so the object, whose frame is T_og^-1
   // from the TCP, by -Ad(T_last_tcp) G x in the last body frame.
   const Mat6 G = graspPerturbationTwist(T_og);
   for (int j = 0; j < 6; ++j) grad[j] -= payload_force.dot(motionToParent(chain.T_last_tcp, G.col(j)));
   data.grad_valid = grad.allFinite();
   data.grad = data.grad_valid ? grad : Vec6::Zero();
-  return data.grad_valid;
+  return true;
+}
+
+}  // namespace
+
+bool evaluateEffort(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
+                    const VecQ& q_start) {
+  return effortAt(chain, model, data, T_og, q_start, false);
+}
+
+bool evaluateEffortGradient(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,
+                            const VecQ& q_start) {
+  return effortAt(chain, model, data, T_og, q_start, true) && data.grad_valid;
 }
 
 bool effortFiniteDifferenceGradient(const Chain& chain, const EffortModel& model, EffortData& data, const Pose& T_og,

@@ -1,23 +1,21 @@
 // The torque-level effort of a grasp (docs/design.md section 2, "Torque effort"): the joint torques
-// MuJoCo's inverse dynamics needs to carry the object along its path with the execution's timing,
+// the arm needs to carry the object along its path with the execution's timing,
 //   E = integral over t in [0, T] of tau(t)^T W tau(t) dt,
 // with the arm's joint path q(s) and dq/ds of core/joint_path.hpp (followJointPath: the TOV's
 // continuation and resolution, J^-1 u or, for a 7-joint arm, J^+ u + N k(q), docs/design.md 5),
 // qd = dq/ds s_dot, qdd = dq/ds s_ddot + d(dq/ds)/ds s_dot^2 (the s-derivative by three-point
-// differences on the time grid's s values), and tau = mj_inverse on a private copy of the arm
-// model whose TCP body carries the object's mass and inertia at the grasp (composite inertial,
-// parallel-axis theorem).
+// differences on the time grid's s values), and tau the chain's inverse dynamics
+// (core/inverse_dynamics.hpp: MuJoCo's mj_inverse of the arm model, fingers at rest and no
+// constraints, with the object's mass and inertia rigidly on the last link at the grasp).
 //
 // Its exact gradient dE/dx chains lambda_k = 2 w_k W tau_k through the inverse dynamics'
-// vector-Jacobian product (core/inverse_dynamics.hpp: the same torques as mj_inverse, with the
-// object as the last link's payload) and the joint path's sensitivity dq/dx, d(dq/ds)/dx
+// vector-Jacobian product and the joint path's sensitivity dq/dx, d(dq/ds)/dx
 // (core/joint_path_sensitivity.hpp); the object's own displacement with the grasp enters through
 // the payload's.
 //
-// Model/Data split in the manner of Pinocchio: EffortModel is const (the arm model, the time grid,
-// the joint path's samples, the carried object), EffortData the preallocated workspace (its own
-// mjModel copy, whose TCP body's inertial the evaluation rewrites for the grasp, and an mjData)
-// and the outputs; they extend JointPathModel and JointPathData. Nothing here allocates.
+// Model/Data split in the manner of Pinocchio: EffortModel is const (the arm's dynamics, the time
+// grid, the joint path's samples, the carried object), EffortData the preallocated workspace and
+// the outputs; they extend JointPathModel and JointPathData. Nothing here allocates.
 #pragma once
 
 #include <array>
@@ -80,13 +78,6 @@ CarriedObject carriedObjectOfBody(const mjModel* m, int body);
 /// The object's inertia in a body frame where the object frame sits at T_body_obj.
 RigidInertia carriedInertia(const CarriedObject& object, const Pose& T_body_obj);
 
-/// Writes into `m` (a copy of `base`) the inertial of body `body` of `base` combined with `object`
-/// placed at T_body_obj (the object frame in the body frame): mass, centre of mass, principal axes
-/// and moments (parallel-axis theorem), and the subtree masses of the body and its ancestors.
-/// Allocates nothing.
-void attachCarriedObject(const mjModel* base, mjModel* m, int body, const Pose& T_body_obj,
-                         const CarriedObject& object);
-
 /// Everything about the effort that does not depend on the grasp. The joint path's samples are the
 /// grid's s(t_k) and T_ro(s(t_k)), V_o(s(t_k)); its continuation the default IK on the spatial task
 /// with neither joint limits nor branch detection (the effort of whatever path the IK follows) and
@@ -94,10 +85,6 @@ void attachCarriedObject(const mjModel* base, mjModel* m, int body, const Pose& 
 struct EffortModel : JointPathModel {
   EffortOptions options;
   double duration = 0.0;  ///< s (resolved)
-  MjModelPtr arm;         ///< the arm model as loaded (robot.model)
-  int tcp_site = -1, tcp_body = -1;
-  Pose T_body_tcp = Pose::Identity();  ///< TCP site in its body (MuJoCo's site_pos / site_quat)
-  std::vector<int> arm_qpos, arm_dof;  ///< in chain order
   CarriedObject object;
   std::vector<double> t;             ///< time grid, t[0] = 0, t[steps] = T
   std::vector<double> weight;        ///< trapezoid weights in time (s), summing to T
@@ -113,12 +100,12 @@ struct EffortModel : JointPathModel {
   ChainDynamics dynamics;  ///< the arm's links, joints and (options.gravity) gravity, for dE/dx
 };
 
-/// Builds the model: copies `arm`, resolves the chain's joints and `tcp_site` in it, samples the
-/// path at the minimum-jerk times. `duration` is options.duration if positive, else
-/// `execution_duration`. Throws ModelError for names the model lacks, std::invalid_argument for
-/// bad options.
-EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const std::string& tcp_site, const ObjectPath& path,
-                            const CarriedObject& object, const EffortOptions& options, double execution_duration);
+/// Builds the model: the chain's dynamics from `arm` (the model the chain was extracted from:
+/// chainDynamicsFromMjcf), the path sampled at the minimum-jerk times. `duration` is
+/// options.duration if positive, else `execution_duration`. Throws ModelError for joint names the
+/// model lacks, std::invalid_argument for bad options.
+EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const ObjectPath& path, const CarriedObject& object,
+                            const EffortOptions& options, double execution_duration);
 
 /// Workspace and results of one evaluation; the joint path's part holds q and dq/ds per grid point.
 struct EffortData : JointPathData {
@@ -137,8 +124,6 @@ struct EffortData : JointPathData {
   std::vector<VecQ> qd, qdd, tau;
 
   // ---- workspace ----
-  MjModelPtr m;  ///< private copy of the arm model: the TCP body's inertial carries the object
-  MjDataPtr d;
   JointPathSensitivity sensitivity;  ///< dq/dx and d(dq/ds)/dx per grid point, for dE/dx
   DynamicsData dynamics;             ///< the inverse dynamics' derivatives at one grid point
 };

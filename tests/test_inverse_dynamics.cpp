@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "carried_object_mujoco.hpp"
 #include "core/inverse_dynamics.hpp"
 #include "mujoco_test.hpp"
 #include "sim/chain_from_mjcf.hpp"
@@ -48,7 +49,7 @@ struct Arm {
   void hold(const Pose& displacement) {
     const Pose T_last_obj = displacement * chain.T_last_tcp * T_tcp_obj;
     const Pose T_body_last = T_body_tcp * chain.T_last_tcp.inverse();
-    attachCarriedObject(base.get(), m.get(), tcp_body, T_body_last * T_last_obj, object);
+    test::attachCarriedObject(base.get(), m.get(), tcp_body, T_body_last * T_last_obj, object);
     payload = carriedInertia(object, T_last_obj);
   }
 
@@ -99,8 +100,8 @@ class InverseDynamics : public test::MujocoTest, public ::testing::WithParamInte
 TEST_P(InverseDynamics, TorquesMatchMjInverse) {
   for (bool gravity : {true, false}) {
     Arm arm(GetParam(), gravity);
-    DynamicsData data(arm.chain);
-    data.payload = arm.payload;
+    DynamicsData data(arm.chain, arm.dynamics);
+    setPayload(arm.dynamics, data, arm.payload);
     std::mt19937 rng(7);
     double worst = 0.0;
     for (int trial = 0; trial < 20; ++trial) {
@@ -122,8 +123,8 @@ TEST_P(InverseDynamics, TorquesMatchMjInverse) {
 TEST_P(InverseDynamics, DerivativesMatchCentralDifferencesOfMjInverse) {
   Arm arm(GetParam());
   const int n = arm.chain.dof();
-  DynamicsData data(arm.chain);
-  data.payload = arm.payload;
+  DynamicsData data(arm.chain, arm.dynamics);
+  setPayload(arm.dynamics, data, arm.payload);
   std::mt19937 rng(11);
   constexpr double kH = 1e-6;
   double worst = 0.0;
@@ -153,7 +154,7 @@ TEST_P(InverseDynamics, DerivativesMatchCentralDifferencesOfMjInverse) {
 
 TEST_P(InverseDynamics, PayloadDerivativeMatchesMovingTheObjectInMujoco) {
   Arm arm(GetParam());
-  DynamicsData data(arm.chain);
+  DynamicsData data(arm.chain, arm.dynamics);
   std::mt19937 rng(13);
   std::normal_distribution<double> g(0.0, 1.0);
   constexpr double kEps = 1e-6;
@@ -165,7 +166,7 @@ TEST_P(InverseDynamics, PayloadDerivativeMatchesMovingTheObjectInMujoco) {
     Vec6 delta;
     for (int i = 0; i < 6; ++i) delta[i] = 0.1 * g(rng);
     arm.hold(Pose::Identity());
-    data.payload = arm.payload;
+    setPayload(arm.dynamics, data, arm.payload);
     rnea(arm.chain, arm.dynamics, data, q, qd, qdd);
     rneaVectorJacobianProduct(arm.chain, arm.dynamics, data, lambda);
     const double exact = data.vjp_payload.dot(delta);

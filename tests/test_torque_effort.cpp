@@ -1,12 +1,13 @@
 // The torque effort (sim/torque_effort.hpp): the composite inertial of the TCP body and the
-// carried object against MuJoCo with the object welded on as a child body, and the effort's
-// joint-path derivatives.
+// carried object (the tests' MuJoCo side of the payload) against MuJoCo with the object welded on as
+// a child body, and the effort's joint-path derivatives.
 #include <cstdio>
 #include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "carried_object_mujoco.hpp"
 #include "core/object_path.hpp"
 #include "core/units.hpp"
 #include "mujoco_test.hpp"
@@ -78,7 +79,7 @@ TEST_F(TorqueEffort, CompositeInertialMatchesTheWeldedObject) {
   const Pose T_body_obj = T_body_tcp * testGrasp().inverse();
 
   MjModelPtr composite(mj_copyModel(nullptr, base.get()));
-  attachCarriedObject(base.get(), composite.get(), body, T_body_obj, object);
+  test::attachCarriedObject(base.get(), composite.get(), body, T_body_obj, object);
   const MjModelPtr welded = loadModelFromString(weldedXml(object, T_body_obj));
   ASSERT_EQ(composite->nv, welded->nv);
   EXPECT_NEAR(composite->body_subtreemass[0], welded->body_subtreemass[0], 1e-12);
@@ -113,7 +114,7 @@ struct EffortFixture {
       : arm(loadModelFromString(robotXml())),
         chain(chainFromMjcf(arm.get(), "tcp", "flange")),
         path(poseFromArray({0.60, -0.20, 0.025, 1, 0, 0, 0}), Vec3(0.0, 0.35, 0.15), Vec3::UnitZ(), 0.0),
-        model(makeEffortModel(arm.get(), chain, "tcp", path, testObject(), options, 4.0)),
+        model(makeEffortModel(arm.get(), chain, path, testObject(), options, 4.0)),
         data(chain, model) {
     seed = VecQ::Zero(6);
     const double deg[6] = {-18.4, -38.1, 190.0, 0.0, 28.1, -18.4};
@@ -189,12 +190,13 @@ TEST_F(TorqueEffort, BadOptionsAreRefused) {
   const MjModelPtr arm = loadModelFromString(robotXml());
   const Chain chain = chainFromMjcf(arm.get(), "tcp", "flange");
   const ScrewPath path(Pose::Identity(), Vec3(0.1, 0, 0), Vec3::UnitZ(), 0.0);
-  EXPECT_THROW(makeEffortModel(arm.get(), chain, "tcp", path, testObject(), EffortOptions{}, 0.0),
-               std::invalid_argument);
+  EXPECT_THROW(makeEffortModel(arm.get(), chain, path, testObject(), EffortOptions{}, 0.0), std::invalid_argument);
   CarriedObject nan_mass = testObject();
   nan_mass.mass = std::nan("");
-  EXPECT_THROW(makeEffortModel(arm.get(), chain, "tcp", path, nan_mass, EffortOptions{}, 4.0), std::invalid_argument);
-  EXPECT_THROW(makeEffortModel(arm.get(), chain, "no_such_site", path, testObject(), EffortOptions{}, 4.0), ModelError);
+  EXPECT_THROW(makeEffortModel(arm.get(), chain, path, nan_mass, EffortOptions{}, 4.0), std::invalid_argument);
+  Chain renamed = chain;
+  renamed.joints[2].name = "no_such_joint";
+  EXPECT_THROW(makeEffortModel(arm.get(), renamed, path, testObject(), EffortOptions{}, 4.0), ModelError);
 }
 
 }  // namespace
