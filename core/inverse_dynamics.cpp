@@ -22,14 +22,45 @@ DynamicsData::DynamicsData(const Chain& chain, const ChainDynamics& dynamics)
       F(chain.dof(), Vec6::Zero()),
       qd(VecQ::Zero(chain.dof())),
       zeta(chain.dof(), Vec6::Zero()) {
+  for (int i = 0; i < chain.dof(); ++i) {
+    const ChainJoint& joint = chain.joints[i];
+    if (joint.type == JointType::kRevolute) {
+      S[i].head<3>() = joint.anchor.cross(joint.axis);  // the origin's velocity about an axis through the anchor
+      S[i].tail<3>() = joint.axis;
+    } else {
+      S[i].head<3>() = joint.axis;
+    }
+    z_hinge.push_back(joint.type == JointType::kRevolute && joint.anchor.isZero(0.0) && joint.axis == Vec3::UnitZ());
+  }
   setPayload(dynamics, *this, RigidInertia{});
 }
 
 namespace {
 
 /// The momentum of body i: its link's, the last link with the payload.
-Vec6 bodyMomentum(const ChainDynamics& dynamics, const DynamicsData& data, int i, const Vec6& m) {
+[[gnu::always_inline]] inline Vec6 bodyMomentum(const ChainDynamics& dynamics, const DynamicsData& data, int i,
+                                                const Vec6& m) {
   return i + 1 == static_cast<int>(dynamics.link.size()) ? data.last_link.apply(m) : dynamics.link[i].apply(m);
+}
+
+// Joint i's motion S with a motion or a force: general, or for a hinge about z through the origin
+// (S = (0, e_z): S x m = S x* m = (e_z x m_lin, e_z x m_ang), S . x = x_5) a few moves.
+[[gnu::always_inline]] inline Vec6 zCross(const Vec6& x) {
+  Vec6 r;
+  r << -x[1], x[0], 0.0, -x[4], x[3], 0.0;
+  return r;
+}
+/// S_i x m.
+[[gnu::always_inline]] inline Vec6 jointCross(const DynamicsData& d, int i, const Vec6& m) {
+  return d.z_hinge[i] ? zCross(m) : motionCross(d.S[i], m);
+}
+/// S_i x* F.
+[[gnu::always_inline]] inline Vec6 jointForceCross(const DynamicsData& d, int i, const Vec6& F) {
+  return d.z_hinge[i] ? zCross(F) : forceCross(d.S[i], F);
+}
+/// S_i^T x.
+[[gnu::always_inline]] inline double jointDot(const DynamicsData& d, int i, const Vec6& x) {
+  return d.z_hinge[i] ? x[5] : d.S[i].dot(x);
 }
 
 /// Body i's pose (R, p) in body i-1 (the chain base for i = 0) at joint value q: the fixed placement,
@@ -42,6 +73,13 @@ void jointPlacement(const ChainJoint& joint, double q, Mat3& R, Vec3& p) {
     return;
   }
   const double c = std::cos(dq), s = std::sin(dq);
+  if (joint.anchor.isZero(0.0) && joint.axis == Vec3::UnitZ()) {  // the common hinge: a few products
+    R.col(0) = c * joint.R_prev_body.col(0) + s * joint.R_prev_body.col(1);
+    R.col(1) = c * joint.R_prev_body.col(1) - s * joint.R_prev_body.col(0);
+    R.col(2) = joint.R_prev_body.col(2);
+    p = joint.p_prev_body;
+    return;
+  }
   const Mat3 Rj = c * Mat3::Identity() + s * skew(joint.axis) + (1.0 - c) * joint.axis * joint.axis.transpose();
   R = joint.R_prev_body * Rj;
   p = joint.p_prev_body + joint.R_prev_body * (joint.anchor - Rj * joint.anchor);
@@ -64,17 +102,10 @@ void rnea(const Chain& chain, const ChainDynamics& dynamics, DynamicsData& data,
   for (int i = 0; i < n; ++i) {
     const ChainJoint& joint = chain.joints[i];
     jointPlacement(joint, q[i], data.R[i], data.p[i]);
-    Vec6& S = data.S[i];
-    if (joint.type == JointType::kRevolute) {
-      S.head<3>() = joint.anchor.cross(joint.axis);  // the origin's velocity about an axis through the anchor
-      S.tail<3>() = joint.axis;
-    } else {
-      S.head<3>() = joint.axis;
-      S.tail<3>().setZero();
-    }
+    const Vec6& S = data.S[i];
     const Vec6 s = S * qd[i];
     data.v[i] = motionToChild(data.R[i], data.p[i], v_prev) + s;
-    data.c[i] = motionCross(data.v[i], s);
+    data.c[i] = -qd[i] * jointCross(data, i, data.v[i]);  // v_i x S qd_i
     data.a[i] = motionToChild(data.R[i], data.p[i], a_prev) + S * qdd[i] + data.c[i];
     data.h[i] = bodyMomentum(dynamics, data, i, data.v[i]);
     data.F[i] = bodyMomentum(dynamics, data, i, data.a[i]) + forceCross(data.v[i], data.h[i]);
@@ -84,7 +115,7 @@ void rnea(const Chain& chain, const ChainDynamics& dynamics, DynamicsData& data,
   // Backward: each joint carries its body's force and everything beyond.
   for (int i = n - 1; i >= 0; --i) {
     if (i + 1 < n) data.F[i] += forceToParent(data.R[i + 1], data.p[i + 1], data.F[i + 1]);
-    data.tau[i] = data.S[i].dot(data.F[i]) + dynamics.armature[i] * qdd[i] + dynamics.damping[i] * qd[i] +
+    data.tau[i] = jointDot(data, i, data.F[i]) + dynamics.armature[i] * qdd[i] + dynamics.damping[i] * qd[i] +
                   dynamics.stiffness[i] * (q[i] - dynamics.spring_ref[i]);
   }
 }
@@ -102,19 +133,20 @@ void rneaVectorJacobianProduct(const Chain& chain, const ChainDynamics& dynamics
   }
   Vec6 a_bar_next = Vec6::Zero(), v_bar_next = Vec6::Zero();
   for (int i = n - 1; i >= 0; --i) {
-    const Vec6& S = data.S[i];
     const Vec6& zeta = data.zeta[i];
     const Vec6& v = data.v[i];
     Vec6 a_bar = bodyMomentum(dynamics, data, i, zeta);
     if (i + 1 < n) a_bar += forceToParent(data.R[i + 1], data.p[i + 1], a_bar_next);
     // v_i enters f_i and, through v_i x S_i qd_i, a_i (whose adjoint is complete now).
-    Vec6 v_bar = forceCross(S * data.qd[i], a_bar) - forceCross(zeta, data.h[i]) -
+    Vec6 v_bar = data.qd[i] * jointForceCross(data, i, a_bar) - forceCross(zeta, data.h[i]) -
                  bodyMomentum(dynamics, data, i, motionCross(v, zeta));
     if (i + 1 < n) v_bar += forceToParent(data.R[i + 1], data.p[i + 1], v_bar_next);
-    data.vjp_qdd[i] = S.dot(a_bar) + dynamics.armature[i] * lambda[i];
-    data.vjp_qd[i] = S.dot(v_bar) - S.dot(forceCross(v, a_bar)) + dynamics.damping[i] * lambda[i];
-    data.vjp_q[i] = -(v_bar.dot(motionCross(S, v)) + a_bar.dot(motionCross(S, data.a[i] - data.c[i])) +
-                      data.F[i].dot(motionCross(S, zeta))) +
+    const Vec6 Sv = jointCross(data, i, v);
+    data.vjp_qdd[i] = jointDot(data, i, a_bar) + dynamics.armature[i] * lambda[i];
+    // S^T (v x* a_bar) = (S x v)^T a_bar: the velocity product's own qd_i.
+    data.vjp_qd[i] = jointDot(data, i, v_bar) - Sv.dot(a_bar) + dynamics.damping[i] * lambda[i];
+    data.vjp_q[i] = -(v_bar.dot(Sv) + a_bar.dot(jointCross(data, i, data.a[i] - data.c[i])) +
+                      data.F[i].dot(jointCross(data, i, zeta))) +
                     dynamics.stiffness[i] * lambda[i];
     a_bar_next = a_bar;
     v_bar_next = v_bar;

@@ -57,13 +57,14 @@ struct DynamicsData {
   MatQQ dtau_dq, dtau_dqd, M;
 
   // ---- per body, of the last rnea (size dof) ----
-  std::vector<Mat3> R;     ///< rotation of body i in body i-1 (the chain base for i = 0)
-  std::vector<Vec3> p;     ///< origin of body i in body i-1 (m)
-  std::vector<Vec6> S;     ///< joint i's motion per unit qd_i, body frame i
-  std::vector<Vec6> v, a;  ///< spatial velocity and acceleration (gravity included) of body i
-  std::vector<Vec6> c;     ///< a's velocity-product part v_i x S_i qd_i
-  std::vector<Vec6> h, F;  ///< momentum of body i; force transmitted by joint i into body i
-  VecQ qd;                 ///< the joint velocities of the last rnea
+  std::vector<Mat3> R;        ///< rotation of body i in body i-1 (the chain base for i = 0)
+  std::vector<Vec3> p;        ///< origin of body i in body i-1 (m)
+  std::vector<Vec6> S;        ///< joint i's motion per unit qd_i, body frame i
+  std::vector<char> z_hinge;  ///< joint i is a hinge about its body z axis through the origin
+  std::vector<Vec6> v, a;     ///< spatial velocity and acceleration (gravity included) of body i
+  std::vector<Vec6> c;        ///< a's velocity-product part v_i x S_i qd_i
+  std::vector<Vec6> h, F;     ///< momentum of body i; force transmitted by joint i into body i
+  VecQ qd;                    ///< the joint velocities of the last rnea
   // ---- the adjoint sweep's workspace ----
   std::vector<Vec6> zeta;  ///< velocity of body i if the joint velocities were lambda
 };

@@ -5,8 +5,6 @@
 #include <string>
 #include <utility>
 
-#include <Eigen/LU>
-
 #include "core/joint_path_sensitivity.hpp"
 #include "core/small_lu.hpp"
 
@@ -140,8 +138,9 @@ bool jointVelocity(const Chain& chain, JointResolution resolution, const JointPa
     return redundantJointVelocity(chain, cd, options.null_space_gain, q, u, dq);
   const TaskSpace& task = options.task;
   if (task.isSpatial()) {
-    const Mat6 J = cd.J;
-    dq = J.partialPivLu().solve(u);
+    SmallLu<6> lu(6);
+    if (!lu.compute(cd.J, 0.0)) return false;
+    dq = lu.solve(u);
     return true;
   }
   // A task of fewer components (planar arms): the selected rows of J and u.

@@ -24,29 +24,30 @@ Mat6 graspPerturbationTwist(const Pose& T_og) {
 }
 
 JointPathSensitivity::JointPathSensitivity(const Chain& chain, const JointPathModel& model)
-    : Q(model.s.size(), MatQ6::Zero(chain.dof(), 6)),
-      D(model.s.size(), MatQ6::Zero(chain.dof(), 6)),
-      Qt(MatQ6::Zero(chain.dof(), 6)),
+    : Qt(MatQ6::Zero(chain.dof(), 6)),
       Fx(MatQ6::Zero(chain.dof(), 6)),
       Fq(MatQQ::Zero(chain.dof(), chain.dof())),
       hess_phi(VecQ::Zero(chain.dof())),
-      k(VecQ::Zero(chain.dof())),
-      lu(6) {
+      k(VecQ::Zero(chain.dof())) {
   if (!model.continuation.task.isSpatial())
     throw std::invalid_argument("the joint path's sensitivity is defined for the spatial task only");
+  const size_t N = model.s.size();
+  if (jointResolution(chain, model.continuation.task) == JointResolution::kSquare) {
+    lu.assign(N, SmallLu<6>(6));
+    M.assign(N, Mat6::Zero());
+  } else {
+    Q.assign(N, MatQ6::Zero(chain.dof(), 6));
+    D.assign(N, MatQ6::Zero(chain.dof(), 6));
+  }
   for (int j = 0; j < chain.dof(); ++j) hess_phi[j] = jointCenteringCurvature(chain.joints[j]);
 }
 
 namespace {
 
-void squareSensitivity(const Chain& chain, JointPathData& data, const Mat6& G, const Mat6& du_dx, int i,
-                       JointPathSensitivity& s) {
-  SmallLu<6>::Matrix J_inv;
-  s.lu.compute(data.chain.J, 0.0);
-  s.lu.inverse(J_inv);
-  s.Q[i] = J_inv * G;
+void squareSensitivity(const Chain& chain, JointPathData& data, int i, JointPathSensitivity& s) {
+  s.lu[i].compute(data.chain.J, 0.0);
   computeJacobianContraction(chain, data.chain, data.dq_ds[i]);
-  s.D[i] = J_inv * (du_dx - data.chain.M * s.Q[i]);
+  s.M[i] = data.chain.M;
 }
 
 /// docs/redundant_tov.md 3.2 and 3.3, as the redundant TOV's gradient computes them.
@@ -86,12 +87,22 @@ void redundantSensitivity(const Chain& chain, const JointPathModel& model, Joint
 
 void updateJointPathSensitivity(const Chain& chain, const JointPathModel& model, JointPathData& data, const Pose& T_og,
                                 int i, JointPathSensitivity& sensitivity) {
-  const Mat6 G = graspPerturbationTwist(T_og);
-  const Mat6 du_dx = tcpTwistGraspDerivative(model.path[i], T_og);
-  if (data.resolution == JointResolution::kRedundant)
-    redundantSensitivity(chain, model, data, G, du_dx, i, sensitivity);
-  else
-    squareSensitivity(chain, data, G, du_dx, i, sensitivity);
+  if (data.resolution == JointResolution::kSquare) return squareSensitivity(chain, data, i, sensitivity);
+  redundantSensitivity(chain, model, data, graspPerturbationTwist(T_og), tcpTwistGraspDerivative(model.path[i], T_og),
+                       i, sensitivity);
+}
+
+Vec6 sensitivityTransposeProduct(const JointPathModel& model, const JointPathSensitivity& s, JointResolution resolution,
+                                 const Pose& T_og, int i, const VecQ& a, const VecQ& b) {
+  if (resolution == JointResolution::kRedundant) return s.Q[i].transpose() * a + s.D[i].transpose() * b;
+  // D^T b = du/dx^T y - Q^T M^T y with y = J^-T b, and Q^T z = G^T J^-T z.
+  const SmallLu<6>::Vector y = s.lu[i].solveTranspose(b);
+  const SmallLu<6>::Vector z = s.lu[i].solveTranspose(a - s.M[i].transpose() * y);
+  const Mat3 R_og = T_og.linear();
+  Vec6 g = tcpTwistGraspDerivative(model.path[i], T_og).transpose() * y;
+  g.head<3>() += R_og * z.head<3>();  // G^T = blockdiag(R_og, R_og)
+  g.tail<3>() += R_og * z.tail<3>();
+  return g;
 }
 
 }  // namespace tov

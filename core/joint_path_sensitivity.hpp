@@ -2,12 +2,13 @@
 // section 3): per sample i, Q_i = dq_i/dx and D_i = d(dq/ds)_i/dx for the grasp perturbation
 // x = (dt, dtheta) of perturbGrasp (object frame; m, rad), on the spatial task.
 //   square:    q_i solves the pose exactly, so Q_i = J^-1 G with G = blockdiag(R_go, R_go), and
-//              D_i = J^-1 (du/dx - M(dq/ds) Q_i), M(w) = dJ/dq contracted with w;
+//              D_i = J^-1 (du/dx - M(dq/ds) Q_i), M(w) = dJ/dq contracted with w. Kept as J's
+//              factorisation and M(dq/ds): a consumer's Q^T a + D^T b then costs two solves.
 //   redundant: q_i is the projection of the predictor qt_i = q_{i-1} + ds F_{i-1}, so Q_i follows
 //              the forward recursion Qt_i = Q_{i-1} + ds (F_q Q_{i-1} + F_x), Q_i = J^+ G + n row
 //              (the projection's linearisation), and D_i = F_q Q_i + F_x at sample i.
 // followJointPath updates it sample by sample when given one; its consumers (the torque effort's
-// exact gradient) chain-rule through it.
+// exact gradient) chain-rule through sensitivityTransposeProduct.
 #pragma once
 
 #include <vector>
@@ -31,16 +32,23 @@ struct JointPathSensitivity {
   /// Throws std::invalid_argument for a task other than the spatial one.
   JointPathSensitivity(const Chain& chain, const JointPathModel& model);
 
-  std::vector<MatQ6> Q;  ///< dq_i/dx (rad per m, rad per rad), valid up to the path's `evaluated`
-  std::vector<MatQ6> D;  ///< d(dq/ds)_i/dx (rad per unit s per m or per rad)
+  // ---- per sample, valid up to the path's `evaluated` ----
+  std::vector<SmallLu<6>> lu;  ///< square: J's factorisation at q_i
+  std::vector<Mat6> M;         ///< square: M(dq/ds_i), dJ/dq contracted with dq/ds at q_i
+  std::vector<MatQ6> Q;        ///< redundant: dq_i/dx (rad per m, rad per rad)
+  std::vector<MatQ6> D;        ///< redundant: d(dq/ds)_i/dx (rad per unit s per m or per rad)
 
   // ---- workspace ----
   MatQ6 Qt, Fx;   ///< redundant: the predictor's sensitivity; F_x of the last sample
   MatQQ Fq;       ///< redundant: F_q of the last sample
   VecQ hess_phi;  ///< redundant: the joint-centring curvature per joint
   VecQ k;         ///< redundant: the joint-centring term at q_i
-  SmallLu<6> lu;  ///< square: J's factorisation at q_i
 };
+
+/// Q_i^T a + D_i^T b (the gradient, object frame, of a function whose derivatives in q_i and in
+/// dq/ds_i are a and b, size dof) for sample i of the path through T_og. Allocates nothing.
+Vec6 sensitivityTransposeProduct(const JointPathModel& model, const JointPathSensitivity& sensitivity,
+                                 JointResolution resolution, const Pose& T_og, int i, const VecQ& a, const VecQ& b);
 
 /// Q_i and D_i for sample i of `data`, after trackJointPathSample(i) and dq_ds[i] (data.chain and,
 /// redundant, data.projector at q_i; for i > 0 the sensitivity holds sample i-1's). Uses data.chain's

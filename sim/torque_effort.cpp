@@ -88,9 +88,7 @@ EffortData::EffortData(const Chain& chain_, const EffortModel& model)
     : JointPathData(chain_, model), sensitivity(chain_, model), dynamics(chain_, model.dynamics) {
   const size_t N = model.t.size();
   const VecQ zero = VecQ::Zero(chain_.dof());
-  qd.assign(N, zero);
-  qdd.assign(N, zero);
-  tau.assign(N, zero);
+  for (std::vector<VecQ>* v : {&qd, &qdd, &tau, &dE_dq, &dE_dqd, &dE_dqdd}) v->assign(N, zero);
 }
 
 namespace {
@@ -126,9 +124,10 @@ bool effortAt(const Chain& chain, const EffortModel& model, EffortData& data, co
   DynamicsData& dyn = data.dynamics;
   setPayload(model.dynamics, dyn, carriedInertia(model.object, chain.T_last_tcp * T_og.inverse()));
   // E by the trapezoid rule; dE/dx = sum_k lambda_k^T d tau_k/dx, lambda_k = 2 w_k W tau_k, through
-  // q_k, qd_k = s_dot D_k, qdd_k = s_ddot D_k + the stencil on D_{k-1..k+1}, and the payload.
+  // q_k, qd_k = s_dot dq/ds_k, qdd_k = s_ddot dq/ds_k + the stencil on dq/ds_{k-1..k+1}, and the
+  // payload.
   double E = 0.0, peak = 0.0;
-  Vec6 grad = Vec6::Zero(), payload_force = Vec6::Zero();
+  Vec6 payload_force = Vec6::Zero();
   VecQ lambda(n);
   for (int k = 0; k < N; ++k) {
     rnea(chain, model.dynamics, dyn, data.q[k], data.qd[k], data.qdd[k]);
@@ -143,16 +142,9 @@ bool effortAt(const Chain& chain, const EffortModel& model, EffortData& data, co
     if (!gradient) continue;
     for (int i = 0; i < n; ++i) lambda[i] = 2.0 * model.weight[k] * jointWeight(model, i) * dyn.tau[i];
     rneaVectorJacobianProduct(chain, model.dynamics, dyn, lambda);
-    const TimingSample& ts = model.timing[k];
-    grad.noalias() += sens.Q[k].transpose() * dyn.vjp_q;
-    grad.noalias() += sens.D[k].transpose() * (ts.s_dot * dyn.vjp_qd + ts.s_ddot * dyn.vjp_qdd);
-    const EffortModel::Stencil& st = model.stencil[k];
-    if (st.used) {
-      const VecQ g = st.c * dyn.vjp_qdd;
-      grad.noalias() += sens.D[k + 1].transpose() * (st.h1 * st.h1 * g);
-      grad.noalias() -= sens.D[k - 1].transpose() * (st.h2 * st.h2 * g);
-      grad.noalias() += sens.D[k].transpose() * ((st.h2 * st.h2 - st.h1 * st.h1) * g);
-    }
+    data.dE_dq[k] = dyn.vjp_q;
+    data.dE_dqd[k] = dyn.vjp_qd;
+    data.dE_dqdd[k] = dyn.vjp_qdd;
     payload_force += dyn.vjp_payload;
   }
   if (!std::isfinite(E)) {
@@ -163,6 +155,25 @@ bool effortAt(const Chain& chain, const EffortModel& model, EffortData& data, co
   data.E = E;
   data.peak_torque = peak;
   if (!gradient) return true;
+  // Through the joint path: E's derivative in dq/ds_k collects qd_k's, qdd_k's and the stencils'
+  // of the neighbours k-1 and k+1.
+  Vec6 grad = Vec6::Zero();
+  VecQ dE_ddqds(n);
+  for (int k = 0; k < N; ++k) {
+    const TimingSample& ts = model.timing[k];
+    dE_ddqds = ts.s_dot * data.dE_dqd[k] + ts.s_ddot * data.dE_dqdd[k];
+    const EffortModel::Stencil& st = model.stencil[k];
+    if (st.used) dE_ddqds += st.c * (st.h2 * st.h2 - st.h1 * st.h1) * data.dE_dqdd[k];
+    if (k > 0 && model.stencil[k - 1].used) {
+      const EffortModel::Stencil& prev = model.stencil[k - 1];
+      dE_ddqds += prev.c * prev.h1 * prev.h1 * data.dE_dqdd[k - 1];
+    }
+    if (k + 1 < N && model.stencil[k + 1].used) {
+      const EffortModel::Stencil& next = model.stencil[k + 1];
+      dE_ddqds -= next.c * next.h2 * next.h2 * data.dE_dqdd[k + 1];
+    }
+    grad += sensitivityTransposeProduct(model, sens, data.resolution, T_og, k, data.dE_dq[k], dE_ddqds);
+  }
   // The grasp change x moves the TCP by the body twist G x, so the object, whose frame is T_og^-1
   // from the TCP, by -Ad(T_last_tcp) G x in the last body frame.
   const Mat6 G = graspPerturbationTwist(T_og);

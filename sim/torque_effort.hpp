@@ -124,7 +124,9 @@ struct EffortData : JointPathData {
   std::vector<VecQ> qd, qdd, tau;
 
   // ---- workspace ----
-  JointPathSensitivity sensitivity;  ///< dq/dx and d(dq/ds)/dx per grid point, for dE/dx
+  /// Per grid point, E's derivatives in q_k, qd_k and qdd_k (the gradient's first sweep).
+  std::vector<VecQ> dE_dq, dE_dqd, dE_dqdd;
+  JointPathSensitivity sensitivity;  ///< the joint path's dq/dx and d(dq/ds)/dx, for dE/dx
   DynamicsData dynamics;             ///< the inverse dynamics' derivatives at one grid point
 };
 
