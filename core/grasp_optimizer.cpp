@@ -30,6 +30,13 @@ void evaluateWarm(const Chain& chain, const TovModel& model, const TovData& cur,
   evaluateTov(chain, model, next, T_og, q0, Seeding::kWarm);
 }
 
+/// `model` without the exact sigma_min, in data.trials (same sizes: copied without allocating).
+const TovModel& modelForTrials(const TovModel& model, GraspOptimizerData& data) {
+  data.trials = model;
+  data.trials.options.report_min_singular_value = false;
+  return data.trials;
+}
+
 }  // namespace
 
 bool seedTowardGrasp(const Chain& chain, ChainData& cd, const TovOptions& options, const Pose& T_ro, const Pose& T_from,
@@ -51,7 +58,8 @@ GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const
   TovData* next = &data.b;
   Pose T = projectGrasp(problem, T_start);
   if (!checkGrasp(problem, T).admissible()) return out;
-  evaluateTov(chain, model, *cur, T, q_start);
+  const TovModel& trials = modelForTrials(model, data);
+  evaluateTov(chain, trials, *cur, T, q_start);
   out.evaluations = 1;
   if (!cur->feasible) return out;
   VecQ q0 = cur->q[0];
@@ -74,7 +82,7 @@ GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const
       dx = graspDisplacement(T, T_try);
       const double decrease = g.dot(dx);  // first-order change of H; < 0 for a descent step
       if (!(decrease < 0.0)) continue;    // the projection cancelled the descent
-      evaluateWarm(chain, model, *cur, *next, T_try, q0);
+      evaluateWarm(chain, trials, *cur, *next, T_try, q0);
       ++out.evaluations;
       accepted = next->feasible && next->H <= cur->H + opt.armijo * decrease && next->H < cur->H;
     }
@@ -87,6 +95,8 @@ GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const
     step = std::min(2.0 * scaledNorm(dx, L), 0.5);
     if (relative < opt.relative_tolerance) break;
   }
+  // The one sigma_min the result reports, from the accepted evaluation's own bounds and Jacobians.
+  if (model.options.report_min_singular_value && cur->jacobians_evaluated > 0) findMinSingularValue(*cur);
   out.found = true;
   out.T_og = T;
   out.q_start = q0;

@@ -17,6 +17,10 @@
 // at s = 0 (and warm along the path), so the optimiser follows the arm's branch continuously, as
 // an operator moving the master would. A new start is reached from the seed by IK continuation
 // between the grasps (seedTowardGrasp).
+//
+// sigma_min: the trial evaluations skip the model's exact minimum singular value (its SVDs are
+// most of an evaluation's time and only the returned grasp reports it); the returned grasp's is
+// computed once from its own evaluation's Jacobians and bounds, so it has the same bits.
 #pragma once
 
 #include <vector>
@@ -49,9 +53,13 @@ struct GraspOptimum {
 
 /// Two preallocated TOV workspaces (current and trial) for one thread.
 struct GraspOptimizerData {
-  GraspOptimizerData(const Chain& chain, const TovModel& model) : a(chain, model), b(chain, model), chain(chain) {}
+  GraspOptimizerData(const Chain& chain, const TovModel& model)
+      : a(chain, model), b(chain, model), chain(chain), trials(model) {}
   TovData a, b;
   ChainData chain;  ///< for seedTowardGrasp
+  /// The model being optimised without report_min_singular_value (copied per descent: the same
+  /// sizes, so no allocation).
+  TovModel trials;
 };
 
 /// Moves the arm configuration `q` (holding the object at T_ro with grasp T_from) to one holding
