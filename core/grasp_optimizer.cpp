@@ -37,28 +37,24 @@ const TovModel& modelForTrials(const TovModel& model, GraspOptimizerData& data) 
   return data.trials;
 }
 
-}  // namespace
-
-bool seedTowardGrasp(const Chain& chain, ChainData& cd, const TovOptions& options, const Pose& T_ro, const Pose& T_from,
-                     const Pose& T_to, VecQ& q, int steps) {
-  const Vec6 x = graspDisplacement(T_from, T_to);
-  for (int k = 1; k <= steps; ++k) {
-    const double alpha = static_cast<double>(k) / steps;
-    const Pose T = k == steps ? T_to : perturbGrasp(T_from, alpha * x);
-    if (solveIk(chain, cd, options.task, options.ik, T_ro * T, q).status != IkStatus::kConverged) return false;
-  }
-  return true;
+/// The result's sigma_min (if `model` reports it), from its accepted evaluation's own bounds and
+/// Jacobians: the bits an evaluation with the model's options gives.
+void reportSigmaMin(const TovModel& model, TovData& accepted, GraspOptimum& result) {
+  if (!model.options.report_min_singular_value || accepted.jacobians_evaluated == 0) return;
+  findMinSingularValue(accepted);
+  result.tov = tovScore(accepted);
 }
 
-GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const GraspAdmissibility& problem,
-                                GraspOptimizerData& data, const Pose& T_start, const VecQ& q_start,
-                                const GraspOptimizerOptions& opt) {
+/// optimizeGraspLocal on `trials` (modelForTrials) without the result's sigma_min; `accepted` is
+/// left at the evaluation of the returned grasp (data.a or data.b) for reportSigmaMin.
+GraspOptimum descend(const Chain& chain, const TovModel& trials, const GraspAdmissibility& problem,
+                     GraspOptimizerData& data, const Pose& T_start, const VecQ& q_start,
+                     const GraspOptimizerOptions& opt, TovData*& accepted) {
   GraspOptimum out;
   TovData* cur = &data.a;
   TovData* next = &data.b;
   Pose T = projectGrasp(problem, T_start);
   if (!checkGrasp(problem, T).admissible()) return out;
-  const TovModel& trials = modelForTrials(model, data);
   evaluateTov(chain, trials, *cur, T, q_start);
   out.evaluations = 1;
   if (!cur->feasible) return out;
@@ -95,12 +91,33 @@ GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const
     step = std::min(2.0 * scaledNorm(dx, L), 0.5);
     if (relative < opt.relative_tolerance) break;
   }
-  // The one sigma_min the result reports, from the accepted evaluation's own bounds and Jacobians.
-  if (model.options.report_min_singular_value && cur->jacobians_evaluated > 0) findMinSingularValue(*cur);
+  accepted = cur;
   out.found = true;
   out.T_og = T;
   out.q_start = q0;
   out.tov = tovScore(*cur);
+  return out;
+}
+
+}  // namespace
+
+bool seedTowardGrasp(const Chain& chain, ChainData& cd, const TovOptions& options, const Pose& T_ro, const Pose& T_from,
+                     const Pose& T_to, VecQ& q, int steps) {
+  const Vec6 x = graspDisplacement(T_from, T_to);
+  for (int k = 1; k <= steps; ++k) {
+    const double alpha = static_cast<double>(k) / steps;
+    const Pose T = k == steps ? T_to : perturbGrasp(T_from, alpha * x);
+    if (solveIk(chain, cd, options.task, options.ik, T_ro * T, q).status != IkStatus::kConverged) return false;
+  }
+  return true;
+}
+
+GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const GraspAdmissibility& problem,
+                                GraspOptimizerData& data, const Pose& T_start, const VecQ& q_start,
+                                const GraspOptimizerOptions& opt) {
+  TovData* accepted = nullptr;
+  GraspOptimum out = descend(chain, modelForTrials(model, data), problem, data, T_start, q_start, opt, accepted);
+  if (out.found) reportSigmaMin(model, *accepted, out);
   return out;
 }
 
@@ -125,12 +142,16 @@ GraspOptimum optimizeGrasp(const Chain& chain, const TovModel& model, const Gras
   GraspOptimum best;
   int evaluations = 0;
   const Pose T_ro = model.path.front().T_ro;
+  const TovModel& trials = modelForTrials(model, data);
   for (size_t k = 0; k < starts.size(); ++k) {
     VecQ q = q_seed;
     if (!seedTowardGrasp(chain, data.chain, model.options, T_ro, T_seed, starts[k], q)) continue;
-    GraspOptimum r = optimizeGraspLocal(chain, model, problem, data, starts[k], q, options);
+    TovData* accepted = nullptr;
+    GraspOptimum r = descend(chain, trials, problem, data, starts[k], q, options, accepted);
     evaluations += r.evaluations;
+    // H alone picks the best: only its sigma_min is ever reported.
     if (r.found && (!best.found || r.tov.H < best.tov.H)) {
+      reportSigmaMin(model, *accepted, r);
       best = r;
       best.start = static_cast<int>(k);
     }

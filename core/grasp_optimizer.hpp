@@ -20,7 +20,8 @@
 //
 // sigma_min: the trial evaluations skip the model's exact minimum singular value (its SVDs are
 // most of an evaluation's time and only the returned grasp reports it); the returned grasp's is
-// computed once from its own evaluation's Jacobians and bounds, so it has the same bits.
+// computed once, from its own evaluation's Jacobians and bounds: the same bits. optimizeGrasp
+// computes it only for a start that becomes the best so far.
 #pragma once
 
 #include <vector>
@@ -57,8 +58,8 @@ struct GraspOptimizerData {
       : a(chain, model), b(chain, model), chain(chain), trials(model) {}
   TovData a, b;
   ChainData chain;  ///< for seedTowardGrasp
-  /// The model being optimised without report_min_singular_value (copied per descent: the same
-  /// sizes, so no allocation).
+  /// The model being optimised without report_min_singular_value, for the trial evaluations
+  /// (copied per optimisation: the same sizes, so no allocation).
   TovModel trials;
 };
 
