@@ -1,5 +1,5 @@
-// `tovsim sweep SCENARIO... [--x R] [--y R] [--yaw R] [--both-signs P]`: the placement sweep of
-// the scene identification into OUT/sweep.csv (study/placement_sweep.hpp).
+// `tovsim sweep SCENARIO... [--x R] [--y R] [--yaw R] [--both-signs P] [--optimum all|needed|none]`:
+// the placement sweep of the scene identification into OUT/sweep.csv (study/placement_sweep.hpp).
 #include <memory>
 
 #include "app/command.hpp"
@@ -21,10 +21,16 @@ Command addSweepCommand(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_flag("--no-optimum", *no_optimum, "intuitive grasp only");
+  CLI::Option* optimum =
+      cmd->add_option("--optimum", args->optimum,
+                      "rows that get the admissible optimum: all, needed (only where the scene identification's "
+                      "criterion reads it: this row's and every other scenario's intuitive grasp executable at the "
+                      "placement) or none")
+          ->capture_default_str();
+  cmd->add_flag("--no-optimum", *no_optimum, "intuitive grasp only (--optimum none)")->excludes(optimum);
   return {cmd, [args, no_optimum] {
             return guardedCommand([&] {
-              args->optimum = !*no_optimum;
+              if (*no_optimum) args->optimum = "none";
               sweepPlacements(*args);
               return kExitOk;
             });

@@ -1,18 +1,17 @@
 #include "study/grasp_search.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include <Eigen/SVD>
 
 #include "core/units.hpp"
 #include "study/columns.hpp"
+#include "study/job_pool.hpp"
 #include "study/tov_score_columns.hpp"
 
 namespace tov {
@@ -203,64 +202,178 @@ std::string pathLabel(const Scenario& scenario, int rotation_sign, bool show_sig
   return label;
 }
 
-std::vector<SweepRow> runSweep(const SweepSpec& spec, const std::function<void(int, int)>& progress) {
-  // Setups on this thread (model loading is not thread-safe to share; chains are const after).
-  std::vector<TovSetup> setups;
-  for (const SweepPath& p : spec.paths) setups.push_back(makeTovSetup(p.scenario));
-  const int per_path = spec.x.n * spec.y.n * spec.yaw.n;
-  const int total = per_path * static_cast<int>(spec.paths.size());
-  std::vector<SweepRow> rows(total);
-  std::atomic<int> next{0};
+bool sweepRowExecutable(const SweepRow& row) {
+  return row.intuitive.admissible && row.intuitive.feasible && row.graspable_along;
+}
+
+std::vector<bool> sweepOptimumNeeded(const SweepSpec& spec, const std::vector<SweepRow>& rows) {
+  const int paths = static_cast<int>(spec.paths.size());
+  const int places = paths > 0 ? static_cast<int>(rows.size()) / paths : 0;
+  // Scenario of each path, numbered 0..scenarios-1 (a path with index -1 is one of its own).
+  std::vector<int> scenario(paths);
+  std::vector<int> indices;
+  for (int k = 0; k < paths; ++k) {
+    const int index = spec.paths[k].scenario_index >= 0 ? spec.paths[k].scenario_index : -1 - k;
+    const auto at = std::find(indices.begin(), indices.end(), index);
+    scenario[k] = static_cast<int>(at - indices.begin());
+    if (at == indices.end()) indices.push_back(index);
+  }
+  const int scenarios = static_cast<int>(indices.size());
+  // executable[place * scenarios + s]: one of scenario s's rows there is executable.
+  std::vector<bool> executable(static_cast<size_t>(places) * scenarios, false);
+  for (int k = 0; k < paths; ++k)
+    for (int place = 0; place < places; ++place)
+      if (sweepRowExecutable(rows[k * places + place])) executable[place * scenarios + scenario[k]] = true;
+  std::vector<bool> needed(rows.size(), false);
+  for (int k = 0; k < paths; ++k)
+    for (int place = 0; place < places; ++place) {
+      bool all = sweepRowExecutable(rows[k * places + place]);
+      for (int sc = 0; sc < scenarios && all; ++sc) all = executable[place * scenarios + sc];
+      needed[k * places + place] = all;
+    }
+  return needed;
+}
+
+namespace {
+
+/// The setups of a sweep's paths, built on the calling thread (model loading is not thread-safe
+/// to share; chains are const after), one per scenario: both signs of a rotation share it.
+std::vector<const TovSetup*> sweepSetups(const SweepSpec& spec, std::vector<std::unique_ptr<TovSetup>>& owned) {
+  std::vector<const TovSetup*> setups;
+  std::vector<int> built_for;  // scenario_index of owned[i]
+  for (const SweepPath& path : spec.paths) {
+    const auto at = std::find(built_for.begin(), built_for.end(), path.scenario_index);
+    if (path.scenario_index >= 0 && at != built_for.end()) {
+      setups.push_back(owned[at - built_for.begin()].get());
+      continue;
+    }
+    owned.push_back(std::make_unique<TovSetup>(makeTovSetup(path.scenario)));
+    built_for.push_back(path.scenario_index);
+    setups.push_back(owned.back().get());
+  }
+  return setups;
+}
+
+/// A sweep's shared state: its setups and, per worker and path, the optimiser's workspaces.
+class SweepWork {
+ public:
+  SweepWork(const SweepSpec& spec, int workers)
+      : spec_(spec), setups_(sweepSetups(spec, owned_)), data_(workers), per_path_(spec.x.n * spec.y.n * spec.yaw.n) {
+    for (auto& d : data_) d.resize(spec.paths.size());
+  }
+
+  int rows() const { return per_path_ * static_cast<int>(spec_.paths.size()); }
+
+  struct Placement {
+    int path = 0;
+    double x = 0.0, y = 0.0, yaw_deg = 0.0;  ///< m, m, deg
+  };
+  /// Row `job`'s path and placement (rows in the order path, yaw, y, x).
+  Placement placement(int job) const {
+    const int rest = job % per_path_;
+    const int ix = rest % spec_.x.n, iy = (rest / spec_.x.n) % spec_.y.n, iyaw = rest / (spec_.x.n * spec_.y.n);
+    return {job / per_path_, spec_.x.at(ix), spec_.y.at(iy), spec_.yaw.at(iyaw)};
+  }
+
+  /// Row `job`'s path and placement, into `row`.
+  void describe(int job, SweepRow& row) const {
+    const Placement at = placement(job);
+    row.label = spec_.paths[at.path].label;
+    row.x = at.x;
+    row.y = at.y;
+    row.yaw_deg = at.yaw_deg;
+    row.rotation_deg = spec_.paths[at.path].rotation_sign * spec_.paths[at.path].scenario.path.rotation_deg;
+  }
+
+  /// Row `job`'s problem. The second stage builds it again rather than keep it from the first:
+  /// about 35 us, where a sweep's problems kept would hold a path model per row.
+  PlacedProblem problem(int job) const {
+    const Placement at = placement(job);
+    const SweepPath& sp = spec_.paths[at.path];
+    const Scenario placed = placeScenario(sp.scenario, at.x, at.y, at.yaw_deg, sp.rotation_sign);
+    return makePlacedProblem(chain(job), sp.scenario, setups_[at.path]->seed_q, placed);
+  }
+
+  const Chain& chain(int job) const { return setups_[job / per_path_]->chain; }
+
+  /// The worker's workspaces for row `job`'s path (sized by its first problem's model).
+  GraspOptimizerData& data(int worker, int job, const PlacedProblem& p) {
+    std::unique_ptr<GraspOptimizerData>& d = data_[worker][job / per_path_];
+    if (!d) d = std::make_unique<GraspOptimizerData>(chain(job), p.model);
+    return *d;
+  }
+
+ private:
+  const SweepSpec& spec_;
+  std::vector<std::unique_ptr<TovSetup>> owned_;
+  std::vector<const TovSetup*> setups_;
+  std::vector<std::vector<std::unique_ptr<GraspOptimizerData>>> data_;
+  int per_path_;
+};
+
+/// The first stage of a row: its seed, the along-object sigma_min and the intuitive grasp.
+void scoreSweepRow(SweepWork& work, int worker, int job, SweepRow& row) {
+  work.describe(job, row);
+  const PlacedProblem problem = work.problem(job);
+  const Chain& chain = work.chain(job);
+  row.seeded = problem.seeded;
+  row.q_seed = problem.q_seed;
+  row.along_sigma_min = alongObjectSigmaMin(chain, problem);
+  row.graspable_along = row.along_sigma_min >= problem.model.options.singular_threshold;
+  row.intuitive = scoreGrasp(chain, problem, work.data(worker, job, problem), problem.T_og_intuitive);
+}
+
+/// The second stage of a row: the admissible optimum from the intuitive grasp.
+void optimumSweepRow(SweepWork& work, int worker, int job, SweepRow& row) {
+  const PlacedProblem problem = work.problem(job);
+  row.optimum_computed = true;
+  if (!problem.seeded) return;
+  const GraspOptimum best =
+      searchOptimum(work.chain(job), problem, work.data(worker, job, problem), problem.T_og_intuitive);
+  row.evaluations = best.evaluations;
+  row.optimum_found = best.found;
+  if (best.found) {
+    row.T_og_optimum = best.T_og;
+    row.optimum = optimumScore(problem, best);
+  }
+}
+
+/// The rows whose optimum the spec asks for, in row order.
+std::vector<int> optimumJobs(const SweepSpec& spec, const std::vector<SweepRow>& rows) {
+  std::vector<int> jobs;
+  if (spec.optimum == SweepOptimum::kNone) return jobs;
+  const std::vector<bool> needed =
+      spec.optimum == SweepOptimum::kNeeded ? sweepOptimumNeeded(spec, rows) : std::vector<bool>(rows.size(), true);
+  for (size_t k = 0; k < rows.size(); ++k)
+    if (needed[k]) jobs.push_back(static_cast<int>(k));
+  return jobs;
+}
+
+}  // namespace
+
+std::vector<SweepRow> runSweep(const SweepSpec& spec, const SweepProgress& progress) {
+  const int workers = resolveThreads(spec.threads, std::numeric_limits<int>::max());
+  SweepWork work(spec, workers);
+  std::vector<SweepRow> rows(work.rows());
   std::mutex progress_mutex;
-  int done = 0;
-  std::exception_ptr error;
-  auto worker = [&] {
-    std::vector<std::unique_ptr<GraspOptimizerData>> data(setups.size());
-    for (int job; (job = next.fetch_add(1)) < total;) {
-      try {
-        const int path = job / per_path;
-        const int rest = job % per_path;
-        const int ix = rest % spec.x.n, iy = (rest / spec.x.n) % spec.y.n, iyaw = rest / (spec.x.n * spec.y.n);
-        const TovSetup& setup = setups[path];
-        const SweepPath& sp = spec.paths[path];
-        const Scenario placed =
-            placeScenario(sp.scenario, spec.x.at(ix), spec.y.at(iy), spec.yaw.at(iyaw), sp.rotation_sign);
-        const PlacedProblem problem = makePlacedProblem(setup.chain, sp.scenario, setup.seed_q, placed);
-        if (!data[path]) data[path] = std::make_unique<GraspOptimizerData>(setup.chain, problem.model);
-        SweepRow& row = rows[job];
-        row.label = sp.label;
-        row.x = spec.x.at(ix);
-        row.y = spec.y.at(iy);
-        row.yaw_deg = spec.yaw.at(iyaw);
-        row.rotation_deg = placed.path.rotation_deg;
-        row.seeded = problem.seeded;
-        row.q_seed = problem.q_seed;
-        row.along_sigma_min = alongObjectSigmaMin(setup.chain, problem);
-        row.graspable_along = row.along_sigma_min >= problem.model.options.singular_threshold;
-        row.intuitive = scoreGrasp(setup.chain, problem, *data[path], problem.T_og_intuitive);
-        if (spec.optimum && problem.seeded) {
-          const GraspOptimum best = searchOptimum(setup.chain, problem, *data[path], problem.T_og_intuitive);
-          row.evaluations = best.evaluations;
-          row.optimum_found = best.found;
-          if (best.found) {
-            row.T_og_optimum = best.T_og;
-            row.optimum = optimumScore(problem, best);
-          }
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        if (!error) error = std::current_exception();
-      }
+  // One stage over `jobs` (row indices) on the pool, each job's progress reported.
+  auto stage = [&](SweepStage which, const std::vector<int>& jobs, auto&& run) {
+    if (progress) progress(which, 0, static_cast<int>(jobs.size()));
+    int done = 0;
+    runJobPool(jobs.size(), workers, [&](size_t j, int worker) {
+      run(worker, jobs[j], rows[jobs[j]]);
       std::lock_guard<std::mutex> lock(progress_mutex);
       ++done;
-      if (progress) progress(done, total);
-    }
+      if (progress) progress(which, done, static_cast<int>(jobs.size()));
+    });
   };
-  const int n = spec.threads > 0 ? spec.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < n; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  std::vector<int> all(rows.size());
+  for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  stage(SweepStage::kRows, all, [&](int worker, int job, SweepRow& row) { scoreSweepRow(work, worker, job, row); });
+  const std::vector<int> optima = optimumJobs(spec, rows);
+  if (!optima.empty())
+    stage(SweepStage::kOptima, optima,
+          [&](int worker, int job, SweepRow& row) { optimumSweepRow(work, worker, job, row); });
   return rows;
 }
 
@@ -272,6 +385,7 @@ bool optimumScored(const SweepRow& r) { return r.optimum.feasible; }
 bool optimumFeasible(const SweepRow& r) { return r.optimum_found && r.optimum.feasible; }
 bool bothFeasible(const SweepRow& r) { return optimumFeasible(r) && r.intuitive.feasible; }
 bool seeded(const SweepRow& r) { return r.seeded; }
+bool optimumComputed(const SweepRow& r) { return r.optimum_computed; }
 
 // The sweep's names of the two scores (shorter than trials.csv's).
 constexpr TovScoreNames kIntuitiveNames = {{"intuitive_H"}, {"intuitive_jvi"}, {"intuitive_sigma_min"}};
@@ -297,8 +411,10 @@ const Columns<SweepRow> kSweepColumns = {
     field<&SweepRow::intuitive, &GraspScore::feasible>("intuitive_feasible"),
     field<&SweepRow::intuitive, &GraspScore::reason>("intuitive_reason").quote(),
     tovScoreColumns<&SweepRow::intuitive, &GraspScore::tov>(kIntuitiveNames, intuitiveFeasible),
-    field<&SweepRow::optimum_found>("optimum_found"),
-    {"optimum_feasible", nullptr, [](const SweepRow& r) -> Cell { return optimumFeasible(r); }},
+    // Not computed (SweepOptimum): empty, unlike a search that found nothing (0).
+    field<&SweepRow::optimum_found>("optimum_found").when(optimumComputed),
+    Column<SweepRow>{"optimum_feasible", nullptr, [](const SweepRow& r) -> Cell { return optimumFeasible(r); }}.when(
+        optimumComputed),
     tovScoreColumns<&SweepRow::optimum, &GraspScore::tov>(kOptimumNames, optimumScored),
     Column<SweepRow>{"optimum_grasp", nullptr,
                      [](const SweepRow& r) -> Cell { return spaced(poseToArray(r.T_og_optimum), 6); }}
@@ -313,7 +429,7 @@ const Columns<SweepRow> kSweepColumns = {
                               (1.0 - r.optimum.tov.joint_velocity_integral / r.intuitive.tov.joint_velocity_integral);
                      }}
         .when(bothFeasible),
-    field<&SweepRow::evaluations>("evaluations"),
+    field<&SweepRow::evaluations>("evaluations").when(optimumComputed),
     Column<SweepRow>{
         "seed_q_deg", nullptr,
         [](const SweepRow& r) -> Cell { return spaced(r.q_seed.unaryExpr([](double q) { return radToDeg(q); }), 8); }}

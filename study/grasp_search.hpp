@@ -9,6 +9,7 @@
 
 #include "config/execution_setup.hpp"
 #include "config/tov_setup.hpp"
+#include "core/enum_names.hpp"
 #include "core/grasp_optimizer.hpp"
 
 namespace tov {
@@ -86,7 +87,19 @@ struct SweepPath {
   std::string label;  ///< e.g. "T1", "T2+90", "T2-90"
   Scenario scenario;
   int rotation_sign = 1;
+  /// The paths of one scenario (its two rotation signs) share this index, >= 0; -1: a scenario
+  /// of its own. The needed optima (sweepOptimumNeeded) and the shared setups go by it.
+  int scenario_index = -1;
 };
+
+/// Which rows of a sweep get the admissible optimum (`tovsim sweep --optimum`).
+enum class SweepOptimum {
+  kAll,     ///< every row (an unseeded row's search finds nothing)
+  kNeeded,  ///< the rows the scene identification's criterion reads (sweepOptimumNeeded)
+  kNone,    ///< none: the intuitive grasp only
+};
+inline constexpr Named<SweepOptimum> kSweepOptimumNames[] = {
+    {SweepOptimum::kAll, "all"}, {SweepOptimum::kNeeded, "needed"}, {SweepOptimum::kNone, "none"}};
 
 struct SweepRow {
   std::string label;
@@ -97,6 +110,8 @@ struct SweepRow {
   double along_sigma_min = 0.0;
   bool graspable_along = false;
   GraspScore intuitive;
+  /// The optimum was searched for (SweepOptimum); if not, its cells in sweepCsv are empty.
+  bool optimum_computed = false;
   bool optimum_found = false;
   GraspScore optimum;
   Pose T_og_optimum = Pose::Identity();
@@ -106,13 +121,31 @@ struct SweepRow {
 struct SweepSpec {
   std::vector<SweepPath> paths;
   SweepRange x, y, yaw;
-  bool optimum = true;
+  SweepOptimum optimum = SweepOptimum::kAll;
   int threads = 0;  ///< 0: all cores
 };
 
-/// Runs the sweep on all cores (one chain workspace and TOV data per thread); rows in the order
-/// path, yaw, y, x. `progress(done, total)` is called from the workers (serialised).
-std::vector<SweepRow> runSweep(const SweepSpec& spec, const std::function<void(int, int)>& progress = {});
+/// Whether a row's intuitive grasp is executable as the criterion counts it: admissible,
+/// TOV-feasible and the box graspable all along it.
+bool sweepRowExecutable(const SweepRow& row);
+
+/// Per row of `rows` (runSweep's order, the optima not needed yet): whether the scene
+/// identification's criterion (renders/plot_sweep.py, its condition 1) can read the row's
+/// optimum: the row is executable and, for every other scenario of the sweep, so is at least one
+/// of its rows (either rotation sign) at the same placement.
+std::vector<bool> sweepOptimumNeeded(const SweepSpec& spec, const std::vector<SweepRow>& rows);
+
+/// The two stages of a sweep: every row's seed, along-object sigma_min and intuitive grasp, then
+/// the optima (SweepOptimum).
+enum class SweepStage { kRows, kOptima };
+/// progress(stage, done, total): once with done = 0 as a stage begins (on the calling thread),
+/// then after each of its jobs (from the workers, serialised).
+using SweepProgress = std::function<void(SweepStage, int, int)>;
+
+/// Runs the sweep on spec.threads workers (0: all cores; one chain workspace and TOV data per
+/// worker and path); rows in the order path, yaw, y, x. Every row's values depend on the row
+/// alone, whatever the thread count.
+std::vector<SweepRow> runSweep(const SweepSpec& spec, const SweepProgress& progress = {});
 
 /// The sweep as CSV (one header line; an empty cell where a value does not exist).
 std::string sweepCsv(const std::vector<SweepRow>& rows);

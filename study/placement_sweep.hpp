@@ -20,10 +20,12 @@ struct SweepArgs {
   std::vector<std::string> both_signs;
   std::string out_dir = "out/sweep";
   int threads = 0;
-  bool optimum = true;
+  /// The rows that get the admissible optimum: all, needed (those the scene identification's
+  /// criterion reads: sweepOptimumNeeded) or none (kSweepOptimumNames).
+  std::string optimum = "all";
 };
 /// Runs the sweep, progress on stderr, and writes out_dir/sweep.csv. Throws ConfigError on bad
-/// ranges or scenarios.
+/// ranges, scenarios or `optimum`.
 std::vector<SweepRow> sweepPlacements(const SweepArgs& args);
 
 }  // namespace tov
