@@ -25,6 +25,7 @@ nlohmann::json runSceneSweeps(const ReproduceArgs& args) {
   for (size_t i = 0; i < experiment("sweep").scenarios.size(); ++i)
     sweep.scenarios.push_back(scenarioFile(dir, "sweep", i));
   sweep.both_signs = {"T2"};
+  sweep.optimum = "needed";  // the criterion (renders/plot_sweep.py) reads no other optimum
   sweep.threads = args.threads;
   sweep.out_dir = args.out_dir + "/sweep/coarse";
   sweepPlacements(sweep);
