@@ -45,14 +45,15 @@ void reportSigmaMin(const TovModel& model, TovData& accepted, GraspOptimum& resu
   result.tov = tovScore(accepted);
 }
 
-/// optimizeGraspLocal on `trials` (modelForTrials) without the result's sigma_min; `accepted` is
-/// left at the evaluation of the returned grasp (data.a or data.b) for reportSigmaMin.
-GraspOptimum descend(const Chain& chain, const TovModel& trials, const GraspAdmissibility& problem,
-                     GraspOptimizerData& data, const Pose& T_start, const VecQ& q_start,
-                     const GraspOptimizerOptions& opt, TovData*& accepted) {
+/// optimizeGraspLocal on `trials` (modelForTrials) without the result's sigma_min, in the
+/// workspaces `first` and `second`; `accepted` is left at the one holding the evaluation of the
+/// returned grasp, for reportSigmaMin.
+GraspOptimum descend(const Chain& chain, const TovModel& trials, const GraspAdmissibility& problem, TovData& first,
+                     TovData& second, const Pose& T_start, const VecQ& q_start, const GraspOptimizerOptions& opt,
+                     TovData*& accepted) {
   GraspOptimum out;
-  TovData* cur = &data.a;
-  TovData* next = &data.b;
+  TovData* cur = &first;
+  TovData* next = &second;
   Pose T = projectGrasp(problem, T_start);
   if (!checkGrasp(problem, T).admissible()) return out;
   evaluateTov(chain, trials, *cur, T, q_start);
@@ -116,7 +117,8 @@ GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const
                                 GraspOptimizerData& data, const Pose& T_start, const VecQ& q_start,
                                 const GraspOptimizerOptions& opt) {
   TovData* accepted = nullptr;
-  GraspOptimum out = descend(chain, modelForTrials(model, data), problem, data, T_start, q_start, opt, accepted);
+  GraspOptimum out =
+      descend(chain, modelForTrials(model, data), problem, data.a, data.b, T_start, q_start, opt, accepted);
   if (out.found) reportSigmaMin(model, *accepted, out);
   return out;
 }
@@ -143,19 +145,22 @@ GraspOptimum optimizeGrasp(const Chain& chain, const TovModel& model, const Gras
   int evaluations = 0;
   const Pose T_ro = model.path.front().T_ro;
   const TovModel& trials = modelForTrials(model, data);
+  // The descents run in work[0] and work[1]; work[2] keeps the best one's accepted evaluation,
+  // whose sigma_min alone is reported (H alone chooses the best).
+  TovData* work[3] = {&data.a, &data.b, &data.c};
   for (size_t k = 0; k < starts.size(); ++k) {
     VecQ q = q_seed;
     if (!seedTowardGrasp(chain, data.chain, model.options, T_ro, T_seed, starts[k], q)) continue;
     TovData* accepted = nullptr;
-    GraspOptimum r = descend(chain, trials, problem, data, starts[k], q, options, accepted);
+    const GraspOptimum r = descend(chain, trials, problem, *work[0], *work[1], starts[k], q, options, accepted);
     evaluations += r.evaluations;
-    // H alone picks the best: only its sigma_min is ever reported.
     if (r.found && (!best.found || r.tov.H < best.tov.H)) {
-      reportSigmaMin(model, *accepted, r);
       best = r;
       best.start = static_cast<int>(k);
+      std::swap(*std::find(work, work + 2, accepted), work[2]);
     }
   }
+  if (best.found) reportSigmaMin(model, *work[2], best);
   best.evaluations = evaluations;
   return best;
 }

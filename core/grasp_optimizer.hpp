@@ -21,7 +21,7 @@
 // sigma_min: the trial evaluations skip the model's exact minimum singular value (its SVDs are
 // most of an evaluation's time and only the returned grasp reports it); the returned grasp's is
 // computed once, from its own evaluation's Jacobians and bounds: the same bits. optimizeGrasp
-// computes it only for a start that becomes the best so far.
+// keeps the best start's evaluation aside and computes it for that one only.
 #pragma once
 
 #include <vector>
@@ -52,11 +52,11 @@ struct GraspOptimum {
   int evaluations = 0;           ///< TOV evaluations, all starts together
 };
 
-/// Two preallocated TOV workspaces (current and trial) for one thread.
+/// Preallocated TOV workspaces for one thread: current and trial, and the best start's.
 struct GraspOptimizerData {
   GraspOptimizerData(const Chain& chain, const TovModel& model)
-      : a(chain, model), b(chain, model), chain(chain), trials(model) {}
-  TovData a, b;
+      : a(chain, model), b(chain, model), c(chain, model), chain(chain), trials(model) {}
+  TovData a, b, c;
   ChainData chain;  ///< for seedTowardGrasp
   /// The model being optimised without report_min_singular_value, for the trial evaluations
   /// (copied per optimisation: the same sizes, so no allocation).
