@@ -57,6 +57,11 @@ def graspable_along(r):
     return r.get("graspable_along", "1") == "1"
 
 
+def optimum_computed(r):
+    """False where `tovsim sweep --optimum needed|none` did not search (its optimum cells empty)."""
+    return r.get("optimum_found", "0") != ""
+
+
 def shortfalls(t1, t2, t3):
     """Per-observation shortfall of one placement (0 = holds), or None if (1) fails."""
     if not all(r is not None and executable(r) and graspable_along(r) for r in (t1, t2, t3)):
@@ -134,13 +139,17 @@ def grid(rows, path, key, yaw):
             Z[i, j] = fnum(r[key])
             if not graspable_along(r):
                 reasons[(i, j)] = "along"
+            elif not optimum_computed(r):
+                reasons[(i, j)] = "not_computed"
         else:
             reasons[(i, j)] = r["intuitive_reason"] if r["intuitive_admissible"] == "1" else "inadmissible"
     return np.array(xs), np.array(ys), Z, reasons
 
 
 REASON_MARK = {"joint_limit": "J", "singular": "S", "ik_failed": "R", "ik_branch_jump": "B", "no_ik_seed": "R",
-               "inadmissible": "A", "along": "e"}
+               "inadmissible": "A", "along": "e", "not_computed": "-"}
+# Marks of the optimum's panel only (the intuitive grasp's sigma_min is there).
+OPTIMUM_ONLY = {"not_computed"}
 
 
 def edges(v):
@@ -178,7 +187,9 @@ def heat_maps(sweep_dir, rows, ranked, today=None, chosen=None, chosen_t2=None):
                               shading="flat")
             fig.colorbar(m, ax=ax)
             for (i, j), why in reasons.items():
-                ax.text(xs[j], ys[i], REASON_MARK.get(why, "?"), ha="center", va="center", fontsize=8, color="0.35")
+                if ax is axes[0] or why not in OPTIMUM_ONLY:
+                    ax.text(xs[j], ys[i], REASON_MARK.get(why, "?"), ha="center", va="center", fontsize=8,
+                            color="0.35")
             ax.set_facecolor("0.88")
             ax.set_xlabel("object x (m, robot base frame)")
             ax.set_ylabel("object y (m)")
@@ -200,7 +211,8 @@ def heat_maps(sweep_dir, rows, ranked, today=None, chosen=None, chosen_t2=None):
             axes[0].contour(X, Y, np.ma.masked_invalid(Z), levels=levels, colors="white", linewidths=1.5)
         fig.suptitle(f"Path {path} (object yaw {yaw:g} deg). Letters: the intuitive grasp is not executable (J joint "
                      "limit, S singular, R out of reach, B branch jump, A inadmissible),\nor it is but part of the box "
-                     "is out of reach (e)", fontsize=9)
+                     "is out of reach (e); a dash: its optimum was not computed (--optimum needed: another path is "
+                     "not executable there)", fontsize=9)
         handles, labels = axes[0].get_legend_handles_labels()
         if handles:
             axes[0].legend(handles, labels, fontsize=7, loc="lower left")
