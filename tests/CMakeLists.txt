@@ -25,7 +25,8 @@ tov_layer_tests(tov_render_tests tov_render test_render.cpp)
 tov_layer_tests(tov_study_tests tov_study
   test_tov_feasibility.cpp test_haptic_trial.cpp test_scenarios_smoke.cpp test_mujoco_errors.cpp
   test_grasp_optimizer.cpp test_records.cpp test_effort_measured.cpp test_job_pool.cpp
-  test_batch_folder.cpp test_haptic_trial_system.cpp test_experiments.cpp test_key_sweep.cpp test_study.cpp)
+  test_batch_folder.cpp test_haptic_trial_system.cpp test_experiments.cpp test_key_sweep.cpp test_study.cpp
+  test_sweep_optimum.cpp)
 
 tov_layer_tests(tov_live_tests tov_live test_live_protocol.cpp)
 # The Panda (a 7-joint arm) through IK, the slave and the execution.
@@ -73,6 +74,9 @@ set_tests_properties(Keys.DocsKeysMdIsTheProgramsOutput PROPERTIES LABELS cli)
 add_test(NAME PlotBatch.GroupStatisticsAgreeWithTheBatchSummaries
          COMMAND bash ${TOV_SOURCE_DIR}/tests/check_plot_batch.sh $<TARGET_FILE:tovsim> ${TOV_SOURCE_DIR})
 set_tests_properties(PlotBatch.GroupStatisticsAgreeWithTheBatchSummaries PROPERTIES LABELS cli)
+add_test(NAME PlotSweep.NeededOptimaGiveTheFullSweepsIdentification
+         COMMAND bash ${TOV_SOURCE_DIR}/tests/check_plot_sweep.sh $<TARGET_FILE:tovsim> ${TOV_SOURCE_DIR})
+set_tests_properties(PlotSweep.NeededOptimaGiveTheFullSweepsIdentification PROPERTIES LABELS cli)
 add_test(NAME PlotSensitivity.ReductionsAndTheReproducingPointsOfAKnownTable
          COMMAND /usr/bin/python3 ${TOV_SOURCE_DIR}/tests/check_plot_sensitivity.py ${TOV_SOURCE_DIR})
 set_tests_properties(PlotSensitivity.ReductionsAndTheReproducingPointsOfAKnownTable PROPERTIES LABELS cli)

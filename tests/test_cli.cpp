@@ -668,8 +668,10 @@ TEST(CliSearch, SweepCsvHasNoNanAndBadInputIsOneLine) {
   for (const std::string& args :
        {"sweep " + s + " --x 0.3:0.5" + o, "sweep " + s + " --y 0.5:0.3:3" + o, "sweep " + s + " --x 0.3:0.5:0" + o,
         "sweep " + s + " --yaw abc" + o, "sweep " + s + " --both-signs T2" + o, "sweep " + s + " --threads -1" + o,
-        "sweep " + s + " --no-such-flag" + o, "sweep /no/such.yaml" + o, "optimize " + s + " --grasp \"0 0 0 2 0 0 0\"",
-        "optimize " + s + " --bad", std::string("optimize /no/such.yaml")})
+        "sweep " + s + " --no-such-flag" + o, "sweep " + s + " --optimum some" + o,
+        "sweep " + s + " --optimum all --no-optimum" + o, "sweep /no/such.yaml" + o,
+        "optimize " + s + " --grasp \"0 0 0 2 0 0 0\"", "optimize " + s + " --bad",
+        std::string("optimize /no/such.yaml")})
     expectOneLineError(tovsim(args));
 }
 

@@ -466,6 +466,7 @@ TEST(Records, SweepCsvHasEveryColumnAndEmptyCellsForValuesThatDoNotExist) {
   found.intuitive.tov.H = 4;
   found.intuitive.tov.joint_velocity_integral = 2;
   found.intuitive.tov.min_singular_value = 0.02;
+  found.optimum_computed = true;
   found.optimum_found = true;
   found.optimum.feasible = true;
   found.optimum.tov.H = 1;
@@ -473,11 +474,17 @@ TEST(Records, SweepCsvHasEveryColumnAndEmptyCellsForValuesThatDoNotExist) {
   found.optimum.tov.min_singular_value = 0.1;
   found.T_og_optimum = makePose(Vec3(0.1, 0.2, 0.3), Mat3::Identity());
   found.evaluations = 42;
-  SweepRow unseeded;
+  SweepRow unseeded;  // searched for (--optimum all), nothing found
   unseeded.label = "T1";
   unseeded.intuitive.reason = "no_ik_seed";
-  const auto csv = parseCsv(sweepCsv({found, unseeded}));
-  ASSERT_EQ(csv.size(), 3u);
+  unseeded.optimum_computed = true;
+  SweepRow skipped = found;  // --optimum needed where the criterion does not read it
+  skipped.optimum_computed = false;
+  skipped.optimum_found = false;
+  skipped.optimum = {};
+  skipped.evaluations = 0;
+  const auto csv = parseCsv(sweepCsv({found, unseeded, skipped}));
+  ASSERT_EQ(csv.size(), 4u);
   expectCells(row(csv, 0), 24,
               {{"path", "\"T2-90\""},
                {"rotation_deg", "-90"},
@@ -512,12 +519,25 @@ TEST(Records, SweepCsvHasEveryColumnAndEmptyCellsForValuesThatDoNotExist) {
                {"intuitive_sigma_min", ""},
                {"optimum_found", "0"},
                {"optimum_feasible", "0"},
+               {"evaluations", "0"},
                {"optimum_H", ""},
                {"optimum_grasp", ""},
                {"reduction_H_pct", ""},
                {"reduction_jvi_pct", ""},
                {"seed_q_deg", ""},
                {"graspable_along", "0"}});
+  expectCells(row(csv, 2), 24,
+              {{"intuitive_H", "4"},
+               {"optimum_found", ""},
+               {"optimum_feasible", ""},
+               {"optimum_H", ""},
+               {"optimum_jvi", ""},
+               {"optimum_sigma_min", ""},
+               {"optimum_grasp", ""},
+               {"reduction_H_pct", ""},
+               {"reduction_jvi_pct", ""},
+               {"evaluations", ""},
+               {"graspable_along", "1"}});
 }
 
 }  // namespace
