@@ -286,7 +286,7 @@ class SweepWork {
   }
 
   /// Row `job`'s problem. The second stage builds it again rather than keep it from the first:
-  /// about 35 us, where a sweep's problems kept would hold a path model per row.
+  /// about 50 us, where a sweep's problems kept would hold a path model per row.
   PlacedProblem problem(int job) const {
     const Placement at = placement(job);
     const SweepPath& sp = spec_.paths[at.path];
