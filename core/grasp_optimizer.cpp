@@ -30,28 +30,33 @@ void evaluateWarm(const Chain& chain, const TovModel& model, const TovData& cur,
   evaluateTov(chain, model, next, T_og, q0, Seeding::kWarm);
 }
 
-}  // namespace
-
-bool seedTowardGrasp(const Chain& chain, ChainData& cd, const TovOptions& options, const Pose& T_ro, const Pose& T_from,
-                     const Pose& T_to, VecQ& q, int steps) {
-  const Vec6 x = graspDisplacement(T_from, T_to);
-  for (int k = 1; k <= steps; ++k) {
-    const double alpha = static_cast<double>(k) / steps;
-    const Pose T = k == steps ? T_to : perturbGrasp(T_from, alpha * x);
-    if (solveIk(chain, cd, options.task, options.ik, T_ro * T, q).status != IkStatus::kConverged) return false;
-  }
-  return true;
+/// `model` without the exact sigma_min, in data.trials (same sizes: copied without allocating).
+const TovModel& modelForTrials(const TovModel& model, GraspOptimizerData& data) {
+  data.trials = model;
+  data.trials.options.report_min_singular_value = false;
+  return data.trials;
 }
 
-GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const GraspAdmissibility& problem,
-                                GraspOptimizerData& data, const Pose& T_start, const VecQ& q_start,
-                                const GraspOptimizerOptions& opt) {
+/// The result's sigma_min (if `model` reports it), from its accepted evaluation's own bounds and
+/// Jacobians: the bits an evaluation with the model's options gives.
+void reportSigmaMin(const TovModel& model, TovData& accepted, GraspOptimum& result) {
+  if (!model.options.report_min_singular_value || accepted.jacobians_evaluated == 0) return;
+  findMinSingularValue(accepted);
+  result.tov = tovScore(accepted);
+}
+
+/// optimizeGraspLocal on `trials` (modelForTrials) without the result's sigma_min, in the
+/// workspaces `first` and `second`; `accepted` is left at the one holding the evaluation of the
+/// returned grasp, for reportSigmaMin.
+GraspOptimum descend(const Chain& chain, const TovModel& trials, const GraspAdmissibility& problem, TovData& first,
+                     TovData& second, const Pose& T_start, const VecQ& q_start, const GraspOptimizerOptions& opt,
+                     TovData*& accepted) {
   GraspOptimum out;
-  TovData* cur = &data.a;
-  TovData* next = &data.b;
+  TovData* cur = &first;
+  TovData* next = &second;
   Pose T = projectGrasp(problem, T_start);
   if (!checkGrasp(problem, T).admissible()) return out;
-  evaluateTov(chain, model, *cur, T, q_start);
+  evaluateTov(chain, trials, *cur, T, q_start);
   out.evaluations = 1;
   if (!cur->feasible) return out;
   VecQ q0 = cur->q[0];
@@ -74,7 +79,7 @@ GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const
       dx = graspDisplacement(T, T_try);
       const double decrease = g.dot(dx);  // first-order change of H; < 0 for a descent step
       if (!(decrease < 0.0)) continue;    // the projection cancelled the descent
-      evaluateWarm(chain, model, *cur, *next, T_try, q0);
+      evaluateWarm(chain, trials, *cur, *next, T_try, q0);
       ++out.evaluations;
       accepted = next->feasible && next->H <= cur->H + opt.armijo * decrease && next->H < cur->H;
     }
@@ -87,10 +92,34 @@ GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const
     step = std::min(2.0 * scaledNorm(dx, L), 0.5);
     if (relative < opt.relative_tolerance) break;
   }
+  accepted = cur;
   out.found = true;
   out.T_og = T;
   out.q_start = q0;
   out.tov = tovScore(*cur);
+  return out;
+}
+
+}  // namespace
+
+bool seedTowardGrasp(const Chain& chain, ChainData& cd, const TovOptions& options, const Pose& T_ro, const Pose& T_from,
+                     const Pose& T_to, VecQ& q, int steps) {
+  const Vec6 x = graspDisplacement(T_from, T_to);
+  for (int k = 1; k <= steps; ++k) {
+    const double alpha = static_cast<double>(k) / steps;
+    const Pose T = k == steps ? T_to : perturbGrasp(T_from, alpha * x);
+    if (solveIk(chain, cd, options.task, options.ik, T_ro * T, q).status != IkStatus::kConverged) return false;
+  }
+  return true;
+}
+
+GraspOptimum optimizeGraspLocal(const Chain& chain, const TovModel& model, const GraspAdmissibility& problem,
+                                GraspOptimizerData& data, const Pose& T_start, const VecQ& q_start,
+                                const GraspOptimizerOptions& opt) {
+  TovData* accepted = nullptr;
+  GraspOptimum out =
+      descend(chain, modelForTrials(model, data), problem, data.a, data.b, T_start, q_start, opt, accepted);
+  if (out.found) reportSigmaMin(model, *accepted, out);
   return out;
 }
 
@@ -115,16 +144,23 @@ GraspOptimum optimizeGrasp(const Chain& chain, const TovModel& model, const Gras
   GraspOptimum best;
   int evaluations = 0;
   const Pose T_ro = model.path.front().T_ro;
+  const TovModel& trials = modelForTrials(model, data);
+  // The descents run in work[0] and work[1]; work[2] keeps the best one's accepted evaluation,
+  // whose sigma_min alone is reported (H alone chooses the best).
+  TovData* work[3] = {&data.a, &data.b, &data.c};
   for (size_t k = 0; k < starts.size(); ++k) {
     VecQ q = q_seed;
     if (!seedTowardGrasp(chain, data.chain, model.options, T_ro, T_seed, starts[k], q)) continue;
-    GraspOptimum r = optimizeGraspLocal(chain, model, problem, data, starts[k], q, options);
+    TovData* accepted = nullptr;
+    const GraspOptimum r = descend(chain, trials, problem, *work[0], *work[1], starts[k], q, options, accepted);
     evaluations += r.evaluations;
     if (r.found && (!best.found || r.tov.H < best.tov.H)) {
       best = r;
       best.start = static_cast<int>(k);
+      std::swap(*std::find(work, work + 2, accepted), work[2]);
     }
   }
+  if (best.found) reportSigmaMin(model, *work[2], best);
   best.evaluations = evaluations;
   return best;
 }
