@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/LU>
+
 #include "core/joint_path_sensitivity.hpp"
 #include "core/small_lu.hpp"
 
@@ -138,9 +140,8 @@ bool jointVelocity(const Chain& chain, JointResolution resolution, const JointPa
     return redundantJointVelocity(chain, cd, options.null_space_gain, q, u, dq);
   const TaskSpace& task = options.task;
   if (task.isSpatial()) {
-    SmallLu<6> lu(6);
-    if (!lu.compute(cd.J, 0.0)) return false;
-    dq = lu.solve(u);
+    const Mat6 J = cd.J;
+    dq = J.partialPivLu().solve(u);
     return true;
   }
   // A task of fewer components (planar arms): the selected rows of J and u.

@@ -216,8 +216,7 @@ Vec6 tcpTwist(const PathSample& sample, const Eigen::MatrixBase<Rotation>& R_go,
 /// dq/ds for the TCP twist u per unit s (TCP frame) at the configuration of cd (forwardKinematics
 /// and computeTcpBodyJacobian at q done) with `resolution`: J^-1 S u, or redundantJointVelocity with
 /// options.null_space_gain. The square resolution is linear in u: a twist per second gives dq/dt.
-/// False (dq untouched) if J is exactly singular (a zero pivot) or the redundant J J^T is not
-/// positive definite. Allocates nothing.
+/// False (dq untouched) if the redundant J J^T is not positive definite. Allocates nothing.
 bool jointVelocity(const Chain& chain, JointResolution resolution, const JointPathOptions& options, const ChainData& cd,
                    const VecQ& q, const Vec6& u, VecQ& dq);
 
