@@ -155,6 +155,7 @@ void BM_EffortOnly(benchmark::State& state) {
     benchmark::DoNotOptimize(data.E);
   }
   state.counters["steps"] = m.options.steps;
+  state.counters["ik_iterations"] = data.ik_iterations;
 }
 BENCHMARK(BM_EffortOnly)->Unit(benchmark::kMicrosecond);
 
