@@ -1,5 +1,6 @@
 #include "core/joint_path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -43,7 +44,12 @@ bool RedundantProjector::kinematics(const ChainData& cd) {
 
 bool RedundantProjector::project(const Chain& chain, ChainData& cd, const IkOptions& ik, const Pose& target,
                                  const VecQ& qt, VecQ& q, int& iterations) {
-  q = qt;
+  return project(chain, cd, ik, target, qt, qt, q, iterations);
+}
+
+bool RedundantProjector::project(const Chain& chain, ChainData& cd, const IkOptions& ik, const Pose& target,
+                                 const VecQ& qt, const VecQ& start, VecQ& q, int& iterations) {
+  q = start;
   singular = false;
   for (int iter = 0;; ++iter) {
     forwardKinematics(chain, cd, q);
@@ -182,6 +188,8 @@ JointPathData::JointPathData(const Chain& chain_, const JointPathModel& model)
       chain(chain_),
       projector(chain_.dof()),
       ik_start(VecQ::Zero(chain_.dof())),
+      corrections{VecQ::Zero(chain_.dof()), VecQ::Zero(chain_.dof()), VecQ::Zero(chain_.dof())},
+      newton_start(VecQ::Zero(chain_.dof())),
       q_prev(model.s.size(), VecQ::Zero(chain_.dof())) {}
 
 void beginJointPath(const JointPathModel& model, JointPathData& data, const VecQ& q_seed, Seeding seeding) {
@@ -240,12 +248,38 @@ bool retrackInterval(const Chain& chain, const JointPathModel& model, JointPathD
   return true;
 }
 
+/// The redundant resolution's projection of the predictor data.ik_start at sample i into data.q[i].
+/// The correction q_i - ik_start is O(ds^2) and smooth along the path, so its extrapolation through
+/// the last samples' (quadratic through three; not sample 0's, the distance from the seed) starts
+/// Newton nearer the solution than ik_start: one iteration instead of two. The solution is the same
+/// closest point (locally unique) within the tolerance; should Newton fail from there, it is
+/// retried from ik_start, so that a failure is the plain projection's.
+bool projectSample(const Chain& chain, const JointPathModel& model, JointPathData& data, int i) {
+  const IkOptions& ik = model.continuation.ik;
+  RedundantProjector& proj = data.projector;
+  std::array<VecQ, 3>& c = data.corrections;
+  VecQ& start = data.newton_start;
+  start = data.ik_start;
+  const int known = std::min(i - 1, 3);
+  if (known == 3)
+    start += 3.0 * c[0] - 3.0 * c[1] + c[2];
+  else if (known == 2)
+    start += 2.0 * c[0] - c[1];
+  else if (known == 1)
+    start += c[0];
+  bool ok = proj.project(chain, data.chain, ik, data.T_rg[i], data.ik_start, start, data.q[i], data.ik_iterations);
+  if (!ok && known > 0)
+    ok = proj.project(chain, data.chain, ik, data.T_rg[i], data.ik_start, data.q[i], data.ik_iterations);
+  c[2] = c[1];
+  c[1] = c[0];
+  c[0] = data.q[i] - data.ik_start;
+  return ok;
+}
+
 /// The IK at sample i from data.ik_start into data.q[i], with the model's resolution.
 bool solveSample(const Chain& chain, const JointPathModel& model, JointPathData& data, int i) {
   const JointPathOptions& opt = model.continuation;
-  if (data.resolution == JointResolution::kRedundant)
-    return data.projector.project(chain, data.chain, opt.ik, data.T_rg[i], data.ik_start, data.q[i],
-                                  data.ik_iterations);
+  if (data.resolution == JointResolution::kRedundant) return projectSample(chain, model, data, i);
   data.q[i] = data.ik_start;
   const IkResult ik = solveIk(chain, data.chain, opt.task, opt.ik, data.T_rg[i], data.q[i]);
   data.ik_iterations += ik.iterations;

@@ -21,6 +21,7 @@
 // EffortData). Nothing here allocates after construction.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -119,6 +120,12 @@ struct RedundantProjector {
   bool project(const Chain& chain, ChainData& cd, const IkOptions& ik, const Pose& target, const VecQ& qt, VecQ& q,
                int& iterations);
 
+  /// The same projection of qt with Newton started at `start` instead (a guess nearer the
+  /// solution: fewer iterations to the same point within ik.tolerance). Neither qt nor start may
+  /// alias q.
+  bool project(const Chain& chain, ChainData& cd, const IkOptions& ik, const Pose& target, const VecQ& qt,
+               const VecQ& start, VecQ& q, int& iterations);
+
   int n;
   Eigen::LLT<Mat6> llt;
   MatQ6 Jp;
@@ -158,8 +165,14 @@ struct JointPathData {
   // ---- workspace ----
   ChainData chain;               ///< FK and J at the last tracked sample's q
   RedundantProjector projector;  ///< redundant: the resolution's kinematics at that q
-  VecQ ik_start;                 ///< the IK start of the last tracked sample (the predictor)
-  std::vector<VecQ> q_prev;      ///< the previous path, for Seeding::kWarm
+  /// The IK start of the last tracked sample (the predictor); for the redundant resolution the
+  /// point it projects, whose Newton iterations start at newton_start.
+  VecQ ik_start;
+  /// Redundant: the projection's corrections q_i - ik_start of the last three tracked samples
+  /// (newest first), and the Newton start they give the next projection.
+  std::array<VecQ, 3> corrections;
+  VecQ newton_start;
+  std::vector<VecQ> q_prev;  ///< the previous path, for Seeding::kWarm
   int prev_evaluated = 0;
   bool prev_feasible = false;
   bool warm = false;  ///< this path starts from q_prev
@@ -175,7 +188,9 @@ void beginJointPath(const JointPathModel& model, JointPathData& data, const VecQ
 /// the warm start; the seed at i = 0), the IK at T_rg(s_i), then the checks. A step of more than
 /// max_joint_step is either fast continuous motion (near a singularity) or a jump to another IK
 /// branch: the square resolution re-tracks the interval in 32 steps along the pose geodesic to tell
-/// which; the redundant resolution's path is its discretisation, so the step is a jump. On success
+/// which; the redundant resolution's path is its discretisation, so the step is a jump. The
+/// redundant projection's Newton iterations start at the predictor plus the extrapolation of the
+/// last samples' corrections (the same closest point, in fewer iterations). On success
 /// q[i], T_rg[i] and u[i] are set and chain (and, redundant, projector) hold the kinematics at q[i];
 /// otherwise the failure is recorded (q[i] is where the IK ended). The caller then sets dq_ds[i]
 /// (jointVelocity, or the TOV's closed forms). Allocates nothing.

@@ -1,5 +1,6 @@
 // TOV for the redundant Panda (docs/redundant_tov.md): the resolved joint path reaches every
 // sample's pose, and the exact gradient of the discretised H matches central differences.
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -137,6 +138,138 @@ TEST_P(RedundantTov, HOverTheGraspConfigurationsSelfMotion) {
       "(sigma %.2f); from the seed H %.4f\n",
       GetParam().name, family.front().sigma, family.back().sigma, family.size(), feasible, H_min, sigma_at_min, H_max,
       sigma_at_max, data.H);
+}
+
+/// The evaluation starts each sample's Newton iterations nearer the solution than the predictor
+/// qt_i (core/joint_path.cpp); the joint path is still defined by the closest-point projection of
+/// qt_i. Per sample, qt_i rebuilt from the evaluation's q_{i-1} and dq/ds_{i-1} is projected by a
+/// plain RedundantProjector::project started at qt_i: the same q_i, and the same H from those
+/// points, to 1e-10. H and the gradient also equal the values recorded before the change (Newton
+/// from qt_i everywhere) to 1e-10 relative.
+class RedundantProjection : public test::MujocoTest {
+ protected:
+  struct Recorded {
+    double H;
+    Vec6 grad;
+  };
+  void SetUp() override {
+    test::MujocoTest::SetUp();
+    model_ = loadModel(test::sourcePath("models/panda.xml"));
+    chain_ = chainFromMjcf(model_.get(), "tcp", "flange");
+    seed_ = VecQ(7);
+    seed_ << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  }
+
+  /// Checks the evaluation at T_og against the plain projection of every sample's predictor and
+  /// against `recorded`; returns the largest joint difference (rad).
+  double checkAgainstPlainProjection(const TovModel& tov_model, const Pose& T_og, const Recorded& recorded) {
+    TovData data(chain_, tov_model);
+    evaluateTov(chain_, tov_model, data, T_og, seed_);
+    EXPECT_TRUE(data.feasible) << infeasibilityName(data.reason) << " at sample " << data.failed_sample;
+    if (!data.feasible) return 0.0;
+    RedundantProjector plain(chain_.dof());
+    ChainData cd(chain_);
+    VecQ qt = seed_, q(7);
+    double worst = 0.0, H = 0.0;
+    int iterations = 0;
+    for (size_t i = 0; i < tov_model.s.size(); ++i) {
+      if (i > 0) qt = data.q[i - 1] + (tov_model.s[i] - tov_model.s[i - 1]) * data.dq_ds[i - 1];
+      EXPECT_TRUE(plain.project(chain_, cd, tov_model.options.ik, data.T_rg[i], qt, q, iterations)) << "sample " << i;
+      worst = std::max(worst, (q - data.q[i]).cwiseAbs().maxCoeff());
+      const Vec6 u_bar = data.u[i].normalized();
+      H += tov_model.weight[i] * (plain.Jp * u_bar).squaredNorm();
+    }
+    EXPECT_EQ(qt, data.ik_start) << "the rebuilt predictor is the evaluation's";
+    EXPECT_LT(worst, 1e-10);
+    EXPECT_NEAR(H, data.H, 1e-10 * data.H);
+    EXPECT_NEAR(data.H, recorded.H, 1e-10 * recorded.H);
+    EXPECT_LT((data.grad - recorded.grad).norm(), 1e-10 * recorded.grad.norm())
+        << "gradient " << data.grad.transpose() << "\nrecorded " << recorded.grad.transpose();
+    std::printf("  H %.17g grad %.17g %.17g %.17g %.17g %.17g %.17g\n", data.H, data.grad[0], data.grad[1],
+                data.grad[2], data.grad[3], data.grad[4], data.grad[5]);
+    std::printf(
+        "  largest joint difference %.3g rad, H %.3g and gradient %.3g relative to the recorded; %d Newton "
+        "iterations (%d by the plain projections)\n",
+        worst, std::abs(data.H - recorded.H) / recorded.H, (data.grad - recorded.grad).norm() / recorded.grad.norm(),
+        data.ik_iterations, iterations);
+    return worst;
+  }
+
+  MjModelPtr model_;
+  Chain chain_;
+  VecQ seed_;
+};
+
+TEST_F(RedundantProjection, TheJointPathIsTheClosestPointProjectionOfEveryPredictor) {
+  struct PathCase {
+    const char* name;
+    Vec3 translation;
+    Vec3 axis;
+    double angle_deg;
+    double kappa;
+    std::vector<Recorded> recorded;  // the intuitive grasp, then the random ones below
+  };
+  const std::vector<PathCase> paths = {
+      {"T1_min_norm",
+       Vec3(0.0, 0.35, 0.15),
+       Vec3::UnitZ(),
+       0.0,
+       0.0,
+       {{8.1780106128103629, (Vec6() << -20.134749589750218, 1.5906676510648921, -5.7602104748899068,
+                              -1.6041056038790285, -9.5522623064468846, -0.0080726005150515961)
+                                 .finished()},
+        {9.5639515703084452, (Vec6() << -22.760000630296084, -1.0389628026523283, -12.984131193423034,
+                              -0.31378368568184939, -12.147401632700451, 0.65082534285889782)
+                                 .finished()},
+        {7.0500380267994815, (Vec6() << -18.868780086863897, 1.2557337346921564, -0.24268473405447721,
+                              -2.3704028613256045, -5.5342549791429185, 0.24510722485974276)
+                                 .finished()},
+        {8.750805783206971, (Vec6() << -25.548310745940242, 1.1319124768065567, -10.967333546795352,
+                             -1.8888377081832617, -13.667291324465438, -1.9147512363866406)
+                                .finished()},
+        {10.596456462189213, (Vec6() << -34.717390745352368, 4.6822117010362616, -19.860637168205102,
+                              -5.1385126459154851, -20.944760978710246, -5.9423177909776985)
+                                 .finished()}}},
+      {"T2_null_space",
+       Vec3(0.0, 0.25, 0.15),
+       Vec3::UnitY(),
+       90.0,
+       5.0,
+       {{3.564495929499349, (Vec6() << -13.070975905253569, 6.2861215555429837, 33.358788470157968, -1.8805198936923355,
+                             0.051861200830607308, 0.00044731091607156542)
+                                .finished()},
+        {5.0411549369133493, (Vec6() << -41.606870540684326, 23.219400123681009, 201.68747723489813,
+                              -10.204642209834649, 12.899115309355976, -1.7063497724130055)
+                                 .finished()},
+        {3.1114428137845356, (Vec6() << -10.972377829496626, 6.4407666716572862, 25.989447342360002,
+                              -1.1085630527773394, -0.88986003284359838, 0.23964296655079953)
+                                 .finished()},
+        {3.5585787063593357, (Vec6() << -12.764056517293657, 3.4053031202239348, 24.609718414474084,
+                              -2.7525386428635144, -0.52935754188505668, -0.24114855070261532)
+                                 .finished()},
+        {3.3238737177288482, (Vec6() << -11.82374279175473, 2.5609986783219569, 7.380226357798529, -2.4211604833763301,
+                              -2.8042687991186406, -1.0807950263530441)
+                                 .finished()}}},
+  };
+  const Vec6 spread = (Vec6() << 0.03, 0.01, 0.02, 0.3, 0.3, 0.6).finished();
+  for (const PathCase& c : paths) {
+    const ScrewPath path(makePose(Vec3(0.45, -0.15, 0.15), Mat3::Identity()), c.translation, c.axis,
+                         c.angle_deg * M_PI / 180.0);
+    TovOptions options;
+    options.samples = 100;
+    options.null_space_gain = c.kappa;
+    const TovModel tov_model = makeTovModel(path, options);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const Pose top_down = makePose(Vec3::Zero(), Mat3(Eigen::AngleAxisd(M_PI, Vec3::UnitX())));
+    for (size_t k = 0; k < c.recorded.size(); ++k) {
+      Vec6 x = Vec6::Zero();
+      if (k > 0)
+        for (int j = 0; j < 6; ++j) x[j] = spread[j] * u(rng);
+      std::printf("[ %s ] grasp %zu\n", c.name, k);
+      checkAgainstPlainProjection(tov_model, perturbGrasp(top_down, x), c.recorded[k]);
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
