@@ -24,21 +24,57 @@ std::optional<JointResolution> jointResolution(const Chain& chain, const TaskSpa
 
 // ---- the redundant resolution ----
 
-RedundantProjector::RedundantProjector(int dof)
-    : n(dof), Jp(MatQ6::Zero(dof, 6)), N(MatQQ::Zero(dof, dof)), null(VecQ::Zero(dof)) {}
+namespace {
 
-bool RedundantProjector::kinematics(const ChainData& cd) {
-  const Mat6Q& J = cd.J;
+/// The redundant resolution's fixed sizes: 7 joints for the 6-D task (jointResolution).
+constexpr int kRedundantDof = 7;
+using Mat67 = Eigen::Matrix<double, 6, kRedundantDof>;
+using Vec7 = Eigen::Matrix<double, kRedundantDof, 1>;
+
+}  // namespace
+
+RedundantProjector::RedundantProjector(int dof)
+    : n(dof), Jp(MatQ6::Zero(dof, 6)), N(MatQQ::Zero(dof, dof)), null(VecQ::Zero(dof)), Yt_(Mat76::Zero()) {}
+
+bool RedundantProjector::factor(const ChainData& cd) {
+  if (cd.J.cols() != kRedundantDof) return false;
+  const Mat67 J = cd.J;
   llt.compute(J * J.transpose());
   if (llt.info() != Eigen::Success) return false;
-  Jp = J.transpose() * llt.solve(Mat6::Identity());
-  N = MatQQ::Identity(n, n) - Jp * J;
-  // N = n n^T (rank one): n from N's largest diagonal entry's column.
+  // Y = L^-1 J by forward substitution, one row of Y (a column of Y^T, contiguous) at a time.
+  const Mat6& L = llt.matrixLLT();  // L in the lower triangle
+  Yt_ = J.transpose();
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < r; ++k) Yt_.col(r) -= L(r, k) * Yt_.col(k);
+    Yt_.col(r) /= L(r, r);
+  }
+  // N = I - Y^T Y = n n^T (rank one): n from N's largest diagonal entry's column.
+  const Vec7 diag = Vec7::Ones() - Yt_.rowwise().squaredNorm();
   int j = 0;
-  for (int r = 1; r < n; ++r)
-    if (N(r, r) > N(j, j)) j = r;
-  if (!(N(j, j) > 0.0)) return false;
-  null = N.col(j) / std::sqrt(N(j, j));
+  for (int r = 1; r < kRedundantDof; ++r)
+    if (diag[r] > diag[j]) j = r;
+  if (!(diag[j] > 0.0)) return false;
+  Vec7 column = -(Yt_ * Yt_.row(j).transpose());
+  column[j] += 1.0;
+  null = column / std::sqrt(diag[j]);
+  return true;
+}
+
+void RedundantProjector::pseudoInverse() {
+  // J^+ = J^T (L L^T)^-1 = Y^T L^-1: J^+ L = Y^T, solved from the last column back.
+  const Mat6& L = llt.matrixLLT();
+  Mat76 P = Yt_;
+  for (int c = 5; c >= 0; --c) {
+    for (int k = c + 1; k < 6; ++k) P.col(c) -= L(k, c) * P.col(k);
+    P.col(c) /= L(c, c);
+  }
+  Jp = P;
+  N = null * null.transpose();
+}
+
+bool RedundantProjector::kinematics(const ChainData& cd) {
+  if (!factor(cd)) return false;
+  pseudoInverse();
   return true;
 }
 
@@ -54,34 +90,38 @@ bool RedundantProjector::project(const Chain& chain, ChainData& cd, const IkOpti
   for (int iter = 0;; ++iter) {
     forwardKinematics(chain, cd, q);
     computeTcpBodyJacobian(chain, cd);
-    if (!kinematics(cd)) {
+    // J^+ and N only at the solution: a step needs the factor and n alone.
+    if (!factor(cd)) {
       singular = true;
       iterations += iter;
       return false;
     }
     const Vec6 e = bodyPoseError(cd.T_w_tcp, target);
-    const VecQ r = q - qt;
+    const Vec7 r = q - qt;
     const double c = null.dot(r);
     error = e.norm();
-    if (e.norm() <= ik.tolerance && std::abs(c) <= ik.tolerance) {
+    if (error <= ik.tolerance && std::abs(c) <= ik.tolerance) {
+      pseudoInverse();
       iterations += iter;
       return true;
     }
-    if (iter == ik.max_iterations || !std::isfinite(e.norm())) {
+    if (iter == ik.max_iterations || !std::isfinite(error)) {
       iterations += iter;
       return false;
     }
-    const Vec6 lambda = llt.solve(cd.J * r);
+    // A dq = (e, -c) with A = [J; a^T]: dq = J^+ e + n (-c - a^T J^+ e) / (a^T n).
+    // lambda = (J J^T)^-1 J r = L^-T Y r, and J^+ e = Y^T L^-1 e.
+    const Vec6 lambda = llt.matrixU().solve(Yt_.transpose() * r);
     computeJacobianContraction(chain, cd, null);
-    const VecQ a = null - cd.M.transpose() * lambda;
+    const Vec7 a = null - cd.M.transpose() * lambda;
     const double an = a.dot(null);
     if (!(std::abs(an) > 1e-9)) {
       singular = true;
       iterations += iter;
       return false;
     }
-    const VecQ Jpe = Jp * e;
-    VecQ dq = Jpe + null * ((-c - a.dot(Jpe)) / an);
+    const Vec7 Jpe = Yt_ * llt.matrixL().solve(e);
+    Vec7 dq = Jpe + null * ((-c - a.dot(Jpe)) / an);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > ik.max_step) dq *= ik.max_step / largest;
     q += dq;

@@ -106,11 +106,13 @@ struct JointPathModel {
 
 /// The redundant resolution's kinematics at a configuration: J J^T's Cholesky, J^+, N = n n^T and
 /// the unit kernel vector n of J (its sign immaterial), and the closest-point projection onto a
-/// pose (docs/redundant_tov.md 1.2), which leaves them at its solution. Fixed-size members.
+/// pose (docs/redundant_tov.md 1.2), which leaves them at its solution. Fixed-size members; only
+/// for a 7-joint chain (the one redundant resolution, jointResolution).
 struct RedundantProjector {
   explicit RedundantProjector(int dof);
 
-  /// From cd.J (6 x dof). False if J J^T is not positive definite or J has no kernel.
+  /// From cd.J (6 x dof): all the members. False if J J^T is not positive definite or J has no
+  /// kernel (also for a chain of other than 7 joints).
   bool kinematics(const ChainData& cd);
 
   /// The closest point q to qt on the pose's self-motion manifold {q : FK(q) = target}: Newton on
@@ -134,6 +136,17 @@ struct RedundantProjector {
   /// Of the last project(): the pose error norm, and whether it failed on a singular system.
   double error = 0.0;
   bool singular = false;
+
+ private:
+  /// J^T as Y^T = (L^-1 J)^T (7 x 6), with J J^T = L L^T: J^+ = Y^T L^-1 and N = I - Y^T Y.
+  using Mat76 = Eigen::Matrix<double, 7, 6>;
+
+  /// What a Newton step needs, from cd.J: llt, Y^T and null, not J^+ and N. False as kinematics.
+  bool factor(const ChainData& cd);
+  /// J^+ and N from factor()'s results.
+  void pseudoInverse();
+
+  Mat76 Yt_;
 };
 
 /// Workspace and results of following one path, sized for one chain and model.
