@@ -9,10 +9,16 @@ namespace tov {
 
 namespace {
 
+// The redundant resolution's fixed sizes (7 joints, jointResolution): faster than the dynamic-size
+// products, which Eigen runs through its general matrix kernels from 7 x 7 x 6 up.
+using Mat67 = Eigen::Matrix<double, 6, 7>;
+using Mat76 = Eigen::Matrix<double, 7, 6>;
+using Vec7 = Eigen::Matrix<double, 7, 1>;
+
 /// The redundant evaluation, docs/redundant_tov.md sections 1-3, in stages per sample: the joint
 /// path's predictor, projection onto the pose and checks (core/joint_path.hpp), the cost and
 /// dq/ds = F (the next predictor), then the sensitivity Q_i = dq_i/dx and what the next
-/// sensitivity predictor needs (F_q, F_x). All workspaces are fixed-size members.
+/// sensitivity predictor needs (F_q Q_i + F_x). All workspaces are fixed-size members.
 class RedundantTovEvaluation {
  public:
   RedundantTovEvaluation(const Chain& chain, const TovModel& model, TovData& data, const Pose& T_og)
@@ -27,14 +33,14 @@ class RedundantTovEvaluation {
         limit_penalty_(model.options.joint_limit_margin > 0.0),
         g_limit_(VecQ::Zero(n_)),
         k_(VecQ::Zero(n_)),
-        hess_phi_(VecQ::Zero(n_)),
-        Q_(MatQ6::Zero(n_, 6)),
-        Qt_(MatQ6::Zero(n_, 6)),
-        Fx_(MatQ6::Zero(n_, 6)),
-        Fq_(MatQQ::Zero(n_, n_)),
-        J_(Mat6Q::Zero(6, n_)),
+        hess_phi_(Vec7::Zero()),
+        Q_(Mat76::Zero()),
+        Qt_(Mat76::Zero()),
+        dQ_ds_(Mat76::Zero()),
+        J_(Mat67::Zero()),
+        Jp_(Mat76::Zero()),
         proj_(data.projector),
-        w_bar_(VecQ::Zero(n_)) {
+        w_bar_(Vec7::Zero()) {
     for (int j = 0; j < n_; ++j) hess_phi_[j] = jointCenteringCurvature(chain.joints[j]);
   }
 
@@ -47,11 +53,12 @@ class RedundantTovEvaluation {
         Qt_.setZero();  // the seed does not depend on the grasp
       } else if (gradient_) {
         const double ds = model_.s[i] - model_.s[i - 1];
-        Qt_ = Q_ + ds * (Fq_ * Q_ + Fx_);
+        Qt_ = Q_ + ds * dQ_ds_;
       }
       data_.sigma[i] = -1.0;
       if (!trackJointPathSample(chain_, model_, data_, T_og_, i)) break;
       J_ = data_.chain.J;  // the projection left FK, J, J^+, N and n at q_i
+      Jp_ = proj_.Jp;
       if (!clearOfSingularity(i)) break;
       taskDirection(i);
       cost(i);
@@ -100,15 +107,15 @@ class RedundantTovEvaluation {
     const double h = u_bar_.dot(mu_bar_);
     data_.h[i] = h;
     data_.radius[i] = 1.0 / std::sqrt(h);
-    jointCenteringTerm(chain_, kappa_, data_.q[i], k_);  // -kappa grad(phi); hess_phi_ its derivative
-    nu_ = proj_.llt.solve(J_ * k_);
-    data_.dq_ds[i] = u_norm_ * w_bar_ + proj_.N * k_;
+    jointCenteringTerm(chain_, kappa_, data_.q[i], k_);                   // -kappa grad(phi); hess_phi_ its derivative
+    nu_ = Jp_.transpose() * k_;                                           // (J J^T)^-1 J k
+    data_.dq_ds[i] = u_norm_ * w_bar_ + proj_.null * proj_.null.dot(k_);  // N = n n^T
     data_.joint_speed[i] = data_.dq_ds[i].norm();
     data_.min_norm_joint_speed[i] = u_norm_ * std::sqrt(h);
   }
 
-  /// Section 3: Q_i from the projection (3.2), dh/dx (3.4), d psi/dx, and F_q, F_x for the next
-  /// predictor (3.3).
+  /// Section 3: Q_i from the projection (3.2), dh/dx (3.4), d psi/dx, and dQ/ds = F_q Q_i + F_x for
+  /// the next predictor (3.3).
   void gradient(int i) {
     // The grasp's frames (spatial task: R_og is the grasp's) and the TCP point's velocity.
     const PathSample& path = model_.path[i];
@@ -122,30 +129,31 @@ class RedundantTovEvaluation {
     du_dx_.topRightCorner<3, 3>() = R_go * skew(v_go);
     du_dx_.bottomRightCorner<3, 3>() = Rw;
     // J^+ G with G = blockdiag(R_go, R_go).
-    Mat6 G = Mat6::Zero();
-    G.topLeftCorner<3, 3>() = R_go;
-    G.bottomRightCorner<3, 3>() = R_go;
-    const MatQ6 JpG = proj_.Jp * G;
-    // The projection: A Q = [G; n^T Qt], A = [J; a^T], a = n - M(n)^T lambda.
-    const VecQ r = data_.q[i] - data_.ik_start;
-    const Vec6 lambda = proj_.llt.solve(J_ * r);
+    Mat76 JpG;
+    JpG.leftCols<3>() = Jp_.leftCols<3>() * R_go;
+    JpG.rightCols<3>() = Jp_.rightCols<3>() * R_go;
+    // The projection: A Q = [G; n^T Qt], A = [J; a^T], a = n - M(n)^T lambda, lambda = J^+^T r.
+    const Vec7 n = proj_.null;
+    const Vec7 r = data_.q[i] - data_.ik_start;
+    const Vec6 lambda = Jp_.transpose() * r;
     computeJacobianContraction(chain_, data_.chain, proj_.null);
-    const VecQ a = proj_.null - data_.chain.M.transpose() * lambda;
-    const double an = a.dot(proj_.null);
-    const Eigen::Matrix<double, 1, 6> row = (proj_.null.transpose() * Qt_ - a.transpose() * JpG) / an;
-    Q_ = JpG + proj_.null * row;
+    const Vec7 a = n - data_.chain.M.transpose() * lambda;
+    const double an = a.dot(n);
+    const Eigen::Matrix<double, 1, 6> row = (n.transpose() * Qt_ - a.transpose() * JpG) / an;
+    Q_ = JpG + n * row;
     // dh/dx = 2 [ du/dx^T P mu_bar / |u| - Q^T M(w_bar)^T mu_bar ].
     computeJacobianContraction(chain_, data_.chain, w_bar_);
     const Vec6 P_mu = mu_bar_ - u_bar_ * u_bar_.dot(mu_bar_);
-    const VecQ Mt_mu = data_.chain.M.transpose() * mu_bar_;
+    const Vec7 Mt_mu = data_.chain.M.transpose() * mu_bar_;
     data_.dh[i] = 2.0 * (du_dx_.transpose() * P_mu / u_norm_ - Q_.transpose() * Mt_mu);
     data_.dpsi[i] = (limit_penalty_ && data_.psi[i] > 0.0) ? Vec6(Q_.transpose() * g_limit_) : Vec6::Zero();
-    // F_q = N L(mu - nu) - J^+ M(qdot) - kappa N hess(phi);  F_x = J^+ du/dx.
+    // F_q = N L(mu - nu) - J^+ M(qdot) - kappa N hess(phi) = n b^T - J^+ M(qdot) with N = n n^T,
+    // b = L^T n - kappa hess(phi) n; F_x = J^+ du/dx. So F_q Q + F_x = n (b^T Q) + J^+ (du/dx - M Q).
     computeJacobianTransposeContraction(chain_, data_.chain, u_norm_ * mu_bar_ - nu_);
+    const Vec7 b = data_.chain.L.transpose() * n - kappa_ * hess_phi_.cwiseProduct(n);
     computeJacobianContraction(chain_, data_.chain, data_.dq_ds[i]);
-    Fq_ = proj_.N * data_.chain.L - proj_.Jp * data_.chain.M;
-    for (int j = 0; j < n_; ++j) Fq_.col(j) -= kappa_ * hess_phi_[j] * proj_.N.col(j);
-    Fx_ = proj_.Jp * du_dx_;
+    const Mat6 MQ = Mat67(data_.chain.M) * Q_;
+    dQ_ds_ = n * (b.transpose() * Q_) + Jp_ * (du_dx_ - MQ);
   }
 
   void integrate() {
@@ -165,15 +173,17 @@ class RedundantTovEvaluation {
   const double kappa_;
   const bool gradient_;
   const bool limit_penalty_;
-  // Carried from sample to sample: Q_{i-1}, F_q, F_x (q_{i-1} and F(q_{i-1}) are the joint path's).
-  VecQ g_limit_, k_, hess_phi_;
-  MatQ6 Q_, Qt_, Fx_;
-  MatQQ Fq_;
-  Mat6Q J_;
+  // Carried from sample to sample: Q_{i-1} and dQ/ds there (q_{i-1} and F(q_{i-1}) are the joint
+  // path's).
+  VecQ g_limit_, k_;
+  Vec7 hess_phi_;
+  Mat76 Q_, Qt_, dQ_ds_;
+  Mat67 J_;
+  Mat76 Jp_;
   RedundantProjector& proj_;  // the joint path's, at q_i
   Mat6 du_dx_;
   Vec6 u_, u_bar_, mu_bar_, nu_;
-  VecQ w_bar_;
+  Vec7 w_bar_;
   double u_norm_ = 0.0;
 };
 
