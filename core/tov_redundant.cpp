@@ -102,8 +102,9 @@ class RedundantTovEvaluation {
 
   /// h = u_bar^T (J J^T)^-1 u_bar, the metrics, and the resolved joint velocity F (dq/ds).
   void cost(int i) {
-    mu_bar_ = proj_.llt.solve(u_bar_);
-    w_bar_ = J_.transpose() * mu_bar_;
+    // (J J^T)^-1 = J^+^T J^+: two products instead of the Cholesky's two substitutions.
+    w_bar_ = Jp_ * u_bar_;
+    mu_bar_ = Jp_.transpose() * w_bar_;
     const double h = u_bar_.dot(mu_bar_);
     data_.h[i] = h;
     data_.radius[i] = 1.0 / std::sqrt(h);
