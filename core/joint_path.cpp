@@ -291,11 +291,13 @@ bool retrackInterval(const Chain& chain, const JointPathModel& model, JointPathD
 /// The redundant resolution's projection of the predictor data.ik_start at sample i into data.q[i].
 /// The correction q_i - ik_start is O(ds^2) and smooth along the path, so its extrapolation through
 /// the last samples' (quadratic through three; not sample 0's, the distance from the seed) starts
-/// Newton nearer the solution than ik_start: one iteration instead of two. The solution is the same
-/// closest point (locally unique) within the tolerance; should Newton fail from there, it is
-/// retried from ik_start, so that a failure is the plain projection's.
+/// Newton nearer the solution than ik_start: one iteration instead of two. That Newton run is kept
+/// only if it converges within kExtrapolatedIterations, i.e. from within the quadratic range of its
+/// solution, which is then the closest point (locally unique); near a singularity the extrapolation
+/// can land far off and Newton reach another stationary point. Otherwise, and at samples 0 and 1,
+/// the projection runs from ik_start.
 bool projectSample(const Chain& chain, const JointPathModel& model, JointPathData& data, int i) {
-  const IkOptions& ik = model.continuation.ik;
+  constexpr int kExtrapolatedIterations = 2;
   RedundantProjector& proj = data.projector;
   std::array<VecQ, 3>& c = data.corrections;
   VecQ& start = data.newton_start;
@@ -307,9 +309,13 @@ bool projectSample(const Chain& chain, const JointPathModel& model, JointPathDat
     start += 2.0 * c[0] - c[1];
   else if (known == 1)
     start += c[0];
-  bool ok = proj.project(chain, data.chain, ik, data.T_rg[i], data.ik_start, start, data.q[i], data.ik_iterations);
-  if (!ok && known > 0)
-    ok = proj.project(chain, data.chain, ik, data.T_rg[i], data.ik_start, data.q[i], data.ik_iterations);
+  IkOptions extrapolated = model.continuation.ik;
+  extrapolated.max_iterations = kExtrapolatedIterations;
+  bool ok = known > 0 && proj.project(chain, data.chain, extrapolated, data.T_rg[i], data.ik_start, start, data.q[i],
+                                      data.ik_iterations);
+  if (!ok)
+    ok = proj.project(chain, data.chain, model.continuation.ik, data.T_rg[i], data.ik_start, data.q[i],
+                      data.ik_iterations);
   c[2] = c[1];
   c[1] = c[0];
   c[0] = data.q[i] - data.ik_start;

@@ -203,7 +203,8 @@ void beginJointPath(const JointPathModel& model, JointPathData& data, const VecQ
 /// branch: the square resolution re-tracks the interval in 32 steps along the pose geodesic to tell
 /// which; the redundant resolution's path is its discretisation, so the step is a jump. The
 /// redundant projection's Newton iterations start at the predictor plus the extrapolation of the
-/// last samples' corrections (the same closest point, in fewer iterations). On success
+/// last samples' corrections, kept if they converge from there within two iterations (the same
+/// closest point, in fewer iterations), and at the predictor otherwise. On success
 /// q[i], T_rg[i] and u[i] are set and chain (and, redundant, projector) hold the kinematics at q[i];
 /// otherwise the failure is recorded (q[i] is where the IK ended). The caller then sets dq_ds[i]
 /// (jointVelocity, or the TOV's closed forms). Allocates nothing.

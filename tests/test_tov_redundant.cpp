@@ -140,18 +140,12 @@ TEST_P(RedundantTov, HOverTheGraspConfigurationsSelfMotion) {
       sigma_at_max, data.H);
 }
 
-/// The evaluation starts each sample's Newton iterations nearer the solution than the predictor
-/// qt_i (core/joint_path.cpp); the joint path is still defined by the closest-point projection of
-/// qt_i. Per sample, qt_i rebuilt from the evaluation's q_{i-1} and dq/ds_{i-1} is projected by a
-/// plain RedundantProjector::project started at qt_i: the same q_i, and the same H from those
-/// points, to 1e-10. H and the gradient also equal the values recorded before the change (Newton
-/// from qt_i everywhere) to 1e-10 relative.
+/// The evaluation starts most samples' Newton iterations nearer the solution than the predictor
+/// qt_i (core/joint_path.cpp); the joint path is still the closest-point projection of qt_i. These
+/// tests rebuild each tracked sample's qt_i from the evaluation's q_{i-1} and dq/ds_{i-1}, project
+/// it with a plain RedundantProjector::project started at qt_i, and compare.
 class RedundantProjection : public test::MujocoTest {
  protected:
-  struct Recorded {
-    double H;
-    Vec6 grad;
-  };
   void SetUp() override {
     test::MujocoTest::SetUp();
     model_ = loadModel(test::sourcePath("models/panda.xml"));
@@ -160,40 +154,48 @@ class RedundantProjection : public test::MujocoTest {
     seed_ << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
   }
 
-  /// Checks the evaluation at T_og against the plain projection of every sample's predictor and
-  /// against `recorded`; returns the largest joint difference (rad).
-  double checkAgainstPlainProjection(const TovModel& tov_model, const Pose& T_og, const Recorded& recorded) {
-    TovData data(chain_, tov_model);
-    evaluateTov(chain_, tov_model, data, T_og, seed_);
-    EXPECT_TRUE(data.feasible) << infeasibilityName(data.reason) << " at sample " << data.failed_sample;
-    if (!data.feasible) return 0.0;
+  /// What the plain projections give along an evaluated path.
+  struct Plain {
+    double worst = 0.0;  ///< largest joint difference to the evaluation's q_i (rad)
+    double H = 0.0;      ///< H from the plain projections' J^+ (of a feasible path)
+    int iterations = 0;  ///< their Newton iterations
+  };
+
+  /// Projects every tracked sample's predictor plainly: each must converge where the evaluation's
+  /// did (and fail where it failed with ik_failed), to the same q_i within 1e-10 rad.
+  Plain projectPlainly(const TovModel& tov_model, const TovData& data) {
     RedundantProjector plain(chain_.dof());
     ChainData cd(chain_);
     VecQ qt = seed_, q(7);
-    double worst = 0.0, H = 0.0;
-    int iterations = 0;
-    for (size_t i = 0; i < tov_model.s.size(); ++i) {
+    Plain result;
+    for (int i = 0; i < data.evaluated; ++i) {
       if (i > 0) qt = data.q[i - 1] + (tov_model.s[i] - tov_model.s[i - 1]) * data.dq_ds[i - 1];
-      EXPECT_TRUE(plain.project(chain_, cd, tov_model.options.ik, data.T_rg[i], qt, q, iterations)) << "sample " << i;
-      worst = std::max(worst, (q - data.q[i]).cwiseAbs().maxCoeff());
-      const Vec6 u_bar = data.u[i].normalized();
-      H += tov_model.weight[i] * (plain.Jp * u_bar).squaredNorm();
+      const bool converged = plain.project(chain_, cd, tov_model.options.ik, data.T_rg[i], qt, q, result.iterations);
+      const bool failed_here = i == data.failed_sample && data.reason == Infeasibility::kIkFailed;
+      EXPECT_EQ(converged, !failed_here) << "sample " << i;
+      if (!converged) break;
+      result.worst = std::max(result.worst, (q - data.q[i]).cwiseAbs().maxCoeff());
+      result.H += tov_model.weight[i] * (plain.Jp * data.u[i].normalized()).squaredNorm();
     }
     EXPECT_EQ(qt, data.ik_start) << "the rebuilt predictor is the evaluation's";
-    EXPECT_LT(worst, 1e-10);
-    EXPECT_NEAR(H, data.H, 1e-10 * data.H);
-    EXPECT_NEAR(data.H, recorded.H, 1e-10 * recorded.H);
-    EXPECT_LT((data.grad - recorded.grad).norm(), 1e-10 * recorded.grad.norm())
-        << "gradient " << data.grad.transpose() << "\nrecorded " << recorded.grad.transpose();
-    std::printf("  H %.17g grad %.17g %.17g %.17g %.17g %.17g %.17g\n", data.H, data.grad[0], data.grad[1],
-                data.grad[2], data.grad[3], data.grad[4], data.grad[5]);
-    std::printf(
-        "  largest joint difference %.3g rad, H %.3g and gradient %.3g relative to the recorded; %d Newton "
-        "iterations (%d by the plain projections)\n",
-        worst, std::abs(data.H - recorded.H) / recorded.H, (data.grad - recorded.grad).norm() / recorded.grad.norm(),
-        data.ik_iterations, iterations);
-    return worst;
+    EXPECT_LT(result.worst, 1e-10);
+    return result;
   }
+
+  TovModel screwModel(const Vec3& object, const Vec3& translation, const Vec3& axis, double angle_deg,
+                      const TovOptions& options) const {
+    const ScrewPath path(makePose(object, Mat3::Identity()), translation, axis, angle_deg * M_PI / 180.0);
+    return makeTovModel(path, options);
+  }
+
+  /// The grasp x = (dt, dtheta) away from the top-down grasp at the centre, x uniform in +-spread.
+  static Pose randomGrasp(std::mt19937& rng, const Vec6& spread) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Vec6 x;
+    for (int j = 0; j < 6; ++j) x[j] = spread[j] * u(rng);
+    return perturbGrasp(topDown(), x);
+  }
+  static Pose topDown() { return makePose(Vec3::Zero(), Mat3(Eigen::AngleAxisd(M_PI, Vec3::UnitX()))); }
 
   MjModelPtr model_;
   Chain chain_;
@@ -201,13 +203,18 @@ class RedundantProjection : public test::MujocoTest {
 };
 
 TEST_F(RedundantProjection, TheJointPathIsTheClosestPointProjectionOfEveryPredictor) {
+  // H and the gradient as recorded before the Newton start changed (Newton from qt_i everywhere).
+  struct Recorded {
+    double H;
+    Vec6 grad;
+  };
   struct PathCase {
     const char* name;
     Vec3 translation;
     Vec3 axis;
     double angle_deg;
     double kappa;
-    std::vector<Recorded> recorded;  // the intuitive grasp, then the random ones below
+    std::vector<Recorded> recorded;  // the top-down grasp, then random ones
   };
   const std::vector<PathCase> paths = {
       {"T1_min_norm",
@@ -251,24 +258,64 @@ TEST_F(RedundantProjection, TheJointPathIsTheClosestPointProjectionOfEveryPredic
                               -2.8042687991186406, -1.0807950263530441)
                                  .finished()}}},
   };
-  const Vec6 spread = (Vec6() << 0.03, 0.01, 0.02, 0.3, 0.3, 0.6).finished();
   for (const PathCase& c : paths) {
-    const ScrewPath path(makePose(Vec3(0.45, -0.15, 0.15), Mat3::Identity()), c.translation, c.axis,
-                         c.angle_deg * M_PI / 180.0);
     TovOptions options;
     options.samples = 100;
     options.null_space_gain = c.kappa;
-    const TovModel tov_model = makeTovModel(path, options);
+    const TovModel tov_model = screwModel(Vec3(0.45, -0.15, 0.15), c.translation, c.axis, c.angle_deg, options);
+    TovData data(chain_, tov_model);
     std::mt19937 rng(7);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    const Pose top_down = makePose(Vec3::Zero(), Mat3(Eigen::AngleAxisd(M_PI, Vec3::UnitX())));
     for (size_t k = 0; k < c.recorded.size(); ++k) {
-      Vec6 x = Vec6::Zero();
-      if (k > 0)
-        for (int j = 0; j < 6; ++j) x[j] = spread[j] * u(rng);
-      std::printf("[ %s ] grasp %zu\n", c.name, k);
-      checkAgainstPlainProjection(tov_model, perturbGrasp(top_down, x), c.recorded[k]);
+      const Pose T_og = k == 0 ? topDown() : randomGrasp(rng, (Vec6() << 0.03, 0.01, 0.02, 0.3, 0.3, 0.6).finished());
+      evaluateTov(chain_, tov_model, data, T_og, seed_);
+      ASSERT_TRUE(data.feasible) << c.name << " grasp " << k;
+      const Plain plain = projectPlainly(tov_model, data);
+      const Recorded& r = c.recorded[k];
+      EXPECT_NEAR(plain.H, data.H, 1e-10 * data.H);
+      EXPECT_NEAR(data.H, r.H, 1e-10 * r.H);
+      EXPECT_LT((data.grad - r.grad).norm(), 1e-10 * r.grad.norm())
+          << "gradient " << data.grad.transpose() << "\nrecorded " << r.grad.transpose();
+      std::printf(
+          "[ %s ] grasp %zu: largest joint difference %.2g rad; H %.2g and gradient %.2g relative to the recorded; "
+          "%d Newton iterations (plain %d)\n",
+          c.name, k, plain.worst, std::abs(data.H - r.H) / r.H, (data.grad - r.grad).norm() / r.grad.norm(),
+          data.ik_iterations, plain.iterations);
     }
+  }
+}
+
+TEST_F(RedundantProjection, AlsoNearTheSingularityAndWithTheCuesFewSamples) {
+  // The Panda scene's T2 (scenarios/panda_exp2_T2.yaml: sigma_min 0.022 on the intuitive grasp)
+  // with its cue's settings, where the corrections grow and change fast: an extrapolated start
+  // can be far off there. 100 grasps around the top-down one, feasible or not.
+  for (int samples : {20, 50, 100}) {
+    TovOptions options;
+    options.samples = samples;
+    options.null_space_gain = 5.0;
+    options.joint_limits = false;
+    options.joint_limit_margin = 10.0 * M_PI / 180.0;
+    options.joint_limit_weight = 10.0;
+    const TovModel tov_model =
+        screwModel(Vec3(0.55, 0.14, 0.025), Vec3(0.0, 0.25, 0.15), Vec3::UnitY(), -90.0, options);
+    TovData data(chain_, tov_model);
+    std::mt19937 rng(3);
+    double worst = 0.0;
+    int feasible = 0, iterations = 0, plain_iterations = 0;
+    for (int k = 0; k < 100; ++k) {
+      evaluateTov(chain_, tov_model, data, randomGrasp(rng, (Vec6() << 0.05, 0.02, 0.02, 0.4, 0.4, 0.8).finished()),
+                  seed_);
+      const Plain plain = projectPlainly(tov_model, data);
+      worst = std::max(worst, plain.worst);
+      if (!data.feasible) continue;
+      ++feasible;
+      iterations += data.ik_iterations;
+      plain_iterations += plain.iterations;
+      EXPECT_NEAR(plain.H, data.H, 1e-10 * data.H);
+    }
+    std::printf(
+        "[ N %d ] largest joint difference %.2g rad over 100 grasps (%d feasible); Newton iterations per feasible "
+        "evaluation %.1f (plain %.1f)\n",
+        samples, worst, feasible, double(iterations) / feasible, double(plain_iterations) / feasible);
   }
 }
 
