@@ -288,18 +288,12 @@ bool retrackInterval(const Chain& chain, const JointPathModel& model, JointPathD
   return true;
 }
 
-/// The redundant resolution's projection of the predictor data.ik_start at sample i into data.q[i].
-/// The correction q_i - ik_start is O(ds^2) and smooth along the path, so its extrapolation through
-/// the last samples' (quadratic through three; not sample 0's, the distance from the seed) starts
-/// Newton nearer the solution than ik_start: one iteration instead of two. That Newton run is kept
-/// only if it converges within kExtrapolatedIterations, i.e. from within the quadratic range of its
-/// solution, which is then the closest point (locally unique); near a singularity the extrapolation
-/// can land far off and Newton reach another stationary point. Otherwise, and at samples 0 and 1,
-/// the projection runs from ik_start.
-bool projectSample(const Chain& chain, const JointPathModel& model, JointPathData& data, int i) {
-  constexpr int kExtrapolatedIterations = 2;
-  RedundantProjector& proj = data.projector;
-  std::array<VecQ, 3>& c = data.corrections;
+/// The Newton start of sample i: the predictor data.ik_start plus the extrapolation of the last
+/// samples' corrections q - ik_start (quadratic through three; not sample 0's, the distance from the
+/// seed). The correction is O(ds^2) and smooth along the path, so this starts Newton nearer the
+/// solution: one iteration instead of two. False where no correction is known yet (samples 0, 1).
+bool extrapolatedStart(JointPathData& data, int i) {
+  const std::array<VecQ, 3>& c = data.corrections;
   VecQ& start = data.newton_start;
   start = data.ik_start;
   const int known = std::min(i - 1, 3);
@@ -309,27 +303,64 @@ bool projectSample(const Chain& chain, const JointPathModel& model, JointPathDat
     start += 2.0 * c[0] - c[1];
   else if (known == 1)
     start += c[0];
-  IkOptions extrapolated = model.continuation.ik;
-  extrapolated.max_iterations = kExtrapolatedIterations;
-  bool ok = known > 0 && proj.project(chain, data.chain, extrapolated, data.T_rg[i], data.ik_start, start, data.q[i],
-                                      data.ik_iterations);
-  if (!ok)
-    ok = proj.project(chain, data.chain, model.continuation.ik, data.T_rg[i], data.ik_start, data.q[i],
-                      data.ik_iterations);
+  return known > 0;
+}
+
+/// Sample i's correction, for the next extrapolatedStart.
+void recordCorrection(JointPathData& data, int i) {
+  std::array<VecQ, 3>& c = data.corrections;
   c[2] = c[1];
   c[1] = c[0];
   c[0] = data.q[i] - data.ik_start;
+}
+
+/// The extrapolated start's Newton run is kept only if it converges within this many iterations,
+/// i.e. from within the quadratic range of its solution, which is then the predictor's (locally
+/// unique); near a singularity the extrapolation can land far off and Newton reach another root.
+/// Otherwise the IK runs from ik_start.
+constexpr int kExtrapolatedIterations = 2;
+
+/// The redundant resolution's projection of the predictor data.ik_start at sample i into data.q[i].
+bool projectSample(const Chain& chain, const JointPathModel& model, JointPathData& data, int i) {
+  RedundantProjector& proj = data.projector;
+  IkOptions extrapolated = model.continuation.ik;
+  extrapolated.max_iterations = kExtrapolatedIterations;
+  bool ok = extrapolatedStart(data, i) && proj.project(chain, data.chain, extrapolated, data.T_rg[i], data.ik_start,
+                                                       data.newton_start, data.q[i], data.ik_iterations);
+  if (!ok)
+    ok = proj.project(chain, data.chain, model.continuation.ik, data.T_rg[i], data.ik_start, data.q[i],
+                      data.ik_iterations);
+  recordCorrection(data, i);
   return ok;
+}
+
+/// The square resolution's IK at sample i from data.ik_start (or, with extrapolated_start in a
+/// continuation, from the extrapolated start first) into data.q[i].
+bool solveSquareSample(const Chain& chain, const JointPathModel& model, JointPathData& data, int i) {
+  const JointPathOptions& opt = model.continuation;
+  const bool extrapolate = opt.extrapolated_start && !data.warm;
+  if (extrapolate && extrapolatedStart(data, i)) {
+    IkOptions extrapolated = opt.ik;
+    extrapolated.max_iterations = kExtrapolatedIterations;
+    data.q[i] = data.newton_start;
+    const IkResult ik = solveIk(chain, data.chain, opt.task, extrapolated, data.T_rg[i], data.q[i]);
+    data.ik_iterations += ik.iterations;
+    if (ik.status == IkStatus::kConverged) {
+      recordCorrection(data, i);
+      return true;
+    }
+  }
+  data.q[i] = data.ik_start;
+  const IkResult ik = solveIk(chain, data.chain, opt.task, opt.ik, data.T_rg[i], data.q[i]);
+  data.ik_iterations += ik.iterations;
+  if (extrapolate) recordCorrection(data, i);
+  return ik.status == IkStatus::kConverged;
 }
 
 /// The IK at sample i from data.ik_start into data.q[i], with the model's resolution.
 bool solveSample(const Chain& chain, const JointPathModel& model, JointPathData& data, int i) {
-  const JointPathOptions& opt = model.continuation;
   if (data.resolution == JointResolution::kRedundant) return projectSample(chain, model, data, i);
-  data.q[i] = data.ik_start;
-  const IkResult ik = solveIk(chain, data.chain, opt.task, opt.ik, data.T_rg[i], data.q[i]);
-  data.ik_iterations += ik.iterations;
-  return ik.status == IkStatus::kConverged;
+  return solveSquareSample(chain, model, data, i);
 }
 
 }  // namespace

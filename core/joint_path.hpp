@@ -94,6 +94,11 @@ struct JointPathOptions {
   /// k = -kappa grad(phi), that drifts the joints toward mid-range along the path
   /// (docs/redundant_tov.md). 0: the pure minimum-norm (pseudo-inverse) path.
   double null_space_gain = 0.0;
+  /// Square resolution, continuation from the seed: start each sample's IK at the predictor plus
+  /// the extrapolated correction of the last samples, as the redundant projection always does (one
+  /// Newton iteration instead of about two; the same solution to the IK's tolerance, not the same
+  /// bits). On for the torque effort; off for the TOV, whose scores keep their bits.
+  bool extrapolated_start = false;
   IkOptions ik;
 };
 
@@ -181,8 +186,8 @@ struct JointPathData {
   /// The IK start of the last tracked sample (the predictor); for the redundant resolution the
   /// point it projects, whose Newton iterations start at newton_start.
   VecQ ik_start;
-  /// Redundant: the projection's corrections q_i - ik_start of the last three tracked samples
-  /// (newest first), and the Newton start they give the next projection.
+  /// The corrections q_i - ik_start of the last three tracked samples (newest first), and the
+  /// Newton start they give the next sample (redundant; square with extrapolated_start).
   std::array<VecQ, 3> corrections;
   VecQ newton_start;
   std::vector<VecQ> q_prev;  ///< the previous path, for Seeding::kWarm

@@ -24,11 +24,7 @@ Mat6 graspPerturbationTwist(const Pose& T_og) {
 }
 
 JointPathSensitivity::JointPathSensitivity(const Chain& chain, const JointPathModel& model)
-    : Qt(MatQ6::Zero(chain.dof(), 6)),
-      Fx(MatQ6::Zero(chain.dof(), 6)),
-      Fq(MatQQ::Zero(chain.dof(), chain.dof())),
-      hess_phi(VecQ::Zero(chain.dof())),
-      k(VecQ::Zero(chain.dof())) {
+    : Qt(Mat76::Zero()), hess_phi(VecQ::Zero(chain.dof())) {
   if (!model.continuation.task.isSpatial())
     throw std::invalid_argument("the joint path's sensitivity is defined for the spatial task only");
   const size_t N = model.s.size();
@@ -36,10 +32,42 @@ JointPathSensitivity::JointPathSensitivity(const Chain& chain, const JointPathMo
     lu.assign(N, SmallLu<6>(6));
     M.assign(N, Mat6::Zero());
   } else {
-    Q.assign(N, MatQ6::Zero(chain.dof(), 6));
-    D.assign(N, MatQ6::Zero(chain.dof(), 6));
+    Q.assign(N, Mat76::Zero());
+    D.assign(N, Mat76::Zero());
   }
   for (int j = 0; j < chain.dof(); ++j) hess_phi[j] = jointCenteringCurvature(chain.joints[j]);
+}
+
+void redundantSampleSensitivity(const Chain& chain, const JointPathModel& model, JointPathData& data,
+                                const VecQ& hess_phi, const Pose& T_og, const Mat6& du_dx, int i, const Mat76& Qt,
+                                Mat76& Q, Mat76& D) {
+  using Mat67 = Eigen::Matrix<double, 6, 7>;
+  const RedundantProjector& proj = data.projector;
+  const double kappa = model.continuation.null_space_gain;
+  const Mat76 Jp = proj.Jp;
+  const Vec7 n = proj.null;
+  // J^+ G with G = blockdiag(R_go, R_go).
+  const Mat3 R_go = T_og.linear().transpose();
+  Mat76 JpG;
+  JpG.leftCols<3>() = Jp.leftCols<3>() * R_go;
+  JpG.rightCols<3>() = Jp.rightCols<3>() * R_go;
+  // The projection: A Q = [G; n^T Qt], A = [J; a^T], a = n - M(n)^T lambda, lambda = J^+^T r.
+  const Vec7 r = data.q[i] - data.ik_start;
+  const Vec6 lambda = Jp.transpose() * r;
+  computeJacobianContraction(chain, data.chain, proj.null);
+  const Vec7 a = n - data.chain.M.transpose() * lambda;
+  const Eigen::Matrix<double, 1, 6> row = (n.transpose() * Qt - a.transpose() * JpG) / a.dot(n);
+  Q = JpG + n * row;
+  // F_q Q + F_x = n (b^T Q) + J^+ (du/dx - M(dq/ds) Q); (J J^T)^-1 = J^+^T J^+.
+  VecQ k(chain.dof());
+  jointCenteringTerm(chain, kappa, data.q[i], k);
+  const Vec6 mu = Jp.transpose() * (Jp * data.u[i]);
+  const Vec6 nu = Jp.transpose() * k;
+  computeJacobianTransposeContraction(chain, data.chain, mu - nu);
+  const Vec7 b = data.chain.L.transpose() * n - kappa * hess_phi.cwiseProduct(n);
+  computeJacobianContraction(chain, data.chain, data.dq_ds[i]);
+  const Mat6 MQ = Mat67(data.chain.M) * Q;
+  D = n * (b.transpose() * Q) + Jp * (du_dx - MQ);
 }
 
 namespace {
@@ -50,46 +78,18 @@ void squareSensitivity(const Chain& chain, JointPathData& data, int i, JointPath
   s.M[i] = data.chain.M;
 }
 
-/// docs/redundant_tov.md 3.2 and 3.3, as the redundant TOV's gradient computes them.
-void redundantSensitivity(const Chain& chain, const JointPathModel& model, JointPathData& data, const Mat6& G,
-                          const Mat6& du_dx, int i, JointPathSensitivity& s) {
-  const RedundantProjector& proj = data.projector;
-  const Mat6Q& J = data.chain.J;
-  const double kappa = model.continuation.null_space_gain;
-  if (i == 0) {
-    s.Qt.setZero();  // the seed does not depend on the grasp
-  } else {
-    const double ds = model.s[i] - model.s[i - 1];
-    s.Qt = s.Q[i - 1] + ds * (s.Fq * s.Q[i - 1] + s.Fx);
-  }
-  // The projection: A Q = [G; n^T Qt], A = [J; a^T], a = n - M(n)^T lambda.
-  const MatQ6 JpG = proj.Jp * G;
-  const VecQ r = data.q[i] - data.ik_start;
-  const Vec6 lambda = proj.llt.solve(J * r);
-  computeJacobianContraction(chain, data.chain, proj.null);
-  const VecQ a = proj.null - data.chain.M.transpose() * lambda;
-  const double an = a.dot(proj.null);
-  s.Q[i] = JpG + proj.null * ((proj.null.transpose() * s.Qt - a.transpose() * JpG) / an);
-  // F = J^+ u + N k: F_q = N L(mu - nu) - J^+ M(F) - kappa N hess(phi), F_x = J^+ du/dx, with
-  // mu = (J J^T)^-1 u and nu = (J J^T)^-1 J k.
-  jointCenteringTerm(chain, kappa, data.q[i], s.k);
-  const Vec6 mu = proj.llt.solve(data.u[i]);
-  const Vec6 nu = proj.llt.solve(J * s.k);
-  computeJacobianTransposeContraction(chain, data.chain, mu - nu);
-  computeJacobianContraction(chain, data.chain, data.dq_ds[i]);
-  s.Fq = proj.N * data.chain.L - proj.Jp * data.chain.M;
-  for (int j = 0; j < chain.dof(); ++j) s.Fq.col(j) -= kappa * s.hess_phi[j] * proj.N.col(j);
-  s.Fx = proj.Jp * du_dx;
-  s.D[i] = s.Fq * s.Q[i] + s.Fx;
-}
-
 }  // namespace
 
 void updateJointPathSensitivity(const Chain& chain, const JointPathModel& model, JointPathData& data, const Pose& T_og,
                                 int i, JointPathSensitivity& sensitivity) {
-  if (data.resolution == JointResolution::kSquare) return squareSensitivity(chain, data, i, sensitivity);
-  redundantSensitivity(chain, model, data, graspPerturbationTwist(T_og), tcpTwistGraspDerivative(model.path[i], T_og),
-                       i, sensitivity);
+  JointPathSensitivity& s = sensitivity;
+  if (data.resolution == JointResolution::kSquare) return squareSensitivity(chain, data, i, s);
+  if (i == 0)
+    s.Qt.setZero();  // the seed does not depend on the grasp
+  else
+    s.Qt = s.Q[i - 1] + (model.s[i] - model.s[i - 1]) * s.D[i - 1];
+  redundantSampleSensitivity(chain, model, data, s.hess_phi, T_og, tcpTwistGraspDerivative(model.path[i], T_og), i,
+                             s.Qt, s.Q[i], s.D[i]);
 }
 
 Vec6 sensitivityTransposeProduct(const JointPathModel& model, const JointPathSensitivity& s, JointResolution resolution,

@@ -27,6 +27,21 @@ Mat6 tcpTwistGraspDerivative(const PathSample& sample, const Pose& T_og);
 /// change, TCP frame).
 Mat6 graspPerturbationTwist(const Pose& T_og);
 
+/// The redundant resolution's fixed sizes (7 joints).
+using Mat76 = Eigen::Matrix<double, 7, 6>;
+using Vec7 = Eigen::Matrix<double, 7, 1>;
+
+/// The redundant resolution's sensitivity at sample i, after trackJointPathSample(i) and dq/ds_i
+/// (data.chain and data.projector at q_i): Q_i by the projection's linearisation from the
+/// predictor's Qt (docs/redundant_tov.md 3.2), and D_i = F_q Q_i + F_x (3.3), as
+/// n (b^T Q_i) + J^+ (du/dx - M(dq/ds) Q_i) with N = n n^T and b = L(mu - nu)^T n - kappa hess(phi) n,
+/// mu = (J J^T)^-1 u, nu = (J J^T)^-1 J k. `hess_phi` is jointCenteringCurvature per joint, `du_dx`
+/// tcpTwistGraspDerivative at sample i. The redundant TOV and JointPathSensitivity share it. Uses
+/// data.chain's contraction workspace. Allocates nothing.
+void redundantSampleSensitivity(const Chain& chain, const JointPathModel& model, JointPathData& data,
+                                const VecQ& hess_phi, const Pose& T_og, const Mat6& du_dx, int i, const Mat76& Qt,
+                                Mat76& Q, Mat76& D);
+
 /// Q_i and D_i per sample, and the recursion's workspace; sized for one chain and model.
 struct JointPathSensitivity {
   /// Throws std::invalid_argument for a task other than the spatial one.
@@ -35,14 +50,12 @@ struct JointPathSensitivity {
   // ---- per sample, valid up to the path's `evaluated` ----
   std::vector<SmallLu<6>> lu;  ///< square: J's factorisation at q_i
   std::vector<Mat6> M;         ///< square: M(dq/ds_i), dJ/dq contracted with dq/ds at q_i
-  std::vector<MatQ6> Q;        ///< redundant: dq_i/dx (rad per m, rad per rad)
-  std::vector<MatQ6> D;        ///< redundant: d(dq/ds)_i/dx (rad per unit s per m or per rad)
+  std::vector<Mat76> Q;        ///< redundant: dq_i/dx (rad per m, rad per rad)
+  std::vector<Mat76> D;        ///< redundant: d(dq/ds)_i/dx (rad per unit s per m or per rad)
 
   // ---- workspace ----
-  MatQ6 Qt, Fx;   ///< redundant: the predictor's sensitivity; F_x of the last sample
-  MatQQ Fq;       ///< redundant: F_q of the last sample
+  Mat76 Qt;       ///< redundant: the predictor's sensitivity
   VecQ hess_phi;  ///< redundant: the joint-centring curvature per joint
-  VecQ k;         ///< redundant: the joint-centring term at q_i
 };
 
 /// Q_i^T a + D_i^T b (the gradient, object frame, of a function whose derivatives in q_i and in

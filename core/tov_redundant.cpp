@@ -5,15 +5,16 @@
 
 #include <Eigen/SVD>
 
+#include "core/joint_path_sensitivity.hpp"
+
 namespace tov {
 
 namespace {
 
 // The redundant resolution's fixed sizes (7 joints, jointResolution): faster than the dynamic-size
 // products, which Eigen runs through its general matrix kernels from 7 x 7 x 6 up.
+// (Mat76 and Vec7: core/joint_path_sensitivity.hpp.)
 using Mat67 = Eigen::Matrix<double, 6, 7>;
-using Mat76 = Eigen::Matrix<double, 7, 6>;
-using Vec7 = Eigen::Matrix<double, 7, 1>;
 
 /// The redundant evaluation, docs/redundant_tov.md sections 1-3, in stages per sample: the joint
 /// path's predictor, projection onto the pose and checks (core/joint_path.hpp), the cost and
@@ -33,7 +34,7 @@ class RedundantTovEvaluation {
         limit_penalty_(model.options.joint_limit_margin > 0.0),
         g_limit_(VecQ::Zero(n_)),
         k_(VecQ::Zero(n_)),
-        hess_phi_(Vec7::Zero()),
+        hess_phi_(VecQ::Zero(chain.dof())),
         Q_(Mat76::Zero()),
         Qt_(Mat76::Zero()),
         dQ_ds_(Mat76::Zero()),
@@ -109,7 +110,6 @@ class RedundantTovEvaluation {
     data_.h[i] = h;
     data_.radius[i] = 1.0 / std::sqrt(h);
     jointCenteringTerm(chain_, kappa_, data_.q[i], k_);                   // -kappa grad(phi); hess_phi_ its derivative
-    nu_ = Jp_.transpose() * k_;                                           // (J J^T)^-1 J k
     data_.dq_ds[i] = u_norm_ * w_bar_ + proj_.null * proj_.null.dot(k_);  // N = n n^T
     data_.joint_speed[i] = data_.dq_ds[i].norm();
     data_.min_norm_joint_speed[i] = u_norm_ * std::sqrt(h);
@@ -118,43 +118,15 @@ class RedundantTovEvaluation {
   /// Section 3: Q_i from the projection (3.2), dh/dx (3.4), d psi/dx, and dQ/ds = F_q Q_i + F_x for
   /// the next predictor (3.3).
   void gradient(int i) {
-    // The grasp's frames (spatial task: R_og is the grasp's) and the TCP point's velocity.
-    const PathSample& path = model_.path[i];
-    const Mat3 R_go = T_og_.linear().transpose();
-    const Vec3 w_o = path.V_o.tail<3>();
-    const Vec3 v_go = path.V_o.head<3>() + w_o.cross(T_og_.translation());
-    // du/dx for x = (dt, dtheta), as docs/design.md section 3 step 2.
-    const Mat3 Rw = R_go * skew(w_o);
-    du_dx_.setZero();
-    du_dx_.topLeftCorner<3, 3>() = Rw;
-    du_dx_.topRightCorner<3, 3>() = R_go * skew(v_go);
-    du_dx_.bottomRightCorner<3, 3>() = Rw;
-    // J^+ G with G = blockdiag(R_go, R_go).
-    Mat76 JpG;
-    JpG.leftCols<3>() = Jp_.leftCols<3>() * R_go;
-    JpG.rightCols<3>() = Jp_.rightCols<3>() * R_go;
-    // The projection: A Q = [G; n^T Qt], A = [J; a^T], a = n - M(n)^T lambda, lambda = J^+^T r.
-    const Vec7 n = proj_.null;
-    const Vec7 r = data_.q[i] - data_.ik_start;
-    const Vec6 lambda = Jp_.transpose() * r;
-    computeJacobianContraction(chain_, data_.chain, proj_.null);
-    const Vec7 a = n - data_.chain.M.transpose() * lambda;
-    const double an = a.dot(n);
-    const Eigen::Matrix<double, 1, 6> row = (n.transpose() * Qt_ - a.transpose() * JpG) / an;
-    Q_ = JpG + n * row;
+    // Q_i and dQ/ds_i = F_q Q_i + F_x, the joint path's sensitivity (3.2, 3.3).
+    du_dx_ = tcpTwistGraspDerivative(model_.path[i], T_og_);
+    redundantSampleSensitivity(chain_, model_, data_, hess_phi_, T_og_, du_dx_, i, Qt_, Q_, dQ_ds_);
     // dh/dx = 2 [ du/dx^T P mu_bar / |u| - Q^T M(w_bar)^T mu_bar ].
     computeJacobianContraction(chain_, data_.chain, w_bar_);
     const Vec6 P_mu = mu_bar_ - u_bar_ * u_bar_.dot(mu_bar_);
     const Vec7 Mt_mu = data_.chain.M.transpose() * mu_bar_;
     data_.dh[i] = 2.0 * (du_dx_.transpose() * P_mu / u_norm_ - Q_.transpose() * Mt_mu);
     data_.dpsi[i] = (limit_penalty_ && data_.psi[i] > 0.0) ? Vec6(Q_.transpose() * g_limit_) : Vec6::Zero();
-    // F_q = N L(mu - nu) - J^+ M(qdot) - kappa N hess(phi) = n b^T - J^+ M(qdot) with N = n n^T,
-    // b = L^T n - kappa hess(phi) n; F_x = J^+ du/dx. So F_q Q + F_x = n (b^T Q) + J^+ (du/dx - M Q).
-    computeJacobianTransposeContraction(chain_, data_.chain, u_norm_ * mu_bar_ - nu_);
-    const Vec7 b = data_.chain.L.transpose() * n - kappa_ * hess_phi_.cwiseProduct(n);
-    computeJacobianContraction(chain_, data_.chain, data_.dq_ds[i]);
-    const Mat6 MQ = Mat67(data_.chain.M) * Q_;
-    dQ_ds_ = n * (b.transpose() * Q_) + Jp_ * (du_dx_ - MQ);
   }
 
   void integrate() {
@@ -177,13 +149,13 @@ class RedundantTovEvaluation {
   // Carried from sample to sample: Q_{i-1} and dQ/ds there (q_{i-1} and F(q_{i-1}) are the joint
   // path's).
   VecQ g_limit_, k_;
-  Vec7 hess_phi_;
+  VecQ hess_phi_;
   Mat76 Q_, Qt_, dQ_ds_;
   Mat67 J_;
   Mat76 Jp_;
   RedundantProjector& proj_;  // the joint path's, at q_i
   Mat6 du_dx_;
-  Vec6 u_, u_bar_, mu_bar_, nu_;
+  Vec6 u_, u_bar_, mu_bar_;
   Vec7 w_bar_;
   double u_norm_ = 0.0;
 };

@@ -63,6 +63,7 @@ EffortModel makeEffortModel(const mjModel* arm, const Chain& chain, const Object
   model.continuation.max_joint_step = std::numeric_limits<double>::infinity();
   model.continuation.joint_limits = false;
   model.continuation.null_space_gain = options.null_space_gain;
+  model.continuation.extrapolated_start = true;
   const int n = options.steps;
   const double dt = model.duration / n;
   for (int k = 0; k <= n; ++k) {
