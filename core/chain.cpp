@@ -67,9 +67,8 @@ void jointTrig(ChainData& data, int i, double a, double& c, double& s) {
   data.trig_base_sin[i] = s;
 }
 
-/// Applies the motion of `joint` by dq from its reference (cos, sin of dq given) to the body pose
-/// (R, p) in place: a rotation about the axis through the anchor, or a translation along the axis.
-/// The common case of a hinge about z through the body origin costs a few multiplications.
+}  // namespace
+
 void applyJointMotion(const ChainJoint& joint, double dq, double c, double s, Mat3& R, Vec3& p) {
   if (joint.type == JointType::kPrismatic) {
     p.noalias() += R * (dq * joint.axis);
@@ -86,8 +85,6 @@ void applyJointMotion(const ChainJoint& joint, double dq, double c, double s, Ma
   p.noalias() += R * (joint.anchor - Rj * joint.anchor);
   R = R * Rj;
 }
-
-}  // namespace
 
 void forwardKinematics(const Chain& chain, ChainData& data, const VecQ& q) {
   // Rotation and translation kept apart: cheaper than products of 4x4 transforms.

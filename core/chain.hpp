@@ -105,6 +105,12 @@ struct ChainData {
   std::vector<FixedRotation> fixed_rotation;
 };
 
+/// Applies the motion of `joint` by dq from its reference (cos, sin of dq given; 1, 0 for a
+/// prismatic joint) to the body pose (R, p) in place: a rotation about the axis through the
+/// anchor, or a translation along the axis. The common hinge about z through the body origin costs
+/// a few multiplications.
+void applyJointMotion(const ChainJoint& joint, double dq, double c, double s, Mat3& R, Vec3& p);
+
 /// Forward kinematics: fills data.T_w_body and data.T_w_tcp at joint values q (size dof).
 void forwardKinematics(const Chain& chain, ChainData& data, const VecQ& q);
 

@@ -63,28 +63,6 @@ namespace {
   return d.z_hinge[i] ? x[5] : d.S[i].dot(x);
 }
 
-/// Body i's pose (R, p) in body i-1 (the chain base for i = 0) at joint value q: the fixed placement,
-/// then the joint's rotation about its axis through the anchor, or its translation along the axis.
-void jointPlacement(const ChainJoint& joint, double q, Mat3& R, Vec3& p) {
-  const double dq = q - joint.q_ref;
-  if (joint.type == JointType::kPrismatic) {
-    R = joint.R_prev_body;
-    p = joint.p_prev_body + joint.R_prev_body * (dq * joint.axis);
-    return;
-  }
-  const double c = std::cos(dq), s = std::sin(dq);
-  if (joint.anchor.isZero(0.0) && joint.axis == Vec3::UnitZ()) {  // the common hinge: a few products
-    R.col(0) = c * joint.R_prev_body.col(0) + s * joint.R_prev_body.col(1);
-    R.col(1) = c * joint.R_prev_body.col(1) - s * joint.R_prev_body.col(0);
-    R.col(2) = joint.R_prev_body.col(2);
-    p = joint.p_prev_body;
-    return;
-  }
-  const Mat3 Rj = c * Mat3::Identity() + s * skew(joint.axis) + (1.0 - c) * joint.axis * joint.axis.transpose();
-  R = joint.R_prev_body * Rj;
-  p = joint.p_prev_body + joint.R_prev_body * (joint.anchor - Rj * joint.anchor);
-}
-
 }  // namespace
 
 void setPayload(const ChainDynamics& dynamics, DynamicsData& data, const RigidInertia& payload) {
@@ -101,7 +79,12 @@ void rnea(const Chain& chain, const ChainDynamics& dynamics, DynamicsData& data,
   a_prev.head<3>() = -(chain.T_w_base.linear().transpose() * dynamics.gravity);
   for (int i = 0; i < n; ++i) {
     const ChainJoint& joint = chain.joints[i];
-    jointPlacement(joint, q[i], data.R[i], data.p[i]);
+    // Body i in body i-1 (the chain base for i = 0): the fixed placement, then the joint's motion.
+    const double dq = q[i] - joint.q_ref;
+    data.R[i] = joint.R_prev_body;
+    data.p[i] = joint.p_prev_body;
+    const bool hinge = joint.type == JointType::kRevolute;
+    applyJointMotion(joint, dq, hinge ? std::cos(dq) : 1.0, hinge ? std::sin(dq) : 0.0, data.R[i], data.p[i]);
     const Vec6& S = data.S[i];
     const Vec6 s = S * qd[i];
     data.v[i] = motionToChild(data.R[i], data.p[i], v_prev) + s;
