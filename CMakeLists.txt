@@ -79,6 +79,7 @@ target_link_libraries(tov_operators PUBLIC tov_core)
 # ---- sim: the MuJoCo adapter, scene, slave controller, execution, haptic loop and trial. ----
 add_library(tov_sim STATIC
   sim/mujoco_model.cpp
+  sim/contact_pairs.cpp
   sim/chain_from_mjcf.cpp
   sim/scene.cpp
   sim/slave_controller.cpp

@@ -2,12 +2,13 @@
 
 #include "core/ik.hpp"
 #include "sim/chain_from_mjcf.hpp"
+#include "sim/contact_pairs.hpp"
 
 namespace tov {
 
 Scene loadScene(const std::string& file, const std::string& object, const std::string& tcp_site) {
   Scene s;
-  s.model = loadModel(file);
+  s.model = loadModelWithContactPairs(file);
   const mjModel* m = s.model.get();
   s.chain = chainFromMjcf(m, tcp_site);
   s.tcp_site = requireId(m, mjOBJ_SITE, tcp_site);

@@ -17,7 +17,7 @@ tov_layer_tests(tov_core_tests tov_core
 tov_layer_tests(tov_operators_tests tov_operators test_operators.cpp)
 tov_layer_tests(tov_sim_tests tov_sim
   test_chain_mujoco.cpp test_panda_chain.cpp test_tov_redundant.cpp test_ik.cpp test_tov_planar.cpp test_slave.cpp test_torque_effort.cpp
-  test_joint_path.cpp test_inverse_dynamics.cpp)
+  test_joint_path.cpp test_inverse_dynamics.cpp test_contact_pairs.cpp)
 tov_layer_tests(tov_config_tests tov_config
   test_scenario.cpp test_scenario_names.cpp test_scenario_files.cpp test_tov_gradient.cpp test_execution.cpp
   test_haptic_loop.cpp test_effort_gradient.cpp test_cue_law_trial.cpp test_cue_objective_loop.cpp test_force_cost.cpp)
