@@ -153,6 +153,7 @@ add_library(tov_study STATIC
   study/experiment_scene.cpp
   study/experiment_batches.cpp
   study/reproduce.cpp
+  study/child_process.cpp
   study/data_folder.cpp
 )
 target_compile_definitions(tov_study PRIVATE TOV_SOURCE_DIR="${TOV_SOURCE_DIR}")  # study/data_folder.cpp

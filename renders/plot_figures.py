@@ -3,13 +3,20 @@
 scipy). Reads only the files tovsim wrote into DIR; writes DIR/figures/*.png and *.pdf,
 DIR/stats.json and DIR/report.md.
 
-    python3 renders/plot_figures.py DIR
+    python3 renders/plot_figures.py DIR [--part scene|studies] [--jobs N]
+
+Without --part, everything. The "scene" part reads only the direct parts' files (fig2, fig3, exp1,
+the sweeps), so `tovsim reproduce` draws it while the studies run; the "studies" part (the study
+figures, stats.json and report.md, which reads the scene part's identify.json) comes after them.
+--jobs: processes for the studies part's two groups of figures (default: 2 where there are 2 cores).
 """
 import csv
 import json
+import argparse
 import math
 import os
 import sys
+import traceback
 
 import matplotlib
 
@@ -90,13 +97,24 @@ def figure2(out):
     save(fig, out, "fig2_planar_line")
 
 
-def figure3(out):
+def fig3_curves(out):
+    """Grasp position x (m), mean TOV radius and joint-velocity integral (rad) of the feasible rows."""
     r = [p for p in rows(os.path.join(out, "fig3", "fig3.csv")) if p["feasible"] == "1"]
     if not r:
         raise SystemExit("fig3: no feasible grasp position on the half circle")
     x = np.array([num(p["grasp_x_m"]) for p in r])
     a = np.array([num(p["avg_radius"]) for p in r])
     j = np.array([num(p["joint_velocity_integral_rad"]) for p in r])
+    return x, a, j
+
+
+def fig3_optima(out):
+    x, a, j = fig3_curves(out)
+    return {"argmax_mean_radius_x": float(x[np.argmax(a)]), "argmin_joint_velocity_integral_x": float(x[np.argmin(j)])}
+
+
+def figure3(out):
+    x, a, j = fig3_curves(out)
     fig, ax = plt.subplots(figsize=(7, 4.2))
     ax.plot(x, a, color="#2a9d8f", label="mean TOV radius (left axis)")
     ax.axvline(x[np.argmax(a)], color="#2a9d8f", ls="--", lw=1)
@@ -111,7 +129,6 @@ def figure3(out):
     ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper center")
     ax.set_title("2-link arm, rectangle on a half circle: the two optima nearly coincide")
     save(fig, out, "fig3_planar_arc")
-    return {"argmax_mean_radius_x": float(x[np.argmax(a)]), "argmin_joint_velocity_integral_x": float(x[np.argmin(j)])}
 
 
 def figure4(out):
@@ -700,22 +717,7 @@ def report(out, summary, st, fig3):
     os.replace(os.path.join(out, "report.md.tmp"), os.path.join(out, "report.md"))
 
 
-def main():
-    if len(sys.argv) != 2:
-        print("usage: plot_figures.py DIR", file=sys.stderr)
-        return 2
-    out = sys.argv[1]
-    with open(os.path.join(out, "summary.json")) as f:
-        summary = json.load(f)
-    figure2(out)
-    fig3 = figure3(out)
-    figure4(out)
-    ablation(out)
-    figure5(out)
-    figure6(out)
-    figure6_paper(out)
-    if "cues" in summary:
-        plot_cues.figure(summary, lambda fig, name: save(fig, out, name))
+def sweep_maps(out, summary):
     sw = summary.get("sweep", {})
     for sub in ("coarse", "zoom"):
         d = os.path.join(out, "sweep", sub)
@@ -725,12 +727,75 @@ def main():
             plot_sweep.write_identify(d, ranked)
             plot_sweep.heat_maps(d, sw_rows, ranked, sw.get("handpicked_placement"), sw.get("scenario_placement"),
                                  sw.get("scenario_T2"))
+
+
+def cue_figure(out, summary):
+    if "cues" in summary:
+        plot_cues.figure(summary, lambda fig, name: save(fig, out, name))
+
+
+def stats_and_report(out, summary):
     st = study_stats(out)
+    fig3 = fig3_optima(out)
     st["fig3"] = fig3
     with open(os.path.join(out, "stats.json.tmp"), "w") as f:
         json.dump(st, f, indent=2, sort_keys=True)
     os.replace(os.path.join(out, "stats.json.tmp"), os.path.join(out, "stats.json"))
     report(out, summary, st, fig3)
+
+
+def files_only(draw):
+    return lambda out, summary: draw(out)
+
+
+# The steps of each part. The studies part is two groups of about equal time (one process each).
+PARTS = {
+    "scene": [[files_only(figure2), files_only(figure3), files_only(figure4), files_only(ablation), sweep_maps]],
+    "studies": [[files_only(figure6), files_only(figure5)],
+                [files_only(figure6_paper), cue_figure, stats_and_report]],
+}
+
+
+def run_groups(groups, out, summary, jobs):
+    """The groups in order with one process, or each in its own forked process (after the imports)."""
+    if jobs < 2:
+        for group in groups:
+            for step in group:
+                step(out, summary)
+        return
+    children = []
+    for group in groups[1:]:
+        pid = os.fork()
+        if pid == 0:
+            code = 0
+            try:
+                for step in group:
+                    step(out, summary)
+            except SystemExit as e:
+                print(e, file=sys.stderr)
+                code = 1
+            except BaseException:
+                traceback.print_exc()
+                code = 1
+            sys.stderr.flush()
+            os._exit(code)
+        children.append(pid)
+    for step in groups[0]:
+        step(out, summary)
+    if any(os.waitpid(pid, 0)[1] != 0 for pid in children):
+        raise SystemExit("figures: a drawing process failed")
+
+
+def main():
+    parser = argparse.ArgumentParser(description="figures, stats.json and report.md of tovsim reproduce")
+    parser.add_argument("dir")
+    parser.add_argument("--part", choices=sorted(PARTS), help="one part (default: both, scene first)")
+    parser.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1), help="processes for a part's groups")
+    args = parser.parse_args()
+    with open(os.path.join(args.dir, "summary.json")) as f:
+        summary = json.load(f)
+    for part in [args.part] if args.part else ["scene", "studies"]:
+        run_groups(PARTS[part], args.dir, summary, args.jobs)
     return 0
 
 

@@ -1,7 +1,8 @@
 // `tovsim reproduce`: the paper's experiments and figures, and the studies beyond it, into one
 // folder. This file runs the registry's experiments (study/experiments.cpp; their parts are
 // study/experiment_*.cpp), which write their data (CSV, JSON); the figures and report.md are
-// drawn from those files by renders/plot_figures.py (matplotlib).
+// drawn from those files by renders/plot_figures.py (matplotlib), the scene's while the studies
+// run.
 //
 //   DIR/tov_intuitive.csv           TOV of the intuitive grasp on T1-T3
 //   DIR/execution/T*/               that grasp executed in MuJoCo (scripted, no operator)
@@ -24,15 +25,19 @@
 //                                   its entry; `settings`)
 #include "study/reproduce.hpp"
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "config/scenario.hpp"
 #include "core/atomic_file.hpp"
+#include "study/child_process.hpp"
 #include "study/data_folder.hpp"
+#include "study/job_pool.hpp"
 
 namespace tov {
 
@@ -85,14 +90,22 @@ void runBatchExperiments(const ReproduceArgs& args, nlohmann::json& summary) {
   }
 }
 
-/// Figures and report.md from the files in `out`.
-void drawFigures(const std::string& out) {
-  const std::string script = dataFolder() + "/renders/plot_figures.py";
+/// One part of the figures (renders/plot_figures.py --part) from the files in `out`, started in
+/// the background with `jobs` processes.
+std::unique_ptr<ChildProcess> startFigures(const std::string& out, const char* part, int jobs) {
   // Debian's interpreter, whose matplotlib / numpy / scipy scripts/install-deps.sh installs.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string cmd = python + " '" + script + "' '" + out + "'";
-  const int status = std::system(cmd.c_str());
-  if (status != 0) throw std::runtime_error("figures: '" + cmd + "' failed (results are in " + out + ")");
+  return std::make_unique<ChildProcess>(std::vector<std::string>{python, dataFolder() + "/renders/plot_figures.py", out,
+                                                                 "--part", part, "--jobs", std::to_string(jobs)});
+}
+
+void finishFigures(ChildProcess& figures, const std::string& out) {
+  if (!figures.wait())
+    throw std::runtime_error("figures: " + figures.command() + " failed (results are in " + out + ")");
+}
+
+void writeSummary(const std::string& out, const nlohmann::json& summary) {
+  writeFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
 }
 
 }  // namespace
@@ -110,8 +123,6 @@ void reproducePaper(const ReproduceArgs& given) {
   if (args.scenarios_dir.empty()) args.scenarios_dir = defaultScenariosDir();
   fs::create_directories(args.out_dir);
   nlohmann::json summary;
-  runDirectParts(args, summary);
-  runBatchExperiments(args, summary);
   summary["settings"] = {{"trials", args.trials},
                          {"study_trials", args.study_trials},
                          {"cue_trials", args.cue_trials},
@@ -119,8 +130,15 @@ void reproducePaper(const ReproduceArgs& given) {
                          {"sweep_points", args.sweep_points},
                          {"video", args.video},
                          {"video_fps", args.video_config.fps}};
-  writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
-  drawFigures(args.out_dir);
+  runDirectParts(args, summary);
+  // The scene's figures read only the direct parts' files: one process draws them while the
+  // studies run, where the python step would otherwise leave a core idle at the end.
+  writeSummary(args.out_dir, summary);
+  const std::unique_ptr<ChildProcess> scene_figures = startFigures(args.out_dir, "scene", 1);
+  runBatchExperiments(args, summary);
+  writeSummary(args.out_dir, summary);
+  finishFigures(*scene_figures, args.out_dir);
+  finishFigures(*startFigures(args.out_dir, "studies", resolveThreads(args.threads, 2)), args.out_dir);
   std::cout << "wrote " << args.out_dir << "/{report.md,summary.json,figures/} and every experiment's results\n";
 }
 

@@ -1,0 +1,32 @@
+// A program run beside this one (posix_spawn), waited for later. Not std::system: that ignores
+// SIGINT and SIGQUIT in the whole process while it waits, which would take the batches' clean
+// stop (study/interrupt.hpp) away for as long as the child runs.
+#pragma once
+
+#include <sys/types.h>
+#include <string>
+#include <vector>
+
+namespace tov {
+
+class ChildProcess {
+ public:
+  /// Starts argv[0] (found on PATH if it has no slash) with argv; a program that cannot be
+  /// started fails at wait().
+  explicit ChildProcess(const std::vector<std::string>& argv);
+  /// A child not waited for (an exception on the way out) is sent SIGTERM and reaped.
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  /// Waits for the child; true if it exited with status 0.
+  bool wait();
+  /// The command line, for messages.
+  const std::string& command() const { return command_; }
+
+ private:
+  pid_t pid_ = -1;
+  std::string command_;
+};
+
+}  // namespace tov
