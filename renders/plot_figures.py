@@ -3,10 +3,11 @@
 scipy). Reads only the files tovsim wrote into DIR; writes DIR/figures/*.png and *.pdf,
 DIR/stats.json and DIR/report.md.
 
-    python3 renders/plot_figures.py DIR [--part scene|studies] [--jobs N]
+    python3 renders/plot_figures.py DIR [--part scene|studies] [--jobs N] [--summary FILE]
 
 Without --part, everything. The "scene" part reads only the direct parts' files (fig2, fig3, exp1,
-the sweeps), so `tovsim reproduce` draws it while the studies run; the "studies" part (the study
+the sweeps), so `tovsim reproduce` draws it while the studies run, from the direct parts' summary
+in FILE (DIR/summary.json appears only once every part is done); the "studies" part (the study
 figures, stats.json and report.md, which reads the scene part's identify.json) comes after them.
 --jobs: processes for the studies part's two groups of figures (default: 2 where there are 2 cores).
 """
@@ -791,8 +792,9 @@ def main():
     parser.add_argument("dir")
     parser.add_argument("--part", choices=sorted(PARTS), help="one part (default: both, scene first)")
     parser.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1), help="processes for a part's groups")
+    parser.add_argument("--summary", help="the summary to read (default: DIR/summary.json)")
     args = parser.parse_args()
-    with open(os.path.join(args.dir, "summary.json")) as f:
+    with open(args.summary or os.path.join(args.dir, "summary.json")) as f:
         summary = json.load(f)
     for part in [args.part] if args.part else ["scene", "studies"]:
         run_groups(PARTS[part], args.dir, summary, args.jobs)
