@@ -3,19 +3,23 @@
 scipy). Reads only the files tovsim wrote into DIR; writes DIR/figures/*.png and *.pdf,
 DIR/stats.json and DIR/report.md.
 
-    python3 renders/plot_figures.py DIR [--part scene|studies] [--jobs N] [--summary FILE]
+    python3 renders/plot_figures.py DIR [--part scene|studies | --staged] [--jobs N] [--summary FILE]
 
 Without --part, everything. The "scene" part reads only the direct parts' files (fig2, fig3, exp1,
-the sweeps), so `tovsim reproduce` draws it while the studies run, from the direct parts' summary
-in FILE (DIR/summary.json appears only once every part is done); the "studies" part (the study
-figures, stats.json and report.md, which reads the scene part's identify.json) comes after them.
---jobs: processes for the studies part's two groups of figures (default: 2 where there are 2 cores).
+the sweeps); the "studies" part (the study figures, stats.json and report.md, which reads the scene
+part's identify.json) comes after them. --summary: the summary to read instead of DIR/summary.json.
+--staged, as `tovsim reproduce` runs it while the studies run: the scene part from --summary (the
+direct parts' summary: DIR/summary.json appears only once every part is done), then, on a line
+"studies" on standard input, the studies part from DIR/summary.json; at the end of input without
+it, exit status 3. --jobs: processes for the studies part's two groups of figures (default: 2 where
+there are 2 cores).
 """
 import csv
 import json
 import argparse
 import math
 import os
+import signal
 import sys
 import traceback
 
@@ -793,11 +797,25 @@ def main():
     parser.add_argument("--part", choices=sorted(PARTS), help="one part (default: both, scene first)")
     parser.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1), help="processes for a part's groups")
     parser.add_argument("--summary", help="the summary to read (default: DIR/summary.json)")
+    parser.add_argument("--staged", action="store_true", help="scene, then studies on a line 'studies' on stdin")
     args = parser.parse_args()
-    with open(args.summary or os.path.join(args.dir, "summary.json")) as f:
-        summary = json.load(f)
+
+    def summary(path=None):
+        with open(path or os.path.join(args.dir, "summary.json")) as f:
+            return json.load(f)
+
+    if args.staged:
+        # tovsim stops this process (end of input, SIGTERM) when it stops: a Ctrl-C on the terminal
+        # is its to handle, not a traceback here.
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        run_groups(PARTS["scene"], args.dir, summary(args.summary), 1)
+        sys.stdout.flush()
+        if sys.stdin.readline().strip() != "studies":
+            return 3
+        run_groups(PARTS["studies"], args.dir, summary(), args.jobs)
+        return 0
     for part in [args.part] if args.part else ["scene", "studies"]:
-        run_groups(PARTS[part], args.dir, summary, args.jobs)
+        run_groups(PARTS[part], args.dir, summary(args.summary), args.jobs)
     return 0
 
 

@@ -90,20 +90,16 @@ void runBatchExperiments(const ReproduceArgs& args, nlohmann::json& summary) {
   }
 }
 
-/// One part of the figures (renders/plot_figures.py --part) from the files in `out` and the
-/// summary in `summary_file`, started in the background with `jobs` processes.
-std::unique_ptr<ChildProcess> startFigures(const std::string& out, const char* part, int jobs,
-                                           const std::string& summary_file) {
+/// The figures (renders/plot_figures.py --staged) from the files in `out`: the scene's at once,
+/// from the direct parts' summary in `scene_summary`, and the studies' (with up to `jobs`
+/// processes) once sent "studies".
+std::unique_ptr<ChildProcess> startFigures(const std::string& out, const std::string& scene_summary, int jobs) {
   // Debian's interpreter, whose matplotlib / numpy / scipy scripts/install-deps.sh installs.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  return std::make_unique<ChildProcess>(std::vector<std::string>{python, dataFolder() + "/renders/plot_figures.py", out,
-                                                                 "--part", part, "--jobs", std::to_string(jobs),
-                                                                 "--summary", summary_file});
-}
-
-void finishFigures(ChildProcess& figures, const std::string& out) {
-  if (!figures.wait())
-    throw std::runtime_error("figures: " + figures.command() + " failed (results are in " + out + ")");
+  return std::make_unique<ChildProcess>(
+      std::vector<std::string>{python, dataFolder() + "/renders/plot_figures.py", out, "--staged", "--summary",
+                               scene_summary, "--jobs", std::to_string(jobs)},
+      /*with_input*/ true);
 }
 
 }  // namespace
@@ -129,18 +125,21 @@ void reproducePaper(const ReproduceArgs& given) {
                          {"video", args.video},
                          {"video_fps", args.video_config.fps}};
   runDirectParts(args, summary);
-  // The scene's figures read only the direct parts' files: one process draws them while the
-  // studies run, where the python step would otherwise leave a core idle at the end. They read the
-  // direct parts' summary from a file of their own: summary.json marks a finished run.
+  // The scene's figures read only the direct parts' files: the figure process draws them while the
+  // studies run (where the python step would otherwise leave a core idle at the end), then waits
+  // for the studies. It reads the direct parts' summary from a file of its own: summary.json marks
+  // a finished run.
   const std::string scene_summary = args.out_dir + "/.scene_summary.json";
   writeFileAtomic(scene_summary, summary.dump(2) + "\n");
-  const std::unique_ptr<ChildProcess> scene_figures = startFigures(args.out_dir, "scene", 1, scene_summary);
+  const std::unique_ptr<ChildProcess> figures =
+      startFigures(args.out_dir, scene_summary, resolveThreads(args.threads, 2));
   runBatchExperiments(args, summary);
-  const std::string summary_file = args.out_dir + "/summary.json";
-  writeFileAtomic(summary_file, summary.dump(2) + "\n");
-  finishFigures(*scene_figures, args.out_dir);
+  writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
+  figures->send("studies\n");  // if the scene part failed, the wait says so
+  const bool drawn = figures->wait();
   fs::remove(scene_summary);
-  finishFigures(*startFigures(args.out_dir, "studies", resolveThreads(args.threads, 2), summary_file), args.out_dir);
+  if (!drawn)
+    throw std::runtime_error("figures: " + figures->command() + " failed (results are in " + args.out_dir + ")");
   std::cout << "wrote " << args.out_dir << "/{report.md,summary.json,figures/} and every experiment's results\n";
 }
 
