@@ -36,6 +36,7 @@ import plot_sweep  # noqa: E402
 
 PATHS = ["T1", "T2", "T3"]
 COLOURS = {"unguided": "#4c72b0", "guided": "#dd8452"}
+DPI = 130  # the PNGs'
 NUMBER_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
 
 
@@ -50,10 +51,17 @@ def num(v):
 
 def save(fig, out, name):
     os.makedirs(os.path.join(out, "figures"), exist_ok=True)
+    # The tight bounding box once, for both files: savefig("tight") lays the figure out again for
+    # each to find it.
+    fig.set_dpi(DPI)
+    renderer = fig.canvas.get_renderer()
+    with renderer._draw_disabled():
+        fig.draw(renderer)
+    bbox = fig.get_tightbbox(renderer).padded(plt.rcParams["savefig.pad_inches"])
     for ext in ("png", "pdf"):
         # No creation date in the PDF: two runs on the same data write the same bytes.
         meta = {"CreationDate": None} if ext == "pdf" else {}
-        fig.savefig(os.path.join(out, "figures", f"{name}.{ext}"), dpi=130, bbox_inches="tight", metadata=meta)
+        fig.savefig(os.path.join(out, "figures", f"{name}.{ext}"), dpi=DPI, bbox_inches=bbox, metadata=meta)
     plt.close(fig)
 
 
