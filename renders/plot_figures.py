@@ -8,11 +8,11 @@ DIR/stats.json and DIR/report.md.
 Without --part, everything. The "scene" part reads only the direct parts' files (fig2, fig3, exp1,
 the sweeps); the "studies" part (the study figures, stats.json and report.md, which reads the scene
 part's identify.json) comes after them. --summary: the summary to read instead of DIR/summary.json.
---staged, as `tovsim reproduce` runs it while the studies run: the scene part from --summary (the
-direct parts' summary: DIR/summary.json appears only once every part is done), then, on a line
-"studies" on standard input, the studies part from DIR/summary.json; at the end of input without
-it, exit status 3. --jobs: processes for the studies part's two groups of figures (default: 2 where
-there are 2 cores).
+--staged, as `tovsim reproduce` runs it from its start: imports, then on a line "scene" on standard
+input draws the scene part from --summary (the direct parts' summary: DIR/summary.json appears
+only once every part is done), and on a line "studies" the studies part from DIR/summary.json;
+at the end of input before either, exit status 3. --jobs: processes for the studies part's two
+groups of figures (default: 2 where there are 2 cores).
 """
 import csv
 import json
@@ -816,6 +816,8 @@ def main():
         # tovsim stops this process (end of input, SIGTERM) when it stops: a Ctrl-C on the terminal
         # is its to handle, not a traceback here.
         signal.signal(signal.SIGINT, signal.SIG_IGN)
+        if sys.stdin.readline().strip() != "scene":
+            return 3
         run_groups(PARTS["scene"], args.dir, summary(args.summary), 1)
         sys.stdout.flush()
         if sys.stdin.readline().strip() != "studies":

@@ -72,7 +72,6 @@ bool ChildProcess::send(const std::string& text) {
     sigtimedwait(&pipe_signal, nullptr, &now);
   }
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
-  closeInput();
   return ok;
 }
 

@@ -20,10 +20,11 @@ class ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
-  /// Writes `text` to the child's standard input and closes it (end of input); false if the child
-  /// reads no more (it has ended). Never raises SIGPIPE.
+  /// Writes `text` to the child's standard input; false if the child reads no more (it has ended).
+  /// Never raises SIGPIPE.
   bool send(const std::string& text);
-  /// Waits for the child; true if it exited with status 0.
+  /// Closes the child's standard input (end of input), then waits for the child; true if it exited
+  /// with status 0.
   bool wait();
   /// The command line, for messages.
   const std::string& command() const { return command_; }

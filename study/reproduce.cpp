@@ -90,9 +90,9 @@ void runBatchExperiments(const ReproduceArgs& args, nlohmann::json& summary) {
   }
 }
 
-/// The figures (renders/plot_figures.py --staged) from the files in `out`: the scene's at once,
-/// from the direct parts' summary in `scene_summary`, and the studies' (with up to `jobs`
-/// processes) once sent "studies".
+/// The figure process (renders/plot_figures.py --staged) on the files in `out`: it imports at
+/// once, draws the scene's figures once sent "scene" (from the direct parts' summary in
+/// `scene_summary`) and the studies' (with up to `jobs` processes) once sent "studies".
 std::unique_ptr<ChildProcess> startFigures(const std::string& out, const std::string& scene_summary, int jobs) {
   // Debian's interpreter, whose matplotlib / numpy / scipy scripts/install-deps.sh installs.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
@@ -124,18 +124,20 @@ void reproducePaper(const ReproduceArgs& given) {
                          {"sweep_points", args.sweep_points},
                          {"video", args.video},
                          {"video_fps", args.video_config.fps}};
-  runDirectParts(args, summary);
-  // The scene's figures read only the direct parts' files: the figure process draws them while the
+  // The figure process starts first: its imports fill the core the direct parts' serial steps
+  // leave idle. The scene's figures read only the direct parts' files: it draws them while the
   // studies run (where the python step would otherwise leave a core idle at the end), then waits
   // for the studies. It reads the direct parts' summary from a file of its own: summary.json marks
   // a finished run.
   const std::string scene_summary = args.out_dir + "/.scene_summary.json";
-  writeFileAtomic(scene_summary, summary.dump(2) + "\n");
   const std::unique_ptr<ChildProcess> figures =
       startFigures(args.out_dir, scene_summary, resolveThreads(args.threads, 2));
+  runDirectParts(args, summary);
+  writeFileAtomic(scene_summary, summary.dump(2) + "\n");
+  figures->send("scene\n");  // if it has failed, the wait says so
   runBatchExperiments(args, summary);
   writeFileAtomic(args.out_dir + "/summary.json", summary.dump(2) + "\n");
-  figures->send("studies\n");  // if the scene part failed, the wait says so
+  figures->send("studies\n");
   const bool drawn = figures->wait();
   fs::remove(scene_summary);
   if (!drawn)
