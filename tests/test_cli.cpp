@@ -26,7 +26,7 @@ struct CliRun {
   std::string out, err;
 };
 
-CliRun tovsim(const std::string& args) {
+CliRun tovsim(const std::string& args, const std::string& exe = TOVSIM_EXE) {
   namespace fs = std::filesystem;
   static int counter = 0;
   // One folder per test process: ctest runs the tests of this binary in parallel processes.
@@ -34,7 +34,7 @@ CliRun tovsim(const std::string& args) {
   fs::create_directories(dir);
   const std::string out = (dir / ("out" + std::to_string(counter) + ".txt")).string();
   const std::string err = (dir / ("err" + std::to_string(counter++) + ".txt")).string();
-  const std::string cmd = std::string(TOVSIM_EXE) + " " + args + " >" + out + " 2>" + err;
+  const std::string cmd = exe + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -324,6 +324,37 @@ TEST(Cli, ReproduceWritesEveryResultAndAKilledRunResumesToTheSameBytes) {
 }  // namespace
 
 namespace {
+
+TEST(Cli, ReproduceWhoseFiguresFailSaysSoOnceAndKeepsTheResults) {
+  // An installed layout (bin/tovsim, share/tovsim/...) whose figure script fails at once: the
+  // run still completes its experiments, ends non-zero with one line naming the script, and keeps
+  // every result; no figure process is left behind.
+  namespace fs = std::filesystem;
+  const fs::path prefix = fs::temp_directory_path() / ("tov_cli_figures_fail_" + std::to_string(::getpid()));
+  fs::remove_all(prefix);
+  fs::create_directories(prefix / "bin");
+  fs::create_directories(prefix / "share" / "tovsim" / "renders");
+  fs::copy_file(TOVSIM_EXE, prefix / "bin" / "tovsim");
+  for (const char* data : {"scenarios", "models"})
+    fs::copy(fs::path(TOV_SOURCE_DIR) / data, prefix / "share" / "tovsim" / data, fs::copy_options::recursive);
+  std::ofstream(prefix / "share" / "tovsim" / "renders" / "plot_figures.py")
+      << "import sys\nprint('plot: broken on purpose', file=sys.stderr)\nsys.exit(1)\n";
+  const std::string out = (prefix / "out").string();
+  const CliRun r =
+      tovsim("reproduce --no-video --trials 1 --study-trials 1 --cue-trials 1 --sweep-points 2 --out " + out,
+             (prefix / "bin" / "tovsim").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("tovsim: error: figures: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("plot_figures.py"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("failed (results are in " + out + ")"), std::string::npos) << r.err;
+  for (const char* kept : {"summary.json", "tov_intuitive.csv", "study/T1/trials.csv", "panda_study/T3/trials.csv"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / kept)) << kept;
+  EXPECT_FALSE(fs::exists(fs::path(out) / ".scene_summary.json"));
+  // "[/]": the pattern does not match the shell that runs pgrep.
+  EXPECT_NE(std::system(("pgrep -f '[/]" + (prefix / "share").string().substr(1) + "' >/dev/null").c_str()), 0)
+      << "a figure process outlived the run";
+  fs::remove_all(prefix);
+}
 
 TEST(CliRun, ExecutionWritesTrialsSummaryAndTrace) {
   const std::string out = (std::filesystem::temp_directory_path() / "tov_cli_run").string();
