@@ -14,9 +14,9 @@ only once every part is done), and on a line "studies" the studies part from DIR
 at the end of input before either, exit status 3. --jobs: processes for the studies part's two
 groups of figures (default: 2 where there are 2 cores).
 """
+import argparse
 import csv
 import json
-import argparse
 import math
 import os
 import signal
@@ -805,7 +805,7 @@ def main():
     parser.add_argument("--part", choices=sorted(PARTS), help="one part (default: both, scene first)")
     parser.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1), help="processes for a part's groups")
     parser.add_argument("--summary", help="the summary to read (default: DIR/summary.json)")
-    parser.add_argument("--staged", action="store_true", help="scene, then studies on a line 'studies' on stdin")
+    parser.add_argument("--staged", action="store_true", help="the scene part on a line 'scene' on stdin, then the studies part on 'studies'")
     args = parser.parse_args()
 
     def summary(path=None):

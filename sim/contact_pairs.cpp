@@ -8,8 +8,6 @@
 #include <map>
 #include <utility>
 
-#include "core/one_line.hpp"
-
 namespace tov {
 
 namespace {
@@ -107,19 +105,6 @@ void permutePairs(mjModel* m, const std::vector<int>& order) {
   permute(m->name_pairadr, 1);
 }
 
-MjModelPtr loadFromVfs(const std::string& name, const std::string& xml, const std::string& label) {
-  auto vfs = std::make_unique<mjVFS>();  // a 2 MB struct
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) != 0)
-    throw ModelError(label + ": cannot create the virtual file of its contact pairs");
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], xml.data(), xml.size());
-  std::array<char, 1024> error{};
-  MjModelPtr model(mj_loadXML(name.c_str(), vfs.get(), error.data(), error.size()));
-  mj_deleteVFS(vfs.get());
-  if (!model) throw ModelError(label + " with its contact pairs: " + oneLine(error.data()));
-  return model;
-}
-
 }  // namespace
 
 std::vector<ContactPair> dynamicContactPairs(const mjModel* m) {
@@ -163,7 +148,7 @@ MjModelPtr loadModelWithContactPairs(const std::string& path) {
   xml += "  </contact>\n</mujoco>\n";
   // Beside the file, so that MuJoCo resolves its includes from the same folder.
   const std::string name = (file.parent_path() / (file.stem().string() + ".contact_pairs.xml")).string();
-  MjModelPtr explicit_pairs = loadFromVfs(name, xml, path);
+  MjModelPtr explicit_pairs = loadModelFromString(xml, name, path + " with its contact pairs");
   mjModel* e = explicit_pairs.get();
   const bool same_model = e->nbody == m->nbody && e->ngeom == m->ngeom && e->nq == m->nq && e->nv == m->nv &&
                           e->nu == m->nu && e->nkey == m->nkey && std::strcmp(e->names, m->names) == 0;

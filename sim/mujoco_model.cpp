@@ -34,20 +34,20 @@ MjModelPtr loadModel(const std::string& path) {
   return model;
 }
 
-MjModelPtr loadModelFromString(const std::string& xml) {
+MjModelPtr loadModelFromString(const std::string& xml, const std::string& file_name, const std::string& label) {
   hookMujocoErrors();
   // An in-memory virtual file system (2 MB struct: on the heap).
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
-  const char* name = "inline_model.xml";
+  const char* name = file_name.c_str();
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
-    throw ModelError("inline model: cannot create the virtual file");
+    throw ModelError(label + ": cannot create the virtual file");
   const int index = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
   std::array<char, 1024> error{};
   MjModelPtr model(mj_loadXML(name, vfs.get(), error.data(), error.size()));
   mj_deleteVFS(vfs.get());
-  if (!model) throw ModelError("inline model: " + oneLine(error.data()));
+  if (!model) throw ModelError(label + ": " + oneLine(error.data()));
   return model;
 }
 

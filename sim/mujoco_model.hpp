@@ -34,8 +34,11 @@ class MujocoError : public std::runtime_error {
 
 /// Loads an MJCF file. Throws ModelError with MuJoCo's message on failure.
 MjModelPtr loadModel(const std::string& path);
-/// Loads an MJCF model from a string (tests keep their models inline).
-MjModelPtr loadModelFromString(const std::string& xml);
+/// Loads an MJCF model from a string (tests keep their models inline), as the virtual file
+/// `file_name`: its folder, if any, is where MuJoCo resolves the model's includes. `label` names
+/// the model in the ModelError it throws.
+MjModelPtr loadModelFromString(const std::string& xml, const std::string& file_name = "inline_model.xml",
+                               const std::string& label = "inline model");
 /// A fresh mjData for the model (one per thread over a shared model). After a MujocoError the
 /// data's stack is not unwound: reset it (mj_resetData) before using it again.
 MjDataPtr makeData(const mjModel* model);
